@@ -1,0 +1,100 @@
+/*
+ * capmesh/mesher.h: the mesher interface, "capmesh.mesher/1".
+ *
+ * A mesher meshes a model that the host has loaded through some kernel. It
+ * queries geometry only through the capmesh_kernel table it is handed, so it
+ * works on every kernel, and it emits its result through a sink the host
+ * provides, so it never allocates memory the host must free.
+ */
+#ifndef CAPMESH_MESHER_H
+#define CAPMESH_MESHER_H
+
+#include "capmesh/common.h"
+#include "capmesh/host.h"
+#include "capmesh/kernel.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define CAPMESH_MESHER_INTERFACE "capmesh.mesher/1"
+
+/* One mesh node. `id`s are chosen by the mesher, unique within one request,
+ * and referenced by later triangles and segments. */
+typedef struct capmesh_node {
+    int64_t id;
+    double p[3];         /* position, model units                                   */
+    capmesh_kind dim;    /* classification: CAPMESH_VERTEX, CAPMESH_EDGE or CAPMESH_FACE */
+    int32_t entity;      /* index of the vertex, edge or face it lies on             */
+    double param[2];     /* t on an edge (param[1] = 0), uv on a face, unused on a vertex */
+} capmesh_node;
+
+/* One triangle, counter-clockwise seen from the face's outward normal. */
+typedef struct capmesh_triangle {
+    int64_t nodes[3];
+    int32_t face;
+} capmesh_triangle;
+
+/* One edge segment, oriented along increasing edge parameter. */
+typedef struct capmesh_segment {
+    int64_t nodes[2];
+    int32_t edge;
+} capmesh_segment;
+
+/* Where the mesher writes its result. Host-owned; valid for the duration of
+ * the mesh() call. [serialized]: the mesher never calls the sink's slots from
+ * two threads at once (it serializes them itself when meshing in parallel).
+ * Each slot copies what it needs before returning; arrays are borrowed. A slot
+ * that returns anything but CAPMESH_OK (e.g. out of memory, cancelled) makes
+ * the mesher stop and return that status. Nodes are emitted before any
+ * triangle or segment that references them. */
+typedef struct capmesh_mesh_sink {
+    uint32_t struct_size;
+    void* sink_data;  /* opaque to the mesher */
+    capmesh_status (*add_nodes)(void* sink_data, const capmesh_node* nodes, size_t count);
+    capmesh_status (*add_triangles)(void* sink_data, const capmesh_triangle* triangles, size_t count);
+    capmesh_status (*add_segments)(void* sink_data, const capmesh_segment* segments, size_t count);
+} capmesh_mesh_sink;
+
+/* Everything a mesher needs for one job. Host-owned, borrowed for the call. */
+typedef struct capmesh_mesh_request {
+    uint32_t struct_size;
+    const capmesh_kernel* kernel; /* the kernel that loaded `model`                        */
+    const capmesh_model* model;   /* only [model-query] slots may be called on it          */
+    const char* parameters_json;  /* a JSON object valid against parameter_schema()        */
+    const capmesh_host* host;     /* job-scoped: log, progress, cancellation               */
+    int32_t threads;              /* threads the mesher may use, >= 1                      */
+    const int32_t* faces;         /* the faces to mesh, or NULL for all faces              */
+    size_t face_count;            /* length of `faces`                                     */
+} capmesh_mesh_request;
+
+typedef struct capmesh_mesher capmesh_mesher;
+
+struct capmesh_mesher {
+    uint32_t struct_size; /* sizeof(capmesh_mesher) as the plugin knows it */
+
+    /* --- ABI 1.0 --- */
+
+    /* [any-thread] The JSON Schema (draft 2020-12) of the parameters this
+     * mesher accepts, as text. Static and plugin-owned. Required. */
+    const char* (*parameter_schema)(void);
+
+    /* [any-thread] Mesh the request's faces and emit nodes, triangles and
+     * segments into `sink`. Several calls may run concurrently on different
+     * requests. Returns CAPMESH_OK; CAPMESH_DEGRADED when a mesh was emitted
+     * with lower quality than asked for, or with some faces missing; a failure
+     * status otherwise. `message` (host-owned, `message_capacity` bytes)
+     * receives a NUL-terminated summary or the reason for failure. Required. */
+    capmesh_status (*mesh)(const capmesh_mesh_request* request, const capmesh_mesh_sink* sink,
+                           char* message, size_t message_capacity);
+
+    /* [any-thread] An extension table by id, or NULL. Static and plugin-owned.
+     * Required (may always return NULL). */
+    const void* (*get_extension)(const char* extension_id);
+};
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* CAPMESH_MESHER_H */

@@ -1,0 +1,26 @@
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+
+configure_file(build_info.h.in "${CMAKE_CURRENT_BINARY_DIR}/build_info.h" @ONLY)
+
+# The host library: plugin registry, search path and host services. The CLI
+# and the tests link it.
+add_library(capmesh_host STATIC
+  plugin_registry.cpp
+  plugin_search_path.cpp
+  host_services.cpp)
+target_include_directories(capmesh_host PUBLIC
+  "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
+target_compile_definitions(capmesh_host PRIVATE
+  CAPMESH_PLUGIN_DIR_FROM_BIN="${CAPMESH_PLUGIN_DIR_FROM_BIN}")
+target_link_libraries(capmesh_host
+  PUBLIC capmesh_api spdlog::spdlog nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+  PRIVATE capmesh_warnings)
+
+add_executable(capmesh
+  cli/main.cpp
+  cli/cli_context.cpp
+  cli/plugins_command.cpp)
+target_link_libraries(capmesh PRIVATE capmesh_host CLI11::CLI11 capmesh_warnings)
+install(TARGETS capmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,0 +1,93 @@
+// The `capmesh` command line: parses options and dispatches to one subcommand.
+#include "build_info.h"
+#include "cli_context.h"
+#include "exit_codes.h"
+#include "plugins_command.h"
+
+#include <capmesh/common.h>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <exception>
+#include <iostream>
+#include <string>
+
+using namespace capmesh::host;
+
+namespace {
+
+// Subcommands whose issue has not landed yet: they exist so scripts and
+// --help show the whole tool, and say plainly that they do nothing yet.
+int not_implemented(const std::string& name) {
+    std::cerr << "capmesh: '" << name << "' is not implemented yet\n";
+    return kExitNotImplemented;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"capmesh: surface meshing through CAD-kernel and mesher plugins"};
+    app.set_version_flag("--version",
+                         std::string("capmesh ") + kCapmeshVersion + " (plugin ABI " +
+                             std::to_string(CAPMESH_ABI_MAJOR) + "." + std::to_string(CAPMESH_ABI_MINOR) + ")");
+    app.require_subcommand(0, 1);
+    app.fallthrough();  // global options may also follow the subcommand
+
+    GlobalOptions global;
+    app.add_option("--plugin-dir", global.plugin_dirs, "Also load plugins from this folder (repeatable; searched first)");
+    app.add_flag("--no-default-plugins", global.no_default_plugins, "Do not load the bundled plugins");
+    app.add_flag("-v,--verbose", global.verbosity, "More log output (repeatable)");
+    app.add_flag("-q,--quiet", global.quiet, "Only errors; no progress display");
+    app.add_option("--log-file", global.log_file, "Also write the full log to this file");
+
+    bool json = false;
+    auto* plugins = app.add_subcommand("plugins", "List the loaded plugins and the ones rejected, with reasons");
+    plugins->add_flag("--json", json, "Print JSON instead of a table");
+
+    const char* later[][2] = {
+        {"mesh", "Mesh a model file"},
+        {"run", "Run a JSON job file"},
+        {"validate", "Check a job file without meshing"},
+        {"inspect", "Describe a model's topology, geometry and singularities"},
+        {"check-kernel", "Run the kernel conformance checks on a model"},
+        {"make-model", "Write one of the analytic NURBS primitives"},
+        {"picture-uv", "Draw a face's parametric-plane mesh"},
+    };
+    std::vector<std::string> later_args;
+    for (const auto& [name, help] : later) {
+        auto* sub = app.add_subcommand(name, std::string(help) + " (not implemented yet)");
+        sub->add_option("args", later_args, "Arguments");
+    }
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "capmesh: " << e.what() << " (see capmesh --help)\n";
+        return kExitBadInput;
+    }
+
+    try {
+        configure_logging(global);
+        HostServices services;
+        if (plugins->parsed()) {
+            auto registry = load_plugins(global, services);
+            if (json) print_plugins_json(*registry, std::cout);
+            else print_plugins_table(*registry, std::cout);
+            return kExitOk;
+        }
+        for (const auto& [name, help] : later)
+            if (app.got_subcommand(name)) return not_implemented(name);
+        std::cerr << "capmesh: a subcommand is required (see capmesh --help)\n";
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        std::cerr << "capmesh: error: " << e.what() << "\n";
+        return kExitPluginError;
+    }
+}

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Builds capmesh and runs the whole test suite through CTest.
+#   scripts/test.sh            the full suite, default build (build/)
+#   scripts/test.sh asan       the [smoke]-labelled tests, ASan+UBSan build (build-asan/)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+preset="${1:-default}"
+bash scripts/build.sh "$preset"
+ctest --preset "$preset"

@@ -1,0 +1,123 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+set(TEST_PLUGIN_ROOT "${CMAKE_BINARY_DIR}/tests/plugins")
+set(RUN_AND_MATCH "${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_and_match.cmake")
+
+# ---- the public headers compile as C11, C++17 and C++20, pedantically ------
+set(_abi_flags -pedantic -Werror -Wall -Wextra -fsyntax-only "-I${PROJECT_SOURCE_DIR}/api")
+set(_abi_src "${CMAKE_CURRENT_SOURCE_DIR}/abi/all_headers.c")
+add_test(NAME abi_headers_c11 COMMAND "${CMAKE_C_COMPILER}" -std=c11 ${_abi_flags} "${_abi_src}")
+add_test(NAME abi_headers_cxx17 COMMAND "${CMAKE_CXX_COMPILER}" -x c++ -std=c++17 ${_abi_flags} "${_abi_src}")
+add_test(NAME abi_headers_cxx20 COMMAND "${CMAKE_CXX_COMPILER}" -x c++ -std=c++20 ${_abi_flags} "${_abi_src}")
+find_program(CLANG_EXECUTABLE NAMES clang clang-14)
+if(CLANG_EXECUTABLE)
+  add_test(NAME abi_headers_clang_c11 COMMAND "${CLANG_EXECUTABLE}" -std=c11 ${_abi_flags} "${_abi_src}")
+  add_test(NAME abi_headers_clang_cxx20 COMMAND "${CLANG_EXECUTABLE}" -x c++ -std=c++20 ${_abi_flags} "${_abi_src}")
+endif()
+set_tests_properties(abi_headers_c11 abi_headers_cxx17 abi_headers_cxx20 PROPERTIES LABELS "smoke;abi")
+
+# ---- test plugins ------------------------------------------------------------
+# The third-party C kernel, also built in tree so unit tests can drive it.
+capmesh_add_plugin(example_sphere third_party_kernel/sphere_kernel.c OUTPUT_DIRECTORY "${TEST_PLUGIN_ROOT}/sphere")
+target_link_libraries(example_sphere PRIVATE m capmesh_warnings)
+
+# One source, one defect per build; each case in its own folder.
+function(add_bad_plugin case file)
+  capmesh_add_plugin(bad_${case}_${file} bad_plugins/bad_plugin.c OUTPUT_DIRECTORY "${TEST_PLUGIN_ROOT}/${case}")
+  set_target_properties(bad_${case}_${file} PROPERTIES OUTPUT_NAME ${file})
+  target_compile_definitions(bad_${case}_${file} PRIVATE ${ARGN})
+endfunction()
+add_bad_plugin(no_entry no_entry DEFECT_NO_ENTRY)
+add_bad_plugin(future_abi future_abi DEFECT_FUTURE_ABI)
+add_bad_plugin(null_descriptor_field null_id DEFECT_NULL_DESCRIPTOR_FIELD)
+add_bad_plugin(null_plugin_slot null_deinit DEFECT_NULL_PLUGIN_SLOT)
+add_bad_plugin(null_kernel_slot null_eval_face DEFECT_NULL_KERNEL_SLOT)
+add_bad_plugin(init_fails init_fails DEFECT_INIT_FAILS)
+add_bad_plugin(duplicate a_first PLUGIN_ID="org.capmesh.test.duplicate" PLUGIN_NAME="dup_first")
+add_bad_plugin(duplicate b_second PLUGIN_ID="org.capmesh.test.duplicate" PLUGIN_NAME="dup_second")
+file(WRITE "${TEST_PLUGIN_ROOT}/not_a_library/not_a_library.so" "this is a text file, not an ELF shared object\n")
+# A folder with every broken case beside a good plugin: the good one still loads.
+set(_mixed "${TEST_PLUGIN_ROOT}/mixed")
+file(WRITE "${_mixed}/0_not_a_library.so" "not an ELF file\n")
+capmesh_add_plugin(mixed_sphere third_party_kernel/sphere_kernel.c OUTPUT_DIRECTORY "${_mixed}")
+target_link_libraries(mixed_sphere PRIVATE m)
+add_bad_plugin(mixed 1_future_abi DEFECT_FUTURE_ABI)
+add_bad_plugin(mixed 2_no_entry DEFECT_NO_ENTRY)
+
+# ---- Catch2 unit tests -------------------------------------------------------
+add_executable(capmesh_tests
+  catch_main.cpp
+  unit/test_plugin_registry.cpp
+  unit/test_plugin_search_path.cpp
+  unit/test_sphere_kernel_contract.cpp)
+target_link_libraries(capmesh_tests PRIVATE capmesh_host Catch2::Catch2 capmesh_warnings)
+target_compile_definitions(capmesh_tests PRIVATE
+  CAPMESH_TEST_PLUGIN_ROOT="${TEST_PLUGIN_ROOT}")
+add_dependencies(capmesh_tests example_sphere mixed_sphere)
+foreach(t no_entry_no_entry future_abi_future_abi null_descriptor_field_null_id null_plugin_slot_null_deinit
+          null_kernel_slot_null_eval_face init_fails_init_fails duplicate_a_first duplicate_b_second
+          mixed_1_future_abi mixed_2_no_entry)
+  add_dependencies(capmesh_tests bad_${t})
+endforeach()
+catch_discover_tests(capmesh_tests)
+# CTest labels do not see Catch2 tags: one more entry runs the [smoke] cases
+# under the "smoke" label, which the sanitizer preset selects.
+add_test(NAME unit_smoke COMMAND capmesh_tests "[smoke]")
+set_tests_properties(unit_smoke PROPERTIES LABELS "smoke")
+
+# ---- CLI runs ------------------------------------------------------------------
+function(add_cli_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "JSON" "RC;STDOUT;STDERR;REJECT" "ARGS")
+  # ctest would split a ;-list into separate arguments: join with "@@" instead.
+  string(REPLACE ";" "@@" joined "$<TARGET_FILE:capmesh>;${arg_ARGS}")
+  set(defs "-DCOMMAND=${joined}")
+  if(DEFINED arg_RC)
+    list(APPEND defs "-DEXPECT_RC=${arg_RC}")
+  endif()
+  foreach(k STDOUT STDERR REJECT)
+    if(DEFINED arg_${k})
+      set(var EXPECT_${k})
+      if(k STREQUAL "REJECT")
+        set(var REJECT_STDOUT)
+      endif()
+      list(APPEND defs "-D${var}=${arg_${k}}")
+    endif()
+  endforeach()
+  if(arg_JSON)
+    list(APPEND defs "-DJSON_CHECK=ON")
+  endif()
+  add_test(NAME ${name} COMMAND "${CMAKE_COMMAND}" ${defs} -P "${RUN_AND_MATCH}")
+  set_tests_properties(${name} PROPERTIES LABELS "smoke;cli")
+endfunction()
+
+add_cli_test(cli_version ARGS --version STDOUT "^capmesh ${PROJECT_VERSION} \\(plugin ABI 1\\.0\\)")
+add_cli_test(cli_help ARGS --help STDOUT "plugins.*mesh.*run")
+add_cli_test(cli_unknown_option ARGS --no-such-option RC 2 STDERR "capmesh: .*no-such-option")
+add_cli_test(cli_not_implemented ARGS run job.json RC 64 STDERR "capmesh: 'run' is not implemented yet")
+add_cli_test(cli_plugins_json JSON ARGS plugins --json)
+add_cli_test(cli_plugins_mixed_folder_json JSON
+  ARGS --no-default-plugins plugins --json --plugin-dir "${_mixed}"
+  STDOUT "\"id\": \"org.example.sphere\".*\"rejected\".*0_not_a_library.so.*1_future_abi.so.*2_no_entry.so")
+
+# Each bad plugin: the one-line reason, exit code 0, and the listing still printed.
+function(add_bad_plugin_test case regex)
+  add_cli_test(bad_plugin_${case} ARGS --no-default-plugins plugins --plugin-dir "${TEST_PLUGIN_ROOT}/${case}"
+    STDOUT "rejected:\n  [^\n]*: ${regex}\n")
+endfunction()
+add_bad_plugin_test(not_a_library "not a loadable shared library \\([^)]*\\)")
+add_bad_plugin_test(no_entry "no entry symbol 'capmesh_plugin_entry'")
+add_bad_plugin_test(future_abi "built for ABI 99\\.0, newer than this host's ABI 1\\.0")
+add_bad_plugin_test(null_descriptor_field "required descriptor field 'id' is NULL")
+add_bad_plugin_test(null_plugin_slot "required slot 'deinit' is NULL")
+add_bad_plugin_test(null_kernel_slot "required kernel slot 'eval_face' is NULL")
+add_bad_plugin_test(init_fails "init failed with status 2: license server unreachable")
+add_bad_plugin_test(duplicate "duplicate id 'org\\.capmesh\\.test\\.duplicate', already provided by [^\n]*a_first\\.so")
+
+# ---- the promise to third parties ---------------------------------------------
+add_test(NAME third_party_plugin_out_of_tree
+  COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${CMAKE_BINARY_DIR}
+          -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/third_party_kernel
+          -DWORK_DIR=${CMAKE_BINARY_DIR}/tests/out_of_tree
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/out_of_tree_plugin.cmake")
+set_tests_properties(third_party_plugin_out_of_tree PROPERTIES TIMEOUT 600 LABELS "slow")

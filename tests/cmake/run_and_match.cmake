@@ -1,0 +1,33 @@
+# cmake -DCOMMAND="a@@b@@c" [-DEXPECT_RC=0] [-DEXPECT_STDOUT=regex] [-DEXPECT_STDERR=regex]
+#       [-DREJECT_STDOUT=regex] [-DJSON_CHECK=ON] [-DWORKDIR=dir] -P run_and_match.cmake
+# Runs COMMAND and fails unless its exit code and outputs are as expected.
+# With JSON_CHECK, stdout must parse as JSON (CMake's own parser).
+string(REPLACE "@@" ";" COMMAND "${COMMAND}")
+if(NOT DEFINED EXPECT_RC)
+  set(EXPECT_RC 0)
+endif()
+if(NOT DEFINED WORKDIR)
+  set(WORKDIR "${CMAKE_CURRENT_BINARY_DIR}")
+endif()
+execute_process(COMMAND ${COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                WORKING_DIRECTORY "${WORKDIR}" TIMEOUT 300)
+set(report "command: ${COMMAND}\nexit: ${rc}\nstdout:\n${out}\nstderr:\n${err}")
+if(NOT rc STREQUAL "${EXPECT_RC}")
+  message(FATAL_ERROR "expected exit code ${EXPECT_RC}\n${report}")
+endif()
+if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
+  message(FATAL_ERROR "stdout does not match '${EXPECT_STDOUT}'\n${report}")
+endif()
+if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
+  message(FATAL_ERROR "stderr does not match '${EXPECT_STDERR}'\n${report}")
+endif()
+if(DEFINED REJECT_STDOUT AND out MATCHES "${REJECT_STDOUT}")
+  message(FATAL_ERROR "stdout unexpectedly matches '${REJECT_STDOUT}'\n${report}")
+endif()
+if(JSON_CHECK)
+  string(JSON kind ERROR_VARIABLE json_error TYPE "${out}")
+  if(json_error)
+    message(FATAL_ERROR "stdout is not valid JSON: ${json_error}\n${report}")
+  endif()
+endif()
+message(STATUS "ok: exit ${rc}")
