@@ -48,7 +48,10 @@ endif()
 
 include(cmake/capmeshPlugin.cmake)
 
+find_package(nlohmann_json 3.10 REQUIRED)
+
 add_subdirectory(api)
+add_subdirectory(kernels/nurbs)
 add_subdirectory(host)
 
 if(CAPMESH_BUILD_TESTS)

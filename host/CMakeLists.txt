@@ -9,7 +9,8 @@ configure_file(build_info.h.in "${CMAKE_CURRENT_BINARY_DIR}/build_info.h" @ONLY)
 add_library(capmesh_host STATIC
   plugin_registry.cpp
   plugin_search_path.cpp
-  host_services.cpp)
+  host_services.cpp
+  atomic_file.cpp)
 target_include_directories(capmesh_host PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
 target_compile_definitions(capmesh_host PRIVATE
@@ -21,6 +22,7 @@ target_link_libraries(capmesh_host
 add_executable(capmesh
   cli/main.cpp
   cli/cli_context.cpp
-  cli/plugins_command.cpp)
+  cli/plugins_command.cpp
+  cli/make_model_command.cpp)
 target_link_libraries(capmesh PRIVATE capmesh_host CLI11::CLI11 capmesh_warnings)
 install(TARGETS capmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -50,11 +50,18 @@ add_executable(capmesh_tests
   catch_main.cpp
   unit/test_plugin_registry.cpp
   unit/test_plugin_search_path.cpp
-  unit/test_sphere_kernel_contract.cpp)
-target_link_libraries(capmesh_tests PRIVATE capmesh_host Catch2::Catch2 capmesh_warnings)
+  unit/test_sphere_kernel_contract.cpp
+  unit/nurbs/test_knots_and_curves.cpp
+  unit/nurbs/test_surfaces.cpp
+  unit/nurbs/test_projection.cpp
+  unit/nurbs/test_model_io.cpp
+  unit/nurbs/test_nurbs_plugin.cpp)
+target_link_libraries(capmesh_tests PRIVATE capmesh_host capmesh_nurbs_core Catch2::Catch2 capmesh_warnings)
 target_compile_definitions(capmesh_tests PRIVATE
-  CAPMESH_TEST_PLUGIN_ROOT="${TEST_PLUGIN_ROOT}")
-add_dependencies(capmesh_tests example_sphere mixed_sphere)
+  CAPMESH_TEST_PLUGIN_ROOT="${TEST_PLUGIN_ROOT}"
+  CAPMESH_BUNDLED_PLUGIN_DIR="${CAPMESH_PLUGIN_OUTPUT_DIR}"
+  CAPMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(capmesh_tests example_sphere mixed_sphere capmesh_nurbs)
 foreach(t no_entry_no_entry future_abi_future_abi null_descriptor_field_null_id null_plugin_slot_null_deinit
           null_kernel_slot_null_eval_face init_fails_init_fails duplicate_a_first duplicate_b_second
           mixed_1_future_abi mixed_2_no_entry)
@@ -113,6 +120,27 @@ add_bad_plugin_test(null_plugin_slot "required slot 'deinit' is NULL")
 add_bad_plugin_test(null_kernel_slot "required kernel slot 'eval_face' is NULL")
 add_bad_plugin_test(init_fails "init failed with status 2: license server unreachable")
 add_bad_plugin_test(duplicate "duplicate id 'org\\.capmesh\\.test\\.duplicate', already provided by [^\n]*a_first\\.so")
+
+# ---- NURBS primitives: made by the CLI, valid against the schema ----------------
+find_program(DEBIAN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME nurbs_primitives_match_schema
+  COMMAND "${CMAKE_COMMAND}" -DCAPMESH=$<TARGET_FILE:capmesh> -DPYTHON=${DEBIAN_PYTHON3}
+          -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/tests/primitives
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/make_models_and_validate.cmake")
+set_tests_properties(nurbs_primitives_match_schema PROPERTIES LABELS "smoke;nurbs")
+add_cli_test(cli_make_model_unknown_kind ARGS make-model dodecahedron -o "${CMAKE_BINARY_DIR}/tests/never.json"
+  RC 2 STDERR "capmesh: make-model: unknown primitive 'dodecahedron' \\(known: cone, sphere")
+add_cli_test(cli_make_model_bad_value ARGS make-model cone --radius -2 -o "${CMAKE_BINARY_DIR}/tests/never.json"
+  RC 2 STDERR "capmesh: make-model: parameter 'radius' of 'cone' must be positive")
+add_cli_test(cli_make_model_not_a_number ARGS make-model cone --radius abc -o "${CMAKE_BINARY_DIR}/tests/never.json"
+  RC 2 STDERR "capmesh: make-model: --radius: 'abc' is not a number")
+add_cli_test(cli_make_model_list ARGS make-model --list STDOUT "fighter: .*--wing_span 7")
+add_cli_test(cli_make_model_cone ARGS make-model cone --radius 2 --height 3 -o "${CMAKE_BINARY_DIR}/tests/cone_r2.json"
+  STDOUT "wrote cone to ")
+add_test(NAME cli_make_model_failure_writes_nothing
+  COMMAND sh -c "! test -e '${CMAKE_BINARY_DIR}/tests/never.json'")
+set_tests_properties(cli_make_model_failure_writes_nothing PROPERTIES
+  DEPENDS "cli_make_model_unknown_kind;cli_make_model_bad_value;cli_make_model_not_a_number")
 
 # ---- the promise to third parties ---------------------------------------------
 add_test(NAME third_party_plugin_out_of_tree

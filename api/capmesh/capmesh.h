@@ -8,5 +8,6 @@
 #include "capmesh/kernel.h"
 #include "capmesh/mesher.h"
 #include "capmesh/ext/singularities.h"
+#include "capmesh/ext/model_factory.h"
 
 #endif /* CAPMESH_CAPMESH_H */

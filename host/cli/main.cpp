@@ -2,6 +2,7 @@
 #include "build_info.h"
 #include "cli_context.h"
 #include "exit_codes.h"
+#include "make_model_command.h"
 #include "plugins_command.h"
 
 #include <capmesh/common.h>
@@ -45,13 +46,21 @@ int main(int argc, char** argv) {
     auto* plugins = app.add_subcommand("plugins", "List the loaded plugins and the ones rejected, with reasons");
     plugins->add_flag("--json", json, "Print JSON instead of a table");
 
+    MakeModelOptions make_model;
+    auto* make = app.add_subcommand("make-model", "Write one of a kernel's analytic models (e.g. the NURBS primitives)");
+    make->add_option("kind", make_model.kind, "The kind of model (see --list)");
+    make->add_option("-o,--output", make_model.output, "The model file to write");
+    make->add_option("--kernel", make_model.kernel, "The kernel that makes it")->capture_default_str();
+    make->add_flag("--list", make_model.list, "List the kinds and their parameters");
+    make->allow_extras();  // --NAME VALUE parameters of the kind
+    make->fallthrough(false);
+
     const char* later[][2] = {
         {"mesh", "Mesh a model file"},
         {"run", "Run a JSON job file"},
         {"validate", "Check a job file without meshing"},
         {"inspect", "Describe a model's topology, geometry and singularities"},
         {"check-kernel", "Run the kernel conformance checks on a model"},
-        {"make-model", "Write one of the analytic NURBS primitives"},
         {"picture-uv", "Draw a face's parametric-plane mesh"},
     };
     std::vector<std::string> later_args;
@@ -81,6 +90,11 @@ int main(int argc, char** argv) {
             if (json) print_plugins_json(*registry, std::cout);
             else print_plugins_table(*registry, std::cout);
             return kExitOk;
+        }
+        if (make->parsed()) {
+            auto registry = load_plugins(global, services);
+            make_model.params = make->remaining();
+            return run_make_model(*registry, make_model);
         }
         for (const auto& [name, help] : later)
             if (app.got_subcommand(name)) return not_implemented(name);

@@ -1,0 +1,18 @@
+# The analytic NURBS kernel: a core library (tested directly) and the plugin
+# that wraps it in the C ABI.
+add_library(capmesh_nurbs_core STATIC
+  src/knots.cpp
+  src/nurbs_curve.cpp
+  src/nurbs_surface.cpp
+  src/projection.cpp
+  src/model.cpp
+  src/model_io.cpp
+  src/model_builder.cpp
+  src/primitives.cpp)
+target_include_directories(capmesh_nurbs_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_link_libraries(capmesh_nurbs_core PUBLIC nlohmann_json::nlohmann_json PRIVATE capmesh_warnings)
+
+capmesh_add_plugin(capmesh_nurbs src/nurbs_plugin.cpp OUTPUT_DIRECTORY "${CAPMESH_PLUGIN_OUTPUT_DIR}")
+set_target_properties(capmesh_nurbs PROPERTIES OUTPUT_NAME nurbs)
+target_link_libraries(capmesh_nurbs PRIVATE capmesh_nurbs_core capmesh_warnings)
+install(TARGETS capmesh_nurbs LIBRARY DESTINATION "${CAPMESH_PLUGIN_INSTALL_DIR}")

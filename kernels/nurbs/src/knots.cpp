@@ -1,0 +1,160 @@
+#include "knots.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace capmesh::nurbs {
+
+KnotVector::KnotVector(int degree, std::vector<double> knots, int pole_count, bool periodic)
+    : p_(degree), n_(pole_count), periodic_(periodic), u_(std::move(knots)) {}
+
+MaybeProblem KnotVector::validate() const {
+    std::ostringstream why;
+    std::string where = "/knots";
+    if (p_ < 1 || p_ > kMaxDegree) {
+        why << "degree " << p_ << " is outside the supported range 1.." << kMaxDegree;
+        return Problem{"/degree", why.str()};
+    }
+    if (n_ < p_ + 1) {
+        why << "a degree-" << p_ << " spline needs at least " << p_ + 1 << " poles, got " << n_;
+        return Problem{where, why.str()};
+    }
+    if (static_cast<int>(u_.size()) != n_ + p_ + 1) {
+        why << "wrong number of knots: " << n_ << " poles of degree " << p_ << " need " << n_ + p_ + 1
+            << " knots, got " << u_.size();
+        return Problem{where, why.str()};
+    }
+    for (size_t i = 0; i < u_.size(); ++i) {
+        if (!std::isfinite(u_[i])) {
+            why << "knot " << i << " is not a finite number";
+            return Problem{where + "/" + std::to_string(i), why.str()};
+        }
+        if (i > 0 && u_[i] < u_[i - 1]) {
+            why << "knots are not non-decreasing: knot " << i << " (" << u_[i] << ") is smaller than knot " << i - 1
+                << " (" << u_[i - 1] << ")";
+            return Problem{where + "/" + std::to_string(i), why.str()};
+        }
+    }
+    if (!(end() > start())) {
+        why << "the parameter domain [knot " << p_ << ", knot " << n_ << "] is empty";
+        return Problem{where, why.str()};
+    }
+    // Interior multiplicity above the degree would split the spline in two.
+    for (int i = p_ + 1; i < n_;) {
+        int j = i;
+        while (j + 1 < n_ && u_[j + 1] == u_[i]) ++j;
+        if (j - i + 1 > p_) {
+            why << "interior knot " << u_[i] << " has multiplicity " << j - i + 1 << ", more than the degree " << p_;
+            return Problem{where + "/" + std::to_string(i), why.str()};
+        }
+        i = j + 1;
+    }
+    if (periodic_) {
+        // The knot intervals must repeat with the period over the wrapped part.
+        const double T = period();
+        for (int i = 0; i < 2 * p_; ++i) {
+            const double a = u_[i + 1] - u_[i], b = u_[n_ - p_ + i + 1] - u_[n_ - p_ + i];
+            if (std::abs(a - b) > 1e-12 * std::max(1.0, std::abs(T))) {
+                why << "periodic knots must repeat with the period: interval " << i << " is " << a
+                    << " but interval " << n_ - p_ + i << " is " << b;
+                return Problem{where, why.str()};
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+double KnotVector::to_domain(double t) const {
+    const double a = start(), b = end();
+    if (periodic_) {
+        if (t < a || t > b) {
+            const double T = b - a;
+            t = a + std::fmod(t - a, T);
+            if (t < a) t += T;
+        }
+        return t;
+    }
+    return std::clamp(t, a, b);
+}
+
+int KnotVector::find_span(double t) const {
+    if (t >= u_[n_]) {
+        int s = n_ - 1;
+        while (s > p_ && u_[s] == u_[s + 1]) --s;  // last non-empty span
+        return s;
+    }
+    if (t <= u_[p_]) {
+        int s = p_;
+        while (s < n_ - 1 && u_[s] == u_[s + 1]) ++s;
+        return s;
+    }
+    // Binary search for knots[s] <= t < knots[s+1].
+    const auto it = std::upper_bound(u_.begin() + p_, u_.begin() + n_ + 1, t);
+    return static_cast<int>(it - u_.begin()) - 1;
+}
+
+void KnotVector::basis(double t, int order, BasisDerivatives& out) const {
+    const int p = p_;
+    const int s = find_span(t);
+    out.span = s;
+    // A2.3: ndu holds the basis functions (upper triangle) and knot differences.
+    std::array<std::array<double, kMaxDegree + 1>, kMaxDegree + 1> ndu;
+    std::array<double, kMaxDegree + 1> left, right;
+    ndu[0][0] = 1.0;
+    for (int j = 1; j <= p; ++j) {
+        left[j] = t - u_[s + 1 - j];
+        right[j] = u_[s + j] - t;
+        double saved = 0.0;
+        for (int r = 0; r < j; ++r) {
+            ndu[j][r] = right[r + 1] + left[j - r];
+            const double temp = ndu[r][j - 1] / ndu[j][r];
+            ndu[r][j] = saved + right[r + 1] * temp;
+            saved = left[j - r] * temp;
+        }
+        ndu[j][j] = saved;
+    }
+    for (int j = 0; j <= p; ++j) out.ders[0][j] = ndu[j][p];
+    const int n = std::min(order, p);
+    for (int k = n + 1; k <= order; ++k)
+        for (int j = 0; j <= p; ++j) out.ders[k][j] = 0.0;
+    std::array<std::array<double, kMaxDegree + 1>, 2> a;
+    for (int r = 0; r <= p; ++r) {
+        int s1 = 0, s2 = 1;
+        a[0][0] = 1.0;
+        for (int k = 1; k <= n; ++k) {
+            double d = 0.0;
+            const int rk = r - k, pk = p - k;
+            if (r >= k) {
+                a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
+                d = a[s2][0] * ndu[rk][pk];
+            }
+            const int j1 = rk >= -1 ? 1 : -rk;
+            const int j2 = (r - 1 <= pk) ? k - 1 : p - r;
+            for (int j = j1; j <= j2; ++j) {
+                a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
+                d += a[s2][j] * ndu[rk + j][pk];
+            }
+            if (r <= pk) {
+                a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
+                d += a[s2][k] * ndu[r][pk];
+            }
+            out.ders[k][r] = d;
+            std::swap(s1, s2);
+        }
+    }
+    double factor = p;
+    for (int k = 1; k <= n; ++k) {
+        for (int j = 0; j <= p; ++j) out.ders[k][j] *= factor;
+        factor *= (p - k);
+    }
+}
+
+std::vector<double> KnotVector::breaks() const {
+    std::vector<double> b;
+    for (int i = p_; i <= n_; ++i)
+        if (b.empty() || u_[i] > b.back()) b.push_back(u_[i]);
+    return b;
+}
+
+}  // namespace capmesh::nurbs

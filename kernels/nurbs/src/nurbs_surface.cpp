@@ -1,0 +1,162 @@
+#include "nurbs_surface.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace capmesh::nurbs {
+
+NurbsSurface::NurbsSurface(KnotVector u, KnotVector v, std::vector<Vec3> poles, std::vector<double> weights)
+    : u_(std::move(u)), v_(std::move(v)), poles_(std::move(poles)), weights_(std::move(weights)) {}
+
+MaybeProblem NurbsSurface::validate() const {
+    std::ostringstream why;
+    // Knot problems come as "/knots/i" or "/degree": add the direction index.
+    auto in_direction = [](Problem k, int dir, const char* name) {
+        const std::string head = k.where.rfind("/knots", 0) == 0 ? "/knots" : "/degree";
+        k.where = head + "/" + std::to_string(dir) + k.where.substr(head.size());
+        k.what = std::string(name) + ": " + k.what;
+        return k;
+    };
+    if (auto k = u_.validate()) return in_direction(*k, 0, "u");
+    if (auto k = v_.validate()) return in_direction(*k, 1, "v");
+    auto at = [&](size_t index) { return "/" + std::to_string(index / nv()) + "/" + std::to_string(index % nv()); };
+    const size_t count = static_cast<size_t>(nu()) * static_cast<size_t>(nv());
+    if (poles_.size() != count) {
+        why << "the knot vectors are for " << nu() << " x " << nv() << " = " << count << " poles, but "
+            << poles_.size() << " are given";
+        return Problem{"/poles", why.str()};
+    }
+    for (size_t i = 0; i < poles_.size(); ++i)
+        if (!is_finite(poles_[i])) {
+            why << "pole " << at(i) << " has a NaN or infinite coordinate";
+            return Problem{"/poles" + at(i), why.str()};
+        }
+    if (!weights_.empty()) {
+        if (weights_.size() != count) {
+            why << "there are " << weights_.size() << " weights for " << count << " poles";
+            return Problem{"/weights", why.str()};
+        }
+        for (size_t i = 0; i < weights_.size(); ++i)
+            if (!(weights_[i] > 0) || !std::isfinite(weights_[i])) {
+                why << "weight " << at(i) << " (" << weights_[i] << ") is not a positive finite number";
+                return Problem{"/weights" + at(i), why.str()};
+            }
+    }
+    auto same = [&](int i0, int j0, int i1, int j1) {
+        return pole(i0, j0) == pole(i1, j1) && weight(i0, j0) == weight(i1, j1);
+    };
+    if (u_.periodic()) {
+        const int p = u_.degree();
+        for (int i = 0; i < p; ++i)
+            for (int j = 0; j < nv(); ++j)
+                if (!same(i, j, nu() - p + i, j)) {
+                    why << "a surface periodic in u repeats its first " << p << " pole rows at the end: row "
+                        << nu() - p + i << " differs from row " << i;
+                    return Problem{"/poles/" + std::to_string(nu() - p + i), why.str()};
+                }
+    }
+    if (v_.periodic()) {
+        const int p = v_.degree();
+        for (int j = 0; j < p; ++j)
+            for (int i = 0; i < nu(); ++i)
+                if (!same(i, j, i, nv() - p + j)) {
+                    why << "a surface periodic in v repeats its first " << p << " pole columns at the end: column "
+                        << nv() - p + j << " differs from column " << j;
+                    return Problem{"/poles/" + std::to_string(i) + "/" + std::to_string(nv() - p + j), why.str()};
+                }
+    }
+    return std::nullopt;
+}
+
+SurfaceDerivatives NurbsSurface::evaluate(double u, double v, int order) const {
+    u = u_.to_domain(u);
+    v = v_.to_domain(v);
+    BasisDerivatives bu, bv;
+    u_.basis(u, order, bu);
+    v_.basis(v, order, bv);
+    const int pu = u_.degree(), pv = v_.degree();
+    // A[k][l], w[k][l]: derivatives of the weighted surface, k + l <= order.
+    Vec3 A[3][3] = {};
+    double w[3][3] = {};
+    for (int a = 0; a <= pu; ++a) {
+        const int i = bu.span - pu + a;
+        for (int b = 0; b <= pv; ++b) {
+            const int j = bv.span - pv + b;
+            const double wij = weight(i, j);
+            const Vec3 pw = pole(i, j) * wij;
+            for (int k = 0; k <= order; ++k)
+                for (int l = 0; l + k <= order; ++l) {
+                    const double nn = bu.ders[k][a] * bv.ders[l][b];
+                    A[k][l] += pw * nn;
+                    w[k][l] += wij * nn;
+                }
+        }
+    }
+    // A4.4 with binomials for order <= 2.
+    SurfaceDerivatives d;
+    const double w0 = w[0][0];
+    d.p = A[0][0] / w0;
+    if (order >= 1) {
+        d.du = (A[1][0] - d.p * w[1][0]) / w0;
+        d.dv = (A[0][1] - d.p * w[0][1]) / w0;
+    }
+    if (order >= 2) {
+        d.duu = (A[2][0] - d.du * (2 * w[1][0]) - d.p * w[2][0]) / w0;
+        d.dvv = (A[0][2] - d.dv * (2 * w[0][1]) - d.p * w[0][2]) / w0;
+        d.duv = (A[1][1] - d.du * w[0][1] - d.dv * w[1][0] - d.p * w[1][1]) / w0;
+    }
+    return d;
+}
+
+void NurbsSurface::control_box(double box[6]) const {
+    for (int c = 0; c < 3; ++c) {
+        box[c] = 1e300;
+        box[c + 3] = -1e300;
+    }
+    for (const auto& p : poles_)
+        for (int c = 0; c < 3; ++c) {
+            box[c] = std::min(box[c], p[c]);
+            box[c + 3] = std::max(box[c + 3], p[c]);
+        }
+}
+
+PrincipalCurvatures principal_curvatures(const SurfaceDerivatives& d) {
+    PrincipalCurvatures pc;
+    const Vec3 n_raw = cross(d.du, d.dv);
+    const double E = dot(d.du, d.du), F = dot(d.du, d.dv), G = dot(d.dv, d.dv);
+    const double det = E * G - F * F;
+    if (!(det > 1e-24 * std::max(1.0, E * G)) || norm(n_raw) == 0) return pc;
+    const Vec3 n = n_raw / norm(n_raw);
+    // Second fundamental form with the sign convention L = S_uu . n.
+    const double L = dot(d.duu, n), M = dot(d.duv, n), N = dot(d.dvv, n);
+    // Shape operator S = I^-1 II; its eigenvalues are the principal curvatures
+    // (positive where the surface bends towards n). Report them with the
+    // convention of the kernel contract: positive where it bends away from n.
+    const double s11 = (G * L - F * M) / det, s12 = (G * M - F * N) / det;
+    const double s21 = (E * M - F * L) / det, s22 = (E * N - F * M) / det;
+    // Eigenvalues of the 2x2 shape operator; the discriminant is written
+    // without the cancellation of tr^2/4 - det, which loses half the digits
+    // near umbilics (a sphere is umbilic everywhere).
+    const double tr = s11 + s22, half_diff = 0.5 * (s11 - s22);
+    const double disc = std::sqrt(std::max(0.0, half_diff * half_diff + s12 * s21));
+    const double l1 = 0.5 * tr + disc, l2 = 0.5 * tr - disc;
+    auto direction = [&](double lambda) {
+        // Eigenvector (a, b) in parameter space, mapped to 3D.
+        double a = s12, b = lambda - s11;
+        if (std::abs(a) + std::abs(b) < 1e-14 * (std::abs(s11) + std::abs(s22) + 1e-300)) {
+            a = lambda - s22;
+            b = s21;
+        }
+        if (std::abs(a) + std::abs(b) == 0) { a = 1; b = 0; }
+        return normalized(d.du * a + d.dv * b);
+    };
+    pc.k1 = -l2;
+    pc.k2 = -l1;
+    pc.dir1 = direction(l2);
+    pc.dir2 = direction(l1);
+    if (disc == 0) pc.dir2 = normalized(cross(n, pc.dir1));  // umbilic: any orthogonal pair
+    pc.valid = true;
+    return pc;
+}
+
+}  // namespace capmesh::nurbs
