@@ -1,4 +1,5 @@
 #include "nurbs_test_util.h"
+#include "model_builder.h"
 
 #include <catch2/catch.hpp>
 
@@ -156,4 +157,39 @@ TEST_CASE("every shipped example model loads", "[smoke][nurbs]") {
         ++loaded;
     }
     CHECK(loaded >= 10);
+}
+
+TEST_CASE("an interior block of coincident control points is reported as a collapsed point", "[smoke][nurbs]") {
+    // A bicubic 5x5 patch over the unit square with poles (2,2), (2,3), (3,2), (3,3) pinched together.
+    std::vector<Vec3> poles;
+    for (int i = 0; i < 5; ++i)
+        for (int j = 0; j < 5; ++j) {
+            const bool pinched = (i == 2 || i == 3) && (j == 2 || j == 3);
+            poles.push_back(pinched ? Vec3{{0.6, 0.6, 0.3}} : Vec3{{i / 4.0, j / 4.0, 0}});
+        }
+    NurbsSurface s(KnotVector(3, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, 5, false),
+                   KnotVector(3, {0, 0, 0, 0, 0.5, 1, 1, 1, 1}, 5, false), poles);
+    Model m;
+    m.vertices = {{{{0, 0, 0}}, ""}};
+    Face f;
+    f.surface = s;
+    m.faces.push_back(f);
+    // No loops: only the singularity detection is exercised here.
+    m.faces[0].singularities.clear();
+    const auto problem = finalize_model(m);
+    REQUIRE(problem);  // a face needs a loop...
+    CHECK(problem->where == "/faces/0/loops");
+    // ...so check the detection on a valid model built from the same surface.
+    capmesh::nurbs::ModelBuilder b;
+    b.patch_face(s, 1, "pinched");
+    const Model pinched = b.finish();
+    size_t points = 0;
+    for (const auto& x : pinched.faces[0].singularities)
+        if (x.kind == Singularity::kCollapsedPoint) {
+            ++points;
+            CHECK(distance(x.p, Vec3{{0.6, 0.6, 0.3}}) < 0.2);
+            CHECK(x.uv[0] > 0.2);
+            CHECK(x.uv[0] < 0.8);
+        }
+    CHECK(points == 1);
 }
