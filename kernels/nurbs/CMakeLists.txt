@@ -9,7 +9,8 @@ add_library(capmesh_nurbs_core STATIC
   src/model_io.cpp
   src/model_builder.cpp
   src/primitives.cpp)
-target_include_directories(capmesh_nurbs_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_include_directories(capmesh_nurbs_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/../common")
+target_link_libraries(capmesh_nurbs_core PUBLIC capmesh_api)
 target_link_libraries(capmesh_nurbs_core PUBLIC nlohmann_json::nlohmann_json PRIVATE capmesh_warnings)
 
 capmesh_add_plugin(capmesh_nurbs src/nurbs_plugin.cpp OUTPUT_DIRECTORY "${CAPMESH_PLUGIN_OUTPUT_DIR}")

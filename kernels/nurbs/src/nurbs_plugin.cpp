@@ -1,5 +1,6 @@
 // The C ABI of the NURBS kernel (org.capmesh.nurbs): a thin wrapper that maps
 // every slot onto the C++ model and catches every exception at the boundary.
+#include "adjacency.h"
 #include "model_io.h"
 #include "primitives.h"
 
@@ -144,39 +145,14 @@ std::vector<int> step(const capmesh_model* model, capmesh_kind from, int index, 
     }
 }
 
-// Levels from the region down to the vertex; adjacency composes steps.
-constexpr capmesh_kind kLevels[] = {CAPMESH_REGION, CAPMESH_SHELL, CAPMESH_FACE, CAPMESH_LOOP,
-                                    CAPMESH_COEDGE, CAPMESH_EDGE,  CAPMESH_VERTEX};
-int level_of(capmesh_kind k) {
-    for (int i = 0; i < 7; ++i)
-        if (kLevels[i] == k) return i;
-    return -1;
-}
-
 capmesh_status nurbs_adjacent(const capmesh_model* model, capmesh_entity e, capmesh_kind kind, int32_t* out,
                               size_t capacity, size_t* total) {
     return guarded([&]() -> capmesh_status {
         if (!valid_index(model->m, e.kind, e.index) || kind < 0 || kind >= CAPMESH_KIND_COUNT || kind == CAPMESH_MODEL)
             return fail(CAPMESH_BAD_INPUT, "adjacent: invalid entity or kind");
-        std::vector<int> current;
-        if (e.kind == CAPMESH_MODEL) {
-            current.resize(count_of(model->m, kind));
-            for (size_t i = 0; i < current.size(); ++i) current[i] = static_cast<int>(i);
-        } else if (e.kind == kind) {
-            current = {e.index};
-        } else {
-            const int a = level_of(e.kind), b = level_of(kind), dir = b > a ? 1 : -1;
-            current = {e.index};
-            for (int l = a; l != b; l += dir) {
-                std::vector<int> next;
-                for (int x : current)
-                    for (int y : step(model, kLevels[l], x, kLevels[l + dir]))
-                        if (std::find(next.begin(), next.end(), y) == next.end()) next.push_back(y);
-                current = std::move(next);
-            }
-            // Multi-step upward results are sets: report them by index.
-            if (dir < 0 && std::abs(b - a) > 1) std::sort(current.begin(), current.end());
-        }
+        const std::vector<int> current = capmesh::kernel_support::compose_adjacency(
+            e, kind, [&](capmesh_kind a, int i, capmesh_kind b) { return step(model, a, i, b); },
+            [&](capmesh_kind k) { return count_of(model->m, k); });
         *total = current.size();
         for (size_t i = 0; i < current.size() && i < capacity; ++i) out[i] = current[i];
         return CAPMESH_OK;

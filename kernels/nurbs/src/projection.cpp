@@ -1,5 +1,7 @@
 #include "projection.h"
 
+#include "surface_descent.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -41,73 +43,19 @@ double half_sq(const Vec3& a, const Vec3& b) {
     return 0.5 * dot(d, d);
 }
 
-// Levenberg-Marquardt descent from (u, v). Returns the final point and f.
-Candidate descend(const NurbsSurface& s, const Vec3& q, double u, double v, const BoxKeeper& keeper, double scale) {
-    keeper.apply(u, v);
-    SurfaceDerivatives d = s.evaluate(u, v, 2);
-    double f = half_sq(d.p, q);
-    double lambda = 1e-3;
-    const double ftol = 0.5 * (1e-14 * scale) * (1e-14 * scale);
-    for (int it = 0; it < 200 && f > ftol; ++it) {
-        const Vec3 r = d.p - q;
-        const double g0 = dot(r, d.du), g1 = dot(r, d.dv);
-        const double h00 = dot(d.du, d.du) + dot(r, d.duu);
-        const double h01 = dot(d.du, d.dv) + dot(r, d.duv);
-        const double h11 = dot(d.dv, d.dv) + dot(r, d.dvv);
-        // Marquardt scaling: damp each direction by its own curvature, with a
-        // floor so a collapsed direction (h00 -> 0 on a collapsed row) still
-        // gets a well-defined step.
-        const double floor = 1e-14 * std::max({std::abs(h00), std::abs(h11), 1e-300});
-        const double d00 = std::max(std::abs(h00), floor), d11 = std::max(std::abs(h11), floor);
-        bool improved = false;
-        for (int tries = 0; tries < 30; ++tries) {
-            // Damped system (H + lambda * D) delta = -g.
-            const double a = h00 + lambda * d00, b = h01, c = h11 + lambda * d11;
-            const double det = a * c - b * b;
-            if (!(std::abs(det) > 0) || !std::isfinite(det)) {
-                lambda *= 10;
-                continue;
-            }
-            double du = -(c * g0 - b * g1) / det, dv = -(a * g1 - b * g0) / det;
-            // Active bounds: a step pushing out of the box in one parameter
-            // is dropped there and the other parameter solved alone, so a
-            // clamped u cannot stall the descent in v (and vice versa).
-            const bool u_blocked = (u <= keeper.box.u0 && du < 0) || (u >= keeper.box.u1 && du > 0);
-            const bool v_blocked = (v <= keeper.box.v0 && dv < 0) || (v >= keeper.box.v1 && dv > 0);
-            if (u_blocked && !v_blocked) {
-                du = 0;
-                dv = -g1 / c;
-            } else if (v_blocked && !u_blocked) {
-                dv = 0;
-                du = -g0 / a;
-            }
-            // Trust region in the parameters: near a collapsed row the u
-            // derivative vanishes and a full Newton step would leap onto
-            // another sheet of the surface (the other side of a thin tip).
-            const double limit_u = 0.05 * (keeper.box.u1 - keeper.box.u0), limit_v = 0.05 * (keeper.box.v1 - keeper.box.v0);
-            const double shrink = std::max({1.0, std::abs(du) / limit_u, std::abs(dv) / limit_v});
-            du /= shrink;
-            dv /= shrink;
-            double nu = u + du, nv = v + dv;
-            keeper.apply(nu, nv);
-            const SurfaceDerivatives nd = s.evaluate(nu, nv, 2);
-            const double nf = half_sq(nd.p, q);
-            if (nf < f) {
-                const double step = std::abs(nu - u) + std::abs(nv - v);
-                u = nu;
-                v = nv;
-                d = nd;
-                f = nf;
-                lambda = std::max(lambda * 0.2, 1e-12);
-                improved = true;
-                if (step < 1e-17 * (1 + std::abs(u) + std::abs(v))) it = 1000;
-                break;
-            }
-            lambda *= 8;
-        }
-        if (!improved) break;
+// The shared descent, fed by the NURBS evaluator.
+struct Evaluator {
+    const NurbsSurface& s;
+    kernel_support::SurfacePoint2 operator()(double u, double v) const {
+        const SurfaceDerivatives d = s.evaluate(u, v, 2);
+        return {d.p.v, d.du.v, d.dv.v, d.duu.v, d.duv.v, d.dvv.v};
     }
-    return {u, v, f};
+};
+
+Candidate descend(const NurbsSurface& s, const Vec3& q, double u, double v, const BoxKeeper& keeper, double scale) {
+    const kernel_support::UvBox box{keeper.box.u0, keeper.box.u1, keeper.box.v0, keeper.box.v1};
+    const auto r = kernel_support::descend(Evaluator{s}, q.v, u, v, box, scale);
+    return {r.u, r.v, r.f};
 }
 
 }  // namespace
@@ -133,13 +81,7 @@ SurfaceProjection project_to_surface(const NurbsSurface& s, const Vec3& q, const
     // both tangents, away from the box sides (where a clamped descent stops
     // on a side of the parameter box, another sheet may be closer).
     auto interior_critical = [&](const Candidate& c) {
-        const double eps_u = 1e-9 * (box.u1 - box.u0), eps_v = 1e-9 * (box.v1 - box.v0);
-        if (c.u <= box.u0 + eps_u || c.u >= box.u1 - eps_u || c.v <= box.v0 + eps_v || c.v >= box.v1 - eps_v)
-            return false;
-        const SurfaceDerivatives d = s.evaluate(c.u, c.v, 1);
-        const Vec3 r = d.p - q;
-        const double rn = norm(r);
-        return std::abs(dot(r, d.du)) <= 1e-8 * rn * norm(d.du) && std::abs(dot(r, d.dv)) <= 1e-8 * rn * norm(d.dv);
+        return kernel_support::interior_critical(Evaluator{s}, q.v, c.u, c.v, {box.u0, box.u1, box.v0, box.v1});
     };
     const bool accept_seeded = seed && (best.f <= on_surface || (best.f <= near_seed && interior_critical(best)));
     if (!accept_seeded) {
@@ -193,16 +135,8 @@ SurfaceProjection project_to_surface(const NurbsSurface& s, const Vec3& q, const
         if (seed && seeded.f <= best.f * (1 + 1e-9) + on_surface) best = seeded;
     }
     // On a seam, take the side of the seed.
-    if (seed && keeper.wraps_u()) {
-        const double T = keeper.period_u();
-        for (double alt : {best.u - T, best.u + T})
-            if (alt >= box.u0 && alt <= box.u1 && std::abs(alt - seed[0]) < std::abs(best.u - seed[0])) best.u = alt;
-    }
-    if (seed && keeper.wraps_v()) {
-        const double T = keeper.period_v();
-        for (double alt : {best.v - T, best.v + T})
-            if (alt >= box.v0 && alt <= box.v1 && std::abs(alt - seed[1]) < std::abs(best.v - seed[1])) best.v = alt;
-    }
+    if (seed && keeper.wraps_u()) best.u = kernel_support::seed_side(best.u, seed[0], keeper.period_u(), box.u0, box.u1);
+    if (seed && keeper.wraps_v()) best.v = kernel_support::seed_side(best.v, seed[1], keeper.period_v(), box.v0, box.v1);
     SurfaceProjection out;
     out.u = best.u;
     out.v = best.v;

@@ -1,0 +1,123 @@
+// Closest-point descent on a parametric surface, shared by the kernels:
+// Levenberg-Marquardt on f = |S(u,v) - q|^2 / 2 with the full Hessian, inside
+// a parameter box. Written for surfaces whose parametrization degenerates:
+//  - Marquardt scaling with a floor, so a direction whose derivative vanishes
+//    (a collapsed row) still gets a well-defined step;
+//  - a trust region in the parameters, so a near-singular direction cannot
+//    leap onto another sheet (the far side of a thin tip);
+//  - active bounds: a step pushing out of the box in one parameter is dropped
+//    there and the other parameter solved alone;
+//  - the box is a hard boundary, seams included (a seam is often a crease).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace capmesh::kernel_support {
+
+using P3 = std::array<double, 3>;
+
+struct SurfacePoint2 {
+    P3 p, du, dv, duu, duv, dvv;  // position and derivatives up to order 2
+};
+
+struct UvBox {
+    double u0, u1, v0, v1;
+};
+
+struct DescentResult {
+    double u, v, f;  // f = |S - q|^2 / 2
+};
+
+inline double dot3(const P3& a, const P3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline P3 sub3(const P3& a, const P3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline double half_sq3(const P3& a, const P3& b) {
+    const P3 d = sub3(a, b);
+    return 0.5 * dot3(d, d);
+}
+
+// `eval(u, v)` returns a SurfacePoint2. `scale` is the model size, for the
+// convergence test.
+template <class Eval>
+DescentResult descend(const Eval& eval, const P3& q, double u, double v, const UvBox& box, double scale) {
+    u = std::clamp(u, box.u0, box.u1);
+    v = std::clamp(v, box.v0, box.v1);
+    SurfacePoint2 d = eval(u, v);
+    double f = half_sq3(d.p, q);
+    double lambda = 1e-3;
+    const double ftol = 0.5 * (1e-14 * scale) * (1e-14 * scale);
+    const double limit_u = 0.05 * (box.u1 - box.u0), limit_v = 0.05 * (box.v1 - box.v0);
+    for (int it = 0; it < 200 && f > ftol; ++it) {
+        const P3 r = sub3(d.p, q);
+        const double g0 = dot3(r, d.du), g1 = dot3(r, d.dv);
+        const double h00 = dot3(d.du, d.du) + dot3(r, d.duu);
+        const double h01 = dot3(d.du, d.dv) + dot3(r, d.duv);
+        const double h11 = dot3(d.dv, d.dv) + dot3(r, d.dvv);
+        const double floor = 1e-14 * std::max({std::abs(h00), std::abs(h11), 1e-300});
+        const double d00 = std::max(std::abs(h00), floor), d11 = std::max(std::abs(h11), floor);
+        bool improved = false;
+        for (int tries = 0; tries < 30; ++tries) {
+            const double a = h00 + lambda * d00, b = h01, c = h11 + lambda * d11;
+            const double det = a * c - b * b;
+            if (!(std::abs(det) > 0) || !std::isfinite(det)) {
+                lambda *= 10;
+                continue;
+            }
+            double du = -(c * g0 - b * g1) / det, dv = -(a * g1 - b * g0) / det;
+            const bool u_blocked = (u <= box.u0 && du < 0) || (u >= box.u1 && du > 0);
+            const bool v_blocked = (v <= box.v0 && dv < 0) || (v >= box.v1 && dv > 0);
+            if (u_blocked && !v_blocked) {
+                du = 0;
+                dv = -g1 / c;
+            } else if (v_blocked && !u_blocked) {
+                dv = 0;
+                du = -g0 / a;
+            }
+            const double shrink = std::max({1.0, std::abs(du) / limit_u, std::abs(dv) / limit_v});
+            const double nu = std::clamp(u + du / shrink, box.u0, box.u1);
+            const double nv = std::clamp(v + dv / shrink, box.v0, box.v1);
+            const SurfacePoint2 nd = eval(nu, nv);
+            const double nf = half_sq3(nd.p, q);
+            if (nf < f) {
+                const double step = std::abs(nu - u) + std::abs(nv - v);
+                u = nu;
+                v = nv;
+                d = nd;
+                f = nf;
+                lambda = std::max(lambda * 0.2, 1e-12);
+                improved = true;
+                if (step < 1e-17 * (1 + std::abs(u) + std::abs(v))) it = 1000;
+                break;
+            }
+            lambda *= 8;
+        }
+        if (!improved) break;
+    }
+    return {u, v, f};
+}
+
+// True when (u, v) is an interior critical point of the distance: r is
+// orthogonal to both tangents, and the point is off the sides of the box
+// (where a clamped descent stops, another sheet may be closer).
+template <class Eval>
+bool interior_critical(const Eval& eval, const P3& q, double u, double v, const UvBox& box) {
+    const double eu = 1e-9 * (box.u1 - box.u0), ev = 1e-9 * (box.v1 - box.v0);
+    if (u <= box.u0 + eu || u >= box.u1 - eu || v <= box.v0 + ev || v >= box.v1 - ev) return false;
+    const SurfacePoint2 d = eval(u, v);
+    const P3 r = sub3(d.p, q);
+    const double rn = std::sqrt(dot3(r, r));
+    return std::abs(dot3(r, d.du)) <= 1e-8 * rn * std::sqrt(dot3(d.du, d.du)) &&
+           std::abs(dot3(r, d.dv)) <= 1e-8 * rn * std::sqrt(dot3(d.dv, d.dv));
+}
+
+// Of the parameters u - T, u, u + T, the one inside [a, b] nearest to `seed`:
+// on a seam this picks the side the caller is on.
+inline double seed_side(double u, double seed, double period, double a, double b) {
+    double best = u;
+    for (double alt : {u - period, u + period})
+        if (alt >= a && alt <= b && std::abs(alt - seed) < std::abs(best - seed)) best = alt;
+    return best;
+}
+
+}  // namespace capmesh::kernel_support
