@@ -52,6 +52,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 add_subdirectory(api)
 add_subdirectory(kernels/nurbs)
+if(CAPMESH_WITH_OCC)
+  add_subdirectory(kernels/occ)
+endif()
 add_subdirectory(host)
 
 if(CAPMESH_BUILD_TESTS)

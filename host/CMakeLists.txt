@@ -10,7 +10,10 @@ add_library(capmesh_host STATIC
   plugin_registry.cpp
   plugin_search_path.cpp
   host_services.cpp
-  atomic_file.cpp)
+  atomic_file.cpp
+  model_loader.cpp
+  kernel_view.cpp
+  kernel_conformance.cpp)
 target_include_directories(capmesh_host PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
 target_compile_definitions(capmesh_host PRIVATE
@@ -23,6 +26,8 @@ add_executable(capmesh
   cli/main.cpp
   cli/cli_context.cpp
   cli/plugins_command.cpp
-  cli/make_model_command.cpp)
+  cli/make_model_command.cpp
+  cli/inspect_command.cpp
+  cli/check_kernel_command.cpp)
 target_link_libraries(capmesh PRIVATE capmesh_host CLI11::CLI11 capmesh_warnings)
 install(TARGETS capmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -70,6 +70,8 @@ typedef struct capmesh_model_info {
     double length_unit_m;      /* metres per model length unit (1e-3 for a mm file); 0 = unknown */
     double tolerance;          /* the model's global linear tolerance, model units       */
     double bbox[6];            /* xmin, ymin, zmin, xmax, ymax, zmax                     */
+    const char* file_unit;     /* the length unit the file states ("MILLIMETRE", "INCH"), or "";
+                                  model-owned, valid while the model lives                 */
 } capmesh_model_info;
 
 /* Facts about one face. */

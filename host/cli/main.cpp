@@ -2,12 +2,15 @@
 #include "build_info.h"
 #include "cli_context.h"
 #include "exit_codes.h"
+#include "check_kernel_command.h"
+#include "inspect_command.h"
 #include "make_model_command.h"
 #include "plugins_command.h"
 
 #include <capmesh/common.h>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include <exception>
@@ -55,12 +58,25 @@ int main(int argc, char** argv) {
     make->allow_extras();  // --NAME VALUE parameters of the kind
     make->fallthrough(false);
 
+    std::string model_path, kernel_name, kernel_options;
+    bool inspect_json = false;
+    auto* inspect = app.add_subcommand("inspect", "Describe a model's topology, geometry and singularities");
+    inspect->add_option("model", model_path, "The model file")->required();
+    inspect->add_option("--kernel", kernel_name, "Kernel id or name (default: by the file's extension)");
+    inspect->add_option("--kernel-options", kernel_options, "Kernel options as a JSON object, e.g. '{\"heal\": false}'");
+    inspect->add_flag("--json", inspect_json, "Print JSON");
+
+    bool check_json = false;
+    auto* check = app.add_subcommand("check-kernel", "Run the kernel conformance checks on a model");
+    check->add_option("model", model_path, "The model file")->required();
+    check->add_option("--kernel", kernel_name, "Kernel id or name (default: by the file's extension)");
+    check->add_option("--kernel-options", kernel_options, "Kernel options as a JSON object");
+    check->add_flag("--json", check_json, "Print JSON");
+
     const char* later[][2] = {
         {"mesh", "Mesh a model file"},
         {"run", "Run a JSON job file"},
         {"validate", "Check a job file without meshing"},
-        {"inspect", "Describe a model's topology, geometry and singularities"},
-        {"check-kernel", "Run the kernel conformance checks on a model"},
         {"picture-uv", "Draw a face's parametric-plane mesh"},
     };
     std::vector<std::string> later_args;
@@ -95,6 +111,30 @@ int main(int argc, char** argv) {
             auto registry = load_plugins(global, services);
             make_model.params = make->remaining();
             return run_make_model(*registry, make_model);
+        }
+        if (inspect->parsed()) {
+            auto registry = load_plugins(global, services);
+            try {
+                auto model = load_model(*registry, model_path, kernel_name, kernel_options);
+                const auto report = inspect_model(*model, model_path);
+                if (inspect_json) std::cout << report.dump(2) << "\n";
+                else print_inspection(report, std::cout);
+                return kExitOk;
+            } catch (const LoadError& e) {
+                std::cerr << "capmesh: " << e.what() << "\n";
+                return e.exit_code;
+            }
+        }
+        if (check->parsed()) {
+            auto registry = load_plugins(global, services);
+            try {
+                auto model = load_model(*registry, model_path, kernel_name, kernel_options);
+                const auto results = check_kernel(KernelView(model->k(), model->model()));
+                return report_checks(*model, model_path, results, check_json, std::cout);
+            } catch (const LoadError& e) {
+                std::cerr << "capmesh: " << e.what() << "\n";
+                return e.exit_code;
+            }
         }
         for (const auto& [name, help] : later)
             if (app.got_subcommand(name)) return not_implemented(name);

@@ -135,6 +135,7 @@ static capmesh_status sphere_adjacent(const capmesh_model* model, capmesh_entity
 static capmesh_status sphere_model_info(const capmesh_model* model, capmesh_model_info* info) {
     const double r = model->radius;
     info->length_unit_m = 0;
+    info->file_unit = "";
     info->tolerance = 1e-12 * r;
     const double box[6] = {-r, -r, -r, r, r, r};
     memcpy(info->bbox, box, sizeof box);

@@ -163,6 +163,7 @@ capmesh_status nurbs_model_info(const capmesh_model* model, capmesh_model_info* 
     const Model& m = model->m;
     info->length_unit_m = m.length_unit_m;
     info->tolerance = m.tolerance;
+    info->file_unit = "";
     double box[6] = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
     for (const auto& f : m.faces) {
         double b[6];

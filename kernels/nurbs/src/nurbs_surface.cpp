@@ -1,5 +1,7 @@
 #include "nurbs_surface.h"
 
+#include "curvature.h"
+
 #include <algorithm>
 #include <sstream>
 
@@ -121,41 +123,13 @@ void NurbsSurface::control_box(double box[6]) const {
 }
 
 PrincipalCurvatures principal_curvatures(const SurfaceDerivatives& d) {
+    const auto k = kernel_support::principal_curvatures({d.p.v, d.du.v, d.dv.v, d.duu.v, d.duv.v, d.dvv.v});
     PrincipalCurvatures pc;
-    const Vec3 n_raw = cross(d.du, d.dv);
-    const double E = dot(d.du, d.du), F = dot(d.du, d.dv), G = dot(d.dv, d.dv);
-    const double det = E * G - F * F;
-    if (!(det > 1e-24 * std::max(1.0, E * G)) || norm(n_raw) == 0) return pc;
-    const Vec3 n = n_raw / norm(n_raw);
-    // Second fundamental form with the sign convention L = S_uu . n.
-    const double L = dot(d.duu, n), M = dot(d.duv, n), N = dot(d.dvv, n);
-    // Shape operator S = I^-1 II; its eigenvalues are the principal curvatures
-    // (positive where the surface bends towards n). Report them with the
-    // convention of the kernel contract: positive where it bends away from n.
-    const double s11 = (G * L - F * M) / det, s12 = (G * M - F * N) / det;
-    const double s21 = (E * M - F * L) / det, s22 = (E * N - F * M) / det;
-    // Eigenvalues of the 2x2 shape operator; the discriminant is written
-    // without the cancellation of tr^2/4 - det, which loses half the digits
-    // near umbilics (a sphere is umbilic everywhere).
-    const double tr = s11 + s22, half_diff = 0.5 * (s11 - s22);
-    const double disc = std::sqrt(std::max(0.0, half_diff * half_diff + s12 * s21));
-    const double l1 = 0.5 * tr + disc, l2 = 0.5 * tr - disc;
-    auto direction = [&](double lambda) {
-        // Eigenvector (a, b) in parameter space, mapped to 3D.
-        double a = s12, b = lambda - s11;
-        if (std::abs(a) + std::abs(b) < 1e-14 * (std::abs(s11) + std::abs(s22) + 1e-300)) {
-            a = lambda - s22;
-            b = s21;
-        }
-        if (std::abs(a) + std::abs(b) == 0) { a = 1; b = 0; }
-        return normalized(d.du * a + d.dv * b);
-    };
-    pc.k1 = -l2;
-    pc.k2 = -l1;
-    pc.dir1 = direction(l2);
-    pc.dir2 = direction(l1);
-    if (disc == 0) pc.dir2 = normalized(cross(n, pc.dir1));  // umbilic: any orthogonal pair
-    pc.valid = true;
+    pc.k1 = k.k1;
+    pc.k2 = k.k2;
+    pc.dir1 = Vec3{k.dir1};
+    pc.dir2 = Vec3{k.dir2};
+    pc.valid = k.valid;
     return pc;
 }
 

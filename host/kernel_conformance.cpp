@@ -1,0 +1,412 @@
+#include "kernel_conformance.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace capmesh::host {
+
+namespace {
+
+using V3 = std::array<double, 3>;
+
+double dist(const double* a, const double* b) {
+    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+double len(const double* a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+
+std::string where_face(int f, double u, double v) {
+    std::ostringstream s;
+    s.precision(9);
+    s << "face " << f << " at uv (" << u << ", " << v << ")";
+    return s.str();
+}
+std::string where_edge(const char* what, int e, double t) {
+    std::ostringstream s;
+    s.precision(9);
+    s << what << " " << e << " at t = " << t;
+    return s.str();
+}
+
+// Records the worst deviation of one check.
+struct Worst {
+    CheckResult r;
+    Worst(std::string name, std::string description, double limit, std::string unit) {
+        r.name = std::move(name);
+        r.description = std::move(description);
+        r.limit = limit;
+        r.unit = std::move(unit);
+    }
+    void see(double deviation, const std::string& where) {
+        ++r.samples;
+        if (std::isnan(deviation)) deviation = INFINITY;
+        if (r.where.empty() || deviation > r.worst) {
+            r.worst = deviation;
+            r.where = where;
+        }
+    }
+    CheckResult done(const std::string& skip_note = "") {
+        if (r.samples == 0) {
+            r.status = CheckResult::kSkip;
+            r.note = skip_note.empty() ? "nothing to check in this model" : skip_note;
+            r.where.clear();
+        } else {
+            r.status = r.worst <= r.limit ? CheckResult::kPass : CheckResult::kFail;
+        }
+        return r;
+    }
+};
+
+struct Context {
+    const KernelView& k;
+    const capmesh_kernel& K;
+    const capmesh_model* m;
+    double diag;
+    double tol;  // the model's tolerance, floored
+};
+
+double edge_tol(const Context& c, int e) {
+    double t = 0;
+    c.K.tolerance(c.m, {CAPMESH_EDGE, e}, &t);
+    return std::max(t, c.tol);
+}
+double face_tol(const Context& c, int f) {
+    double t = 0;
+    c.K.tolerance(c.m, {CAPMESH_FACE, f}, &t);
+    return std::max(t, c.tol);
+}
+
+// Interior samples of [a, b], avoiding the ends where one-sided geometry lives.
+std::vector<double> interior(double a, double b, int n) {
+    std::vector<double> xs;
+    for (int i = 0; i < n; ++i) xs.push_back(a + (b - a) * (i + 0.5) / n);
+    return xs;
+}
+
+// Of the central, forward and backward difference of f at x, the deviation
+// closest to `exact`: at a knot where the second derivative jumps the kernel
+// returns one side's value, which only a one-sided difference sees.
+template <class F>
+double fd_deviation(const F& f, double x, double h, double exact, double scale) {
+    const double a = f(x - h), b = f(x), c = f(x + h);
+    const double central = (c - a) / (2 * h), forward = (c - b) / h, backward = (b - a) / h;
+    return std::min({std::abs(central - exact), std::abs(forward - exact), std::abs(backward - exact)}) / scale;
+}
+
+CheckResult check_edge_derivatives(const Context& c) {
+    Worst w("edge-derivatives", "edge first and second derivatives against finite differences", 1e-4, "relative");
+    for (int e = 0; e < c.k.count(CAPMESH_EDGE); ++e) {
+        const auto ei = c.k.edge(e);
+        if (ei.degenerate) continue;
+        const double span = ei.t_range[1] - ei.t_range[0], h = 1e-6 * span;
+        for (double t : interior(ei.t_range[0] + 2 * h, ei.t_range[1] - 2 * h, 5)) {
+            capmesh_curve_eval d{};
+            if (c.K.eval_edge(c.m, e, t, 2, &d) != CAPMESH_OK) {
+                w.see(INFINITY, where_edge("edge", e, t) + ": eval_edge failed");
+                continue;
+            }
+            const double s1 = len(d.d1) + 1e-300, s2 = len(d.d2) + len(d.d1) / span;
+            double dev = 0;
+            for (int i = 0; i < 3; ++i) {
+                auto p = [&](double x) {
+                    capmesh_curve_eval q{};
+                    c.K.eval_edge(c.m, e, x, 0, &q);
+                    return q.p[i];
+                };
+                auto d1 = [&](double x) {
+                    capmesh_curve_eval q{};
+                    c.K.eval_edge(c.m, e, x, 1, &q);
+                    return q.d1[i];
+                };
+                dev = std::max(dev, fd_deviation(p, t, h, d.d1[i], s1));
+                dev = std::max(dev, fd_deviation(d1, t, h, d.d2[i], s2));
+            }
+            w.see(dev, where_edge("edge", e, t));
+        }
+    }
+    return w.done();
+}
+
+CheckResult check_face_derivatives(const Context& c) {
+    Worst w("face-derivatives", "face first and second derivatives against finite differences", 1e-4, "relative");
+    for (int f = 0; f < c.k.count(CAPMESH_FACE); ++f) {
+        const auto fi = c.k.face(f);
+        const double su = fi.u_range[1] - fi.u_range[0], sv = fi.v_range[1] - fi.v_range[0];
+        const double hu = 1e-6 * su, hv = 1e-6 * sv;
+        for (double u : interior(fi.u_range[0], fi.u_range[1], 3))
+            for (double v : interior(fi.v_range[0], fi.v_range[1], 3)) {
+                capmesh_surface_eval d{};
+                const double p[2] = {u, v};
+                if (!CAPMESH_SUCCEEDED(c.K.eval_face(c.m, f, p, 2, &d))) {
+                    w.see(INFINITY, where_face(f, u, v) + ": eval_face failed");
+                    continue;
+                }
+                auto at = [&](double uu, double vv) {
+                    capmesh_surface_eval q{};
+                    const double x[2] = {uu, vv};
+                    c.K.eval_face(c.m, f, x, 1, &q);
+                    return q;
+                };
+                // Scale each derivative by what is expected of it over the box.
+                const double first = std::max(len(d.du) * su, len(d.dv) * sv) + 1e-300;
+                double dev = 0;
+                for (int i = 0; i < 3; ++i) {
+                    dev = std::max(dev, fd_deviation([&](double x) { return at(x, v).p[i]; }, u, hu, d.du[i], first / su));
+                    dev = std::max(dev, fd_deviation([&](double x) { return at(u, x).p[i]; }, v, hv, d.dv[i], first / sv));
+                    dev = std::max(dev, fd_deviation([&](double x) { return at(x, v).du[i]; }, u, hu, d.duu[i], first / (su * su)));
+                    dev = std::max(dev, fd_deviation([&](double x) { return at(u, x).dv[i]; }, v, hv, d.dvv[i], first / (sv * sv)));
+                    dev = std::max(dev, fd_deviation([&](double x) { return at(u, x).du[i]; }, v, hv, d.duv[i], first / (su * sv)));
+                }
+                w.see(dev, where_face(f, u, v));
+            }
+    }
+    return w.done();
+}
+
+CheckResult check_pcurves_on_edges(const Context& c) {
+    Worst w("pcurve-on-edge", "for every coedge, the face at pcurve(t) is the edge at t", 1.0, "x tolerance");
+    for (int co = 0; co < c.k.count(CAPMESH_COEDGE); ++co) {
+        const auto ci = c.k.coedge(co);
+        const auto ei = c.k.edge(ci.edge);
+        const double limit = 2 * std::max(edge_tol(c, ci.edge), face_tol(c, ci.face)) + 1e-9 * c.diag;
+        for (int s = 0; s <= 8; ++s) {
+            const double t = ei.t_range[0] + (ei.t_range[1] - ei.t_range[0]) * s / 8.0;
+            capmesh_pcurve_eval pc{};
+            capmesh_curve_eval ce{};
+            capmesh_surface_eval se{};
+            if (!CAPMESH_SUCCEEDED(c.K.eval_pcurve(c.m, co, t, 0, &pc)) ||
+                !CAPMESH_SUCCEEDED(c.K.eval_edge(c.m, ci.edge, t, 0, &ce)) ||
+                !CAPMESH_SUCCEEDED(c.K.eval_face(c.m, ci.face, pc.uv, 0, &se))) {
+                w.see(INFINITY, where_edge("coedge", co, t) + ": evaluation failed");
+                continue;
+            }
+            w.see(dist(se.p, ce.p) / limit, where_edge("coedge", co, t) + " (edge " + std::to_string(ci.edge) + ", face " +
+                                               std::to_string(ci.face) + ")");
+        }
+    }
+    return w.done();
+}
+
+// The uv of a coedge's start or end, in its loop direction.
+bool coedge_end(const Context& c, int co, bool at_end, double uv[2]) {
+    const auto ci = c.k.coedge(co);
+    const auto ei = c.k.edge(ci.edge);
+    const bool high = (ci.sense > 0) == at_end;
+    capmesh_pcurve_eval pc{};
+    if (!CAPMESH_SUCCEEDED(c.K.eval_pcurve(c.m, co, ei.t_range[high ? 1 : 0], 0, &pc))) return false;
+    uv[0] = pc.uv[0];
+    uv[1] = pc.uv[1];
+    return true;
+}
+
+CheckResult check_loops_closed(const Context& c) {
+    Worst w("loops-closed", "each coedge ends in uv where the next one of its loop starts, up to a period", 1e-3,
+            "of the face's uv extent");
+    for (int l = 0; l < c.k.count(CAPMESH_LOOP); ++l) {
+        const auto coedges = c.k.adjacent(CAPMESH_LOOP, l, CAPMESH_COEDGE);
+        if (coedges.empty()) continue;
+        const int f = c.k.coedge(coedges[0]).face;
+        const auto fi = c.k.face(f);
+        const double extent = std::max(fi.u_range[1] - fi.u_range[0], fi.v_range[1] - fi.v_range[0]);
+        for (size_t i = 0; i < coedges.size(); ++i) {
+            double a[2], b[2];
+            const int next = coedges[(i + 1) % coedges.size()];
+            if (!coedge_end(c, coedges[i], true, a) || !coedge_end(c, next, false, b)) {
+                w.see(INFINITY, "loop " + std::to_string(l) + ": pcurve evaluation failed");
+                continue;
+            }
+            double du = b[0] - a[0], dv = b[1] - a[1];
+            if (fi.periodic_u && fi.period_u > 0) du -= fi.period_u * std::round(du / fi.period_u);
+            if (fi.periodic_v && fi.period_v > 0) dv -= fi.period_v * std::round(dv / fi.period_v);
+            w.see(std::hypot(du, dv) / extent, "loop " + std::to_string(l) + " of face " + std::to_string(f) +
+                                                   ", after coedge " + std::to_string(coedges[i]));
+        }
+    }
+    return w.done();
+}
+
+CheckResult check_projection(const Context& c) {
+    Worst w("projection-round-trip",
+            "points of each face, also next to its box sides (poles, seams), project back onto themselves", 1.0,
+            "x tolerance");
+    const double fractions[] = {1e-6, 1e-3, 0.25, 0.5, 0.75, 1 - 1e-3, 1 - 1e-6};
+    for (int f = 0; f < c.k.count(CAPMESH_FACE); ++f) {
+        const auto fi = c.k.face(f);
+        const double limit = 10 * face_tol(c, f) + 1e-9 * c.diag;
+        for (double a : fractions)
+            for (double b : fractions) {
+                const double uv[2] = {fi.u_range[0] + a * (fi.u_range[1] - fi.u_range[0]),
+                                      fi.v_range[0] + b * (fi.v_range[1] - fi.v_range[0])};
+                capmesh_surface_eval se{};
+                if (!CAPMESH_SUCCEEDED(c.K.eval_face(c.m, f, uv, 0, &se))) continue;
+                for (int seeded = 0; seeded < 2; ++seeded) {
+                    capmesh_face_projection pr{};
+                    const double seed[2] = {uv[0] + 0.01 * (fi.u_range[1] - fi.u_range[0]) * (a < 0.5 ? 1 : -1),
+                                            uv[1] + 0.01 * (fi.v_range[1] - fi.v_range[0]) * (b < 0.5 ? 1 : -1)};
+                    const std::string where = where_face(f, uv[0], uv[1]) + (seeded ? " (seeded)" : "");
+                    if (!CAPMESH_SUCCEEDED(c.K.project_face(c.m, f, se.p, seeded ? seed : nullptr, &pr))) {
+                        w.see(INFINITY, where + ": project_face failed");
+                        continue;
+                    }
+                    capmesh_surface_eval back{};
+                    c.K.eval_face(c.m, f, pr.uv, 0, &back);
+                    const double su = 1e-9 * (fi.u_range[1] - fi.u_range[0]), sv = 1e-9 * (fi.v_range[1] - fi.v_range[0]);
+                    const bool in_box = pr.uv[0] >= fi.u_range[0] - su && pr.uv[0] <= fi.u_range[1] + su &&
+                                        pr.uv[1] >= fi.v_range[0] - sv && pr.uv[1] <= fi.v_range[1] + sv;
+                    w.see(in_box ? dist(back.p, se.p) / limit : INFINITY, where + (in_box ? "" : ": uv outside the box"));
+                }
+            }
+    }
+    return w.done();
+}
+
+CheckResult check_degenerate_edges(const Context& c) {
+    Worst w("degenerate-zero-length", "degenerate edges, and the surface along their pcurves, are one 3D point", 1.0,
+            "x tolerance");
+    for (int e = 0; e < c.k.count(CAPMESH_EDGE); ++e) {
+        const auto ei = c.k.edge(e);
+        if (!ei.degenerate) continue;
+        double vertex[3];
+        c.K.eval_vertex(c.m, ei.start_vertex, vertex);
+        const double limit = 2 * edge_tol(c, e) + 1e-9 * c.diag;
+        for (int s = 0; s <= 4; ++s) {
+            const double t = ei.t_range[0] + (ei.t_range[1] - ei.t_range[0]) * s / 4.0;
+            capmesh_curve_eval ce{};
+            c.K.eval_edge(c.m, e, t, 0, &ce);
+            w.see(dist(ce.p, vertex) / limit, where_edge("edge", e, t));
+            for (int co : c.k.adjacent(CAPMESH_EDGE, e, CAPMESH_COEDGE)) {
+                capmesh_pcurve_eval pc{};
+                capmesh_surface_eval se{};
+                if (!CAPMESH_SUCCEEDED(c.K.eval_pcurve(c.m, co, t, 0, &pc))) continue;
+                c.K.eval_face(c.m, c.k.coedge(co).face, pc.uv, 0, &se);
+                w.see(dist(se.p, vertex) / limit, where_edge("coedge", co, t) + " of degenerate edge " + std::to_string(e));
+            }
+        }
+    }
+    return w.done("no degenerate edges in this model");
+}
+
+CheckResult check_seams(const Context& c) {
+    Worst w("seam-one-period-apart", "the two coedges of a seam have pcurves one period apart on a periodic face",
+            1e-6, "of the period");
+    for (int co = 0; co < c.k.count(CAPMESH_COEDGE); ++co) {
+        const auto ci = c.k.coedge(co);
+        if (ci.seam_partner <= co) continue;  // each pair once
+        const auto fi = c.k.face(ci.face);
+        const auto ei = c.k.edge(ci.edge);
+        if (!fi.periodic_u && !fi.periodic_v) {
+            w.see(INFINITY, "coedges " + std::to_string(co) + " and " + std::to_string(ci.seam_partner) +
+                                ": a seam on face " + std::to_string(ci.face) + ", which is not reported periodic");
+            continue;
+        }
+        for (int s = 0; s <= 4; ++s) {
+            const double t = ei.t_range[0] + (ei.t_range[1] - ei.t_range[0]) * s / 4.0;
+            capmesh_pcurve_eval a{}, b{};
+            c.K.eval_pcurve(c.m, co, t, 0, &a);
+            c.K.eval_pcurve(c.m, ci.seam_partner, t, 0, &b);
+            const double du = b.uv[0] - a.uv[0], dv = b.uv[1] - a.uv[1];
+            // One of the two directions differs by exactly a period, the other not at all.
+            double best = INFINITY;
+            if (fi.periodic_u)
+                best = std::min(best, (std::abs(std::abs(du) - fi.period_u) + std::abs(dv)) / fi.period_u);
+            if (fi.periodic_v)
+                best = std::min(best, (std::abs(std::abs(dv) - fi.period_v) + std::abs(du)) / fi.period_v);
+            w.see(best, where_edge("seam coedge", co, t) + " and its partner " + std::to_string(ci.seam_partner));
+        }
+    }
+    return w.done("no seams in this model");
+}
+
+// Polygon of a loop in uv, from pcurve samples, in loop direction.
+std::vector<std::array<double, 2>> loop_polygon(const Context& c, int l) {
+    std::vector<std::array<double, 2>> poly;
+    for (int co : c.k.adjacent(CAPMESH_LOOP, l, CAPMESH_COEDGE)) {
+        const auto ci = c.k.coedge(co);
+        const auto ei = c.k.edge(ci.edge);
+        for (int s = 0; s < 16; ++s) {
+            const double f = s / 16.0;
+            const double t = ci.sense > 0 ? ei.t_range[0] + f * (ei.t_range[1] - ei.t_range[0])
+                                          : ei.t_range[1] - f * (ei.t_range[1] - ei.t_range[0]);
+            capmesh_pcurve_eval pc{};
+            if (CAPMESH_SUCCEEDED(c.K.eval_pcurve(c.m, co, t, 0, &pc))) poly.push_back({pc.uv[0], pc.uv[1]});
+        }
+    }
+    return poly;
+}
+
+int winding(const std::vector<std::array<double, 2>>& poly, double u, double v) {
+    int w = 0;
+    for (size_t i = 0; i < poly.size(); ++i) {
+        const auto& a = poly[i];
+        const auto& b = poly[(i + 1) % poly.size()];
+        const double cross = (b[0] - a[0]) * (v - a[1]) - (u - a[0]) * (b[1] - a[1]);
+        if (a[1] <= v && b[1] > v && cross > 0) ++w;
+        if (a[1] > v && b[1] <= v && cross < 0) --w;
+    }
+    return w;
+}
+
+CheckResult check_orientation(const Context& c) {
+    Worst w("closed-shell-volume", "normals agree with face orientation: every closed shell has a positive volume",
+            0.0, "-volume / bbox volume");
+    for (int s = 0; s < c.k.count(CAPMESH_SHELL); ++s) {
+        const auto faces = c.k.adjacent(CAPMESH_SHELL, s, CAPMESH_FACE);
+        // Closed: every non-degenerate edge of the shell is used twice within it.
+        std::map<int, int> uses;
+        for (int f : faces)
+            for (int co : c.k.adjacent(CAPMESH_FACE, f, CAPMESH_COEDGE)) {
+                const auto ci = c.k.coedge(co);
+                if (!c.k.edge(ci.edge).degenerate) ++uses[ci.edge];
+            }
+        bool closed = !uses.empty();
+        for (const auto& [e, n] : uses) closed = closed && n == 2;
+        if (!closed) continue;
+        // V = 1/3 of the flux of p through the shell, over the trimmed faces.
+        double volume = 0;
+        const int n = 48;
+        for (int f : faces) {
+            const auto fi = c.k.face(f);
+            std::vector<std::vector<std::array<double, 2>>> polys;
+            for (int l : c.k.adjacent(CAPMESH_FACE, f, CAPMESH_LOOP)) polys.push_back(loop_polygon(c, l));
+            const double hu = (fi.u_range[1] - fi.u_range[0]) / n, hv = (fi.v_range[1] - fi.v_range[0]) / n;
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j < n; ++j) {
+                    const double uv[2] = {fi.u_range[0] + (i + 0.5) * hu, fi.v_range[0] + (j + 0.5) * hv};
+                    int wind = 0;
+                    for (const auto& p : polys) wind += winding(p, uv[0], uv[1]);
+                    if (wind == 0) continue;
+                    capmesh_surface_eval d{};
+                    if (!CAPMESH_SUCCEEDED(c.K.eval_face(c.m, f, uv, 1, &d))) continue;
+                    double nrm[3];
+                    if (!CAPMESH_SUCCEEDED(c.K.face_normal(c.m, f, uv, nrm))) continue;
+                    const double cx = d.du[1] * d.dv[2] - d.du[2] * d.dv[1], cy = d.du[2] * d.dv[0] - d.du[0] * d.dv[2],
+                                 cz = d.du[0] * d.dv[1] - d.du[1] * d.dv[0];
+                    const double area = std::sqrt(cx * cx + cy * cy + cz * cz) * hu * hv;
+                    volume += (d.p[0] * nrm[0] + d.p[1] * nrm[1] + d.p[2] * nrm[2]) * area / 3;
+                }
+        }
+        double box[6];
+        c.K.bounding_box(c.m, {CAPMESH_SHELL, s}, box);
+        const double box_volume = std::max((box[3] - box[0]) * (box[4] - box[1]) * (box[5] - box[2]), 1e-300);
+        std::ostringstream where;
+        where << "shell " << s << " (" << faces.size() << " faces): volume " << volume;
+        w.see(-volume / box_volume, where.str());
+        w.r.note += (w.r.note.empty() ? "" : "; ") + where.str();
+    }
+    return w.done("no closed shell in this model");
+}
+
+}  // namespace
+
+std::vector<CheckResult> check_kernel(const KernelView& k) {
+    const auto info = k.info();
+    const double diag = std::sqrt(std::pow(info.bbox[3] - info.bbox[0], 2) + std::pow(info.bbox[4] - info.bbox[1], 2) +
+                                  std::pow(info.bbox[5] - info.bbox[2], 2));
+    const Context c{k, k.kernel(), k.model(), std::max(diag, 1e-300), std::max(info.tolerance, 1e-12 * diag)};
+    return {check_edge_derivatives(c), check_face_derivatives(c), check_pcurves_on_edges(c), check_loops_closed(c),
+            check_projection(c),       check_degenerate_edges(c), check_seams(c),           check_orientation(c)};
+}
+
+}  // namespace capmesh::host

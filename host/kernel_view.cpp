@@ -1,0 +1,30 @@
+#include "kernel_view.h"
+
+namespace capmesh::host {
+
+const char* geometry_type_name(capmesh_geometry_type t) {
+    static const char* names[] = {"other",      "plane",     "cylinder", "cone",   "sphere", "torus",   "bspline",
+                                  "revolution", "extrusion", "offset",   "line",   "circle", "ellipse", "none"};
+    return t >= 0 && t <= CAPMESH_GEOM_NONE ? names[t] : "unknown";
+}
+
+const char* singularity_kind_name(capmesh_singularity_kind k) {
+    switch (k) {
+        case CAPMESH_SING_DEGENERATE_EDGE: return "degenerate-edge";
+        case CAPMESH_SING_COLLAPSED_SIDE: return "collapsed-side";
+        case CAPMESH_SING_COLLAPSED_POINT: return "collapsed-point";
+        default: return "unknown";
+    }
+}
+
+const char* side_name(int32_t side) {
+    switch (side) {
+        case CAPMESH_SIDE_UMIN: return "umin";
+        case CAPMESH_SIDE_UMAX: return "umax";
+        case CAPMESH_SIDE_VMIN: return "vmin";
+        case CAPMESH_SIDE_VMAX: return "vmax";
+        default: return "";
+    }
+}
+
+}  // namespace capmesh::host

@@ -1,0 +1,184 @@
+#include "occ_reader.h"
+
+#include <BRepBuilderAPI_Sewing.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <IGESControl_Reader.hxx>
+#include <IGESData_IGESModel.hxx>
+#include <IGESData_GlobalSection.hxx>
+#include <Interface_Static.hxx>
+#include <STEPControl_Reader.hxx>
+#include <ShapeFix_Shape.hxx>
+#include <Standard_Failure.hxx>
+#include <TColStd_SequenceOfAsciiString.hxx>
+#include <TopExp.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+
+namespace capmesh::occ {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) { throw ReadError(path + ": " + what); }
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+    return s;
+}
+
+// What the first bytes say the file is: "step", "iges", "brep", or "".
+std::string sniff(const std::string& head) {
+    size_t i = 0;
+    while (i < head.size() && std::isspace(static_cast<unsigned char>(head[i]))) ++i;
+    const std::string rest = head.substr(i);
+    if (rest.rfind("ISO-10303-21", 0) == 0) return "step";
+    if (rest.rfind("DBRep_DrawableShape", 0) == 0 || rest.rfind("CASCADE Topology", 0) == 0) return "brep";
+    // IGES: fixed 80-column records; column 73 of the first is the section letter 'S'.
+    const auto eol = head.find_first_of("\r\n");
+    if (eol != std::string::npos && eol >= 73 && head[72] == 'S') return "iges";
+    return "";
+}
+
+std::string format_from_extension(const std::string& path) {
+    const std::string ext = lower(fs::path(path).extension().string());
+    if (ext == ".step" || ext == ".stp") return "step";
+    if (ext == ".iges" || ext == ".igs") return "iges";
+    if (ext == ".brep" || ext == ".brp") return "brep";
+    return "";
+}
+
+size_t face_count(const TopoDS_Shape& shape) {
+    TopTools_IndexedMapOfShape faces;
+    TopExp::MapShapes(shape, TopAbs_FACE, faces);
+    return static_cast<size_t>(faces.Extent());
+}
+
+ReadResult read_step(const std::string& path, const ReadOptions& o) {
+    STEPControl_Reader reader;
+    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+        fail(path, "the STEP file could not be parsed (truncated or corrupt)");
+    const int roots = reader.NbRootsForTransfer();
+    if (roots <= 0) fail(path, "the STEP file has no shape to transfer");
+    if (o.step_roots.empty()) {
+        reader.TransferRoots();
+    } else {
+        for (int r : o.step_roots) {
+            if (r < 1 || r > roots)
+                fail(path, "option step_roots: root " + std::to_string(r) + " does not exist (the file has " +
+                               std::to_string(roots) + ")");
+            reader.TransferRoot(r);
+        }
+    }
+    ReadResult result;
+    result.shape = reader.OneShape();
+    result.format = "step";
+    TColStd_SequenceOfAsciiString length, angle, solid;
+    reader.FileUnits(length, angle, solid);
+    if (length.Length() > 0) result.file_unit = length.First().ToCString();
+    return result;
+}
+
+ReadResult read_iges(const std::string& path) {
+    IGESControl_Reader reader;
+    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+        fail(path, "the IGES file could not be parsed (truncated or corrupt)");
+    reader.TransferRoots();
+    ReadResult result;
+    result.shape = reader.OneShape();
+    result.format = "iges";
+    const Handle(IGESData_IGESModel) model = Handle(IGESData_IGESModel)::DownCast(reader.Model());
+    if (!model.IsNull() && model->GlobalSection().UnitName())
+        result.file_unit = model->GlobalSection().UnitName()->ToCString();
+    return result;
+}
+
+ReadResult read_brep(const std::string& path) {
+    ReadResult result;
+    BRep_Builder builder;
+    if (!BRepTools::Read(result.shape, path.c_str(), builder) || result.shape.IsNull())
+        fail(path, "the BREP file could not be read (truncated or corrupt)");
+    result.format = "brep";
+    return result;
+}
+
+}  // namespace
+
+ReadOptions parse_options(const std::string& path, const char* options_json) {
+    ReadOptions o;
+    if (!options_json || !*options_json) return o;
+    const auto j = nlohmann::json::parse(options_json, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) fail(path, "kernel options are not a JSON object");
+    for (const auto& [key, value] : j.items()) {
+        if (key == "heal") {
+            if (!value.is_boolean()) fail(path, "option heal must be true or false");
+            o.heal = value.get<bool>();
+        } else if (key == "sewing_tolerance") {
+            if (!value.is_number() || !(value.get<double>() >= 0))
+                fail(path, "option sewing_tolerance must be a number >= 0");
+            o.sewing_tolerance = value.get<double>();
+        } else if (key == "step_roots") {
+            if (!value.is_array()) fail(path, "option step_roots must be an array of root numbers");
+            for (const auto& r : value) {
+                if (!r.is_number_integer()) fail(path, "option step_roots must be an array of root numbers");
+                o.step_roots.push_back(r.get<int>());
+            }
+        } else {
+            fail(path, "the occ kernel has no option '" + key + "' (it has: heal, sewing_tolerance, step_roots)");
+        }
+    }
+    return o;
+}
+
+ReadResult read_shape(const std::string& path, const ReadOptions& options) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) fail(path, "no such file");
+    if (fs::is_directory(path, ec)) fail(path, "is a directory, not a model file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fail(path, "cannot open the file (permission denied?)");
+    std::string head(4096, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<size_t>(in.gcount()));
+    if (head.empty()) fail(path, "the file is empty");
+
+    const std::string by_content = sniff(head), by_extension = format_from_extension(path);
+    if (by_content.empty()) {
+        if (by_extension == "step") fail(path, "not a STEP file: it does not start with ISO-10303-21");
+        if (by_extension == "iges") fail(path, "not an IGES file: its first record is not an 80-column start record");
+        if (by_extension == "brep") fail(path, "not a BREP file: it does not start with 'DBRep_DrawableShape'");
+        fail(path, "not a STEP, IGES or BREP file");
+    }
+    ReadResult result;
+    try {
+        if (by_content == "step") result = read_step(path, options);
+        else if (by_content == "iges") result = read_iges(path);
+        else result = read_brep(path);
+    } catch (const Standard_Failure& e) {
+        fail(path, std::string("OpenCASCADE failed to read it: ") + e.GetMessageString());
+    }
+    if (result.shape.IsNull() || face_count(result.shape) == 0) fail(path, "the model has no faces");
+    // OCC converts STEP and IGES lengths to millimetres; BREP has no unit.
+    result.length_unit_m = result.format == "brep" ? 0 : 1e-3;
+
+    if (options.sewing_tolerance > 0) {
+        BRepBuilderAPI_Sewing sewing(options.sewing_tolerance);
+        sewing.Add(result.shape);
+        sewing.Perform();
+        if (!sewing.SewedShape().IsNull()) result.shape = sewing.SewedShape();
+    }
+    if (options.heal) {
+        ShapeFix_Shape fix(result.shape);
+        fix.Perform();
+        if (!fix.Shape().IsNull() && face_count(fix.Shape()) > 0) result.shape = fix.Shape();
+    }
+    return result;
+}
+
+}  // namespace capmesh::occ

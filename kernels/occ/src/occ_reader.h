@@ -1,0 +1,39 @@
+// Reading STEP, IGES and BREP files into one healed OpenCASCADE shape.
+#pragma once
+
+#include <TopoDS_Shape.hxx>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace capmesh::occ {
+
+struct ReadOptions {
+    bool heal = true;                 // ShapeFix_Shape after reading
+    double sewing_tolerance = 0;      // > 0: sew faces with BRepBuilderAPI_Sewing
+    std::vector<int> step_roots;      // 1-based STEP roots to transfer; empty: all
+};
+
+// Parses the kernel options JSON ({"heal": bool, "sewing_tolerance": number,
+// "step_roots": [int...]}). Throws ReadError naming the option.
+ReadOptions parse_options(const std::string& path, const char* options_json);
+
+struct ReadResult {
+    TopoDS_Shape shape;
+    std::string format;     // "step", "iges" or "brep"
+    std::string file_unit;  // as the file states it, "" if it says nothing
+    double length_unit_m;   // metres per model unit after reading (OCC works in mm)
+};
+
+// A one-line problem with the input: "<path>: <what>".
+class ReadError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Recognises the format by content first, by extension second. Throws
+// ReadError for anything that is not a readable model with at least one face.
+ReadResult read_shape(const std::string& path, const ReadOptions& options);
+
+}  // namespace capmesh::occ

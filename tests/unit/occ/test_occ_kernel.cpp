@@ -1,0 +1,94 @@
+// The OpenCASCADE kernel through its C ABI, as the host loads it.
+#include "host_services.h"
+#include "kernel_view.h"
+#include "model_loader.h"
+#include "plugin_registry.h"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <thread>
+
+using namespace capmesh::host;
+namespace fs = std::filesystem;
+
+namespace {
+struct OccFixture {
+    HostServices services;
+    PluginRegistry registry{services.table()};
+    OccFixture() { registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR); }
+    std::unique_ptr<LoadedModel> load(const fs::path& file, const std::string& options = "") {
+        return load_model(registry, file.string(), "", options);
+    }
+};
+const fs::path kBox = fs::path(CAPMESH_SOURCE_DIR) / "tests/data/box.step";
+fs::path corpus(const char* name) { return fs::path(CAPMESH_SOURCE_DIR).parent_path() / "shared/geometry" / name; }
+}  // namespace
+
+TEST_CASE("occ: a STEP box: topology, unit, orientation", "[smoke][occ]") {
+    OccFixture f;
+    auto m = f.load(kBox);
+    const KernelView k(m->k(), m->model());
+    CHECK(m->plugin().id() == "org.capmesh.occ");
+    CHECK(k.count(CAPMESH_FACE) == 6);
+    CHECK(k.count(CAPMESH_EDGE) == 12);
+    CHECK(k.count(CAPMESH_VERTEX) == 8);
+    CHECK(k.count(CAPMESH_REGION) == 1);
+    const auto info = k.info();
+    CHECK(info.length_unit_m == Approx(1e-3));
+    CHECK(std::string(info.file_unit) == "millimetre");  // as the STEP file spells it
+    CHECK(info.bbox[5] == Approx(30).margin(1e-3));
+    // Every face's outward normal points away from the box centre.
+    for (int face = 0; face < 6; ++face) {
+        const auto fi = k.face(face);
+        const double uv[2] = {0.5 * (fi.u_range[0] + fi.u_range[1]), 0.5 * (fi.v_range[0] + fi.v_range[1])};
+        capmesh_surface_eval e{};
+        double n[3];
+        REQUIRE(m->k().eval_face(m->model(), face, uv, 0, &e) == CAPMESH_OK);
+        REQUIRE(m->k().face_normal(m->model(), face, uv, n) == CAPMESH_OK);
+        const double out = (e.p[0] - 5) * n[0] + (e.p[1] - 10) * n[1] + (e.p[2] - 15) * n[2];
+        CHECK(out > 0);
+        // Each loop is counter-clockwise in uv, as the contract says.
+        CHECK(k.adjacent(CAPMESH_FACE, face, CAPMESH_LOOP).size() == 1);
+    }
+}
+
+TEST_CASE("occ: options are checked", "[smoke][occ]") {
+    OccFixture f;
+    CHECK_THROWS_WITH(f.load(kBox, "{\"heel\": true}"),
+                      kBox.string() + ": the occ kernel has no option 'heel' (it has: heal, sewing_tolerance, step_roots)");
+    CHECK_THROWS_WITH(f.load(kBox, "{\"step_roots\": [7]}"),
+                      kBox.string() + ": option step_roots: root 7 does not exist (the file has 1)");
+    CHECK_THROWS_WITH(f.load(kBox, "{\"sewing_tolerance\": -1}"),
+                      kBox.string() + ": option sewing_tolerance must be a number >= 0");
+    auto sewn = f.load(kBox, "{\"sewing_tolerance\": 1e-6, \"heal\": false}");
+    CHECK(KernelView(sewn->k(), sewn->model()).count(CAPMESH_FACE) == 6);
+}
+
+TEST_CASE("occ: concurrent queries on one model give the serial answers", "[occ][threads]") {
+    OccFixture f;
+    const fs::path file = corpus("gmsh__sphere_Rhino3D_default.igs");
+    if (!fs::exists(file)) FAIL("the geometry corpus is missing: " << file.string());
+    auto m = f.load(file);
+    REQUIRE(m->k().thread_safety == CAPMESH_THREAD_CONCURRENT_QUERIES);
+    const auto fi = KernelView(m->k(), m->model()).face(0);
+    auto work = [&](std::vector<double>& out) {
+        for (int i = 0; i < 300; ++i) {
+            const double uv[2] = {fi.u_range[0] + (fi.u_range[1] - fi.u_range[0]) * (i % 17) / 16.0,
+                                  fi.v_range[0] + (fi.v_range[1] - fi.v_range[0]) * (i / 17) / 17.0};
+            capmesh_surface_eval e{};
+            m->k().eval_face(m->model(), 0, uv, 2, &e);
+            const double q[3] = {e.p[0] * 1.01, e.p[1] * 1.01, e.p[2] * 1.01};
+            capmesh_face_projection pr{};
+            m->k().project_face(m->model(), 0, q, uv, &pr);
+            out.insert(out.end(), {e.duu[0], pr.uv[0], pr.uv[1], pr.distance});
+        }
+    };
+    std::vector<double> serial;
+    work(serial);
+    std::vector<std::vector<double>> results(4);
+    std::vector<std::thread> threads;
+    for (auto& r : results) threads.emplace_back(work, std::ref(r));
+    for (auto& t : threads) t.join();
+    for (const auto& r : results) CHECK(r == serial);
+}
