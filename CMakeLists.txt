@@ -55,6 +55,7 @@ add_subdirectory(kernels/nurbs)
 if(CAPMESH_WITH_OCC)
   add_subdirectory(kernels/occ)
 endif()
+add_subdirectory(mesher)
 add_subdirectory(host)
 
 if(CAPMESH_BUILD_TESTS)

@@ -12,14 +12,13 @@ add_library(capmesh_host STATIC
   host_services.cpp
   atomic_file.cpp
   model_loader.cpp
-  kernel_view.cpp
   kernel_conformance.cpp)
 target_include_directories(capmesh_host PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
 target_compile_definitions(capmesh_host PRIVATE
   CAPMESH_PLUGIN_DIR_FROM_BIN="${CAPMESH_PLUGIN_DIR_FROM_BIN}")
 target_link_libraries(capmesh_host
-  PUBLIC capmesh_api spdlog::spdlog nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+  PUBLIC capmesh_api capmesh_mesher spdlog::spdlog nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
   PRIVATE capmesh_warnings)
 
 add_executable(capmesh

@@ -10,6 +10,7 @@
 #include <thread>
 
 using namespace capmesh::host;
+using capmesh::KernelView;
 namespace fs = std::filesystem;
 
 namespace {

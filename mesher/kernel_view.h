@@ -1,4 +1,5 @@
-// A thin C++ view of a loaded model through the kernel C ABI: sized
+// A thin C++ view of a loaded model through the kernel C ABI, used by the
+// mesher and by the host: sized
 // out-structs, vectors instead of (buffer, capacity) pairs, and names for
 // enums. Every call returns what the kernel said; nothing is cached.
 #pragma once
@@ -8,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace capmesh::host {
+namespace capmesh {
 
 template <class T>
 T sized() {
@@ -84,4 +85,4 @@ const char* geometry_type_name(capmesh_geometry_type t);
 const char* singularity_kind_name(capmesh_singularity_kind k);
 const char* side_name(int32_t side);
 
-}  // namespace capmesh::host
+}  // namespace capmesh

@@ -1,6 +1,6 @@
 #include "kernel_view.h"
 
-namespace capmesh::host {
+namespace capmesh {
 
 const char* geometry_type_name(capmesh_geometry_type t) {
     static const char* names[] = {"other",      "plane",     "cylinder", "cone",   "sphere", "torus",   "bspline",
@@ -27,4 +27,4 @@ const char* side_name(int32_t side) {
     }
 }
 
-}  // namespace capmesh::host
+}  // namespace capmesh
