@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
             auto registry = load_plugins(global, services);
             try {
                 auto model = load_model(*registry, model_path, kernel_name, kernel_options);
-                const auto results = check_kernel(KernelView(model->k(), model->model()));
+                const auto results = check_kernel(capmesh::KernelView(model->k(), model->model()));
                 return report_checks(*model, model_path, results, check_json, std::cout);
             } catch (const LoadError& e) {
                 std::cerr << "capmesh: " << e.what() << "\n";
