@@ -1,6 +1,12 @@
 # The advancing-front surface mesher: a C++ library over the kernel C ABI,
 # with no plugin ABI inside (plugins/afront wraps it).
 add_library(capmesh_mesher STATIC
-  kernel_view.cpp)
+  kernel_view.cpp
+  check.cpp
+  predicates.cpp
+  tri_mesh.cpp
+  mesh_checker.cpp
+  constrained_triangulation.cpp
+  parametric_refinement.cpp)
 target_include_directories(capmesh_mesher PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(capmesh_mesher PUBLIC capmesh_api PRIVATE capmesh_warnings)

@@ -55,8 +55,10 @@ add_executable(capmesh_tests
   unit/nurbs/test_surfaces.cpp
   unit/nurbs/test_projection.cpp
   unit/nurbs/test_model_io.cpp
-  unit/nurbs/test_nurbs_plugin.cpp)
-target_link_libraries(capmesh_tests PRIVATE capmesh_host capmesh_nurbs_core Catch2::Catch2 capmesh_warnings)
+  unit/nurbs/test_nurbs_plugin.cpp
+  unit/mesher/test_predicates.cpp
+  unit/mesher/test_tri_mesh.cpp)
+target_link_libraries(capmesh_tests PRIVATE capmesh_host capmesh_nurbs_core capmesh_mesher Catch2::Catch2 capmesh_warnings)
 target_compile_definitions(capmesh_tests PRIVATE
   CAPMESH_TEST_PLUGIN_ROOT="${TEST_PLUGIN_ROOT}"
   CAPMESH_BUNDLED_PLUGIN_DIR="${CAPMESH_PLUGIN_OUTPUT_DIR}"
