@@ -7,6 +7,12 @@ add_library(capmesh_mesher STATIC
   tri_mesh.cpp
   mesh_checker.cpp
   constrained_triangulation.cpp
-  parametric_refinement.cpp)
+  parametric_refinement.cpp
+  size_field.cpp
+  gradation.cpp
+  edge_discretization.cpp
+  face_boundary.cpp
+  initial_mesh.cpp)
 target_include_directories(capmesh_mesher PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(capmesh_mesher PUBLIC capmesh_api PRIVATE capmesh_warnings)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(capmesh_mesher PUBLIC capmesh_api PRIVATE Eigen3::Eigen capmesh_warnings)

@@ -57,13 +57,18 @@ add_executable(capmesh_tests
   unit/nurbs/test_model_io.cpp
   unit/nurbs/test_nurbs_plugin.cpp
   unit/mesher/test_predicates.cpp
-  unit/mesher/test_tri_mesh.cpp)
+  unit/mesher/test_tri_mesh.cpp
+  unit/mesher/test_initial_meshes.cpp
+  unit/mesher/test_size_field.cpp)
 target_link_libraries(capmesh_tests PRIVATE capmesh_host capmesh_nurbs_core capmesh_mesher Catch2::Catch2 capmesh_warnings)
 target_compile_definitions(capmesh_tests PRIVATE
   CAPMESH_TEST_PLUGIN_ROOT="${TEST_PLUGIN_ROOT}"
   CAPMESH_BUNDLED_PLUGIN_DIR="${CAPMESH_PLUGIN_OUTPUT_DIR}"
   CAPMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(capmesh_tests example_sphere mixed_sphere capmesh_nurbs)
+if(TARGET capmesh_occ)
+  add_dependencies(capmesh_tests capmesh_occ)
+endif()
 foreach(t no_entry_no_entry future_abi_future_abi null_descriptor_field_null_id null_plugin_slot_null_deinit
           null_kernel_slot_null_eval_face init_fails_init_fails duplicate_a_first duplicate_b_second
           mixed_1_future_abi mixed_2_no_entry)

@@ -1,0 +1,161 @@
+#include "edge_discretization.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace capmesh::mesher {
+
+double edge_point_size(const KernelView& k, const SizeField& sizes, int edge, double t) {
+    const capmesh_kernel& K = k.kernel();
+    capmesh_curve_eval c{};
+    K.eval_edge(k.model(), edge, t, 2, &c);
+    const double speed = std::sqrt(c.d1[0] * c.d1[0] + c.d1[1] * c.d1[1] + c.d1[2] * c.d1[2]);
+    double h = sizes.h_max();
+    // The edge's own curvature refines it like a face's would.
+    if (speed > 0 && K.edge_curvature) {
+        double kappa = 0;
+        if (CAPMESH_SUCCEEDED(K.edge_curvature(k.model(), edge, t, &kappa)))
+            h = std::min(h, std::max(sizes.curvature_size(kappa), sizes.h_min()));
+    }
+    bool any_face = false;
+    for (int co : k.adjacent(CAPMESH_EDGE, edge, CAPMESH_COEDGE)) {
+        const auto ci = k.coedge(co);
+        capmesh_pcurve_eval pc{};
+        if (!CAPMESH_SUCCEEDED(K.eval_pcurve(k.model(), co, t, 0, &pc))) continue;
+        capmesh_curvature kc{};
+        const bool has_k = K.face_curvature && K.face_curvature(k.model(), ci.face, pc.uv, &kc) == CAPMESH_OK;
+        h = std::min(h, sizes.direction_size(ci.face, edge, c.p, has_k ? &kc : nullptr, c.d1));
+        any_face = true;
+    }
+    if (!any_face) h = std::min(h, sizes.direction_size(-1, edge, c.p, nullptr, c.d1));
+    return h;
+}
+
+namespace {
+
+// The integral n(t) of ds / h sampled along one edge.
+struct EdgeSamples {
+    std::vector<double> t, n, h;
+    int segments = 1;
+    bool forced = false;
+};
+
+EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, Gradation& gradation, int e,
+                        const capmesh_edge_info& ei) {
+    const capmesh_kernel& K = k.kernel();
+    const double ratio = sizes.options().gradation;
+    const int count = 200;
+    EdgeSamples out;
+    std::vector<double> s(count + 1, 0.0);
+    std::vector<std::array<double, 3>> ps(count + 1);
+    out.t.resize(count + 1);
+    out.h.resize(count + 1);
+    out.n.assign(count + 1, 0.0);
+    const double t0 = ei.t_range[0], t1 = ei.t_range[1];
+    for (size_t i = 0; i <= static_cast<size_t>(count); ++i) {
+        out.t[i] = t0 + (t1 - t0) * static_cast<double>(i) / count;
+        capmesh_curve_eval c{};
+        K.eval_edge(k.model(), e, out.t[i], 0, &c);
+        ps[i] = {c.p[0], c.p[1], c.p[2]};
+        out.h[i] = edge_point_size(k, sizes, e, out.t[i]);
+        if (ratio > 1) out.h[i] = gradation.apply(ps[i].data(), out.h[i]);
+        if (i > 0)
+            s[i] = s[i - 1] + std::sqrt(std::pow(ps[i][0] - ps[i - 1][0], 2) + std::pow(ps[i][1] - ps[i - 1][1], 2) +
+                                        std::pow(ps[i][2] - ps[i - 1][2], 2));
+    }
+    // Gradation along the edge, both ways.
+    if (ratio > 1) {
+        for (size_t i = 1; i < out.h.size(); ++i) out.h[i] = std::min(out.h[i], out.h[i - 1] + (ratio - 1) * (s[i] - s[i - 1]));
+        for (size_t i = out.h.size() - 1; i-- > 0;) out.h[i] = std::min(out.h[i], out.h[i + 1] + (ratio - 1) * (s[i + 1] - s[i]));
+    }
+    for (size_t i = 1; i < out.n.size(); ++i)
+        out.n[i] = out.n[i - 1] + 0.5 * (s[i] - s[i - 1]) * (1 / out.h[i - 1] + 1 / out.h[i]);
+    const double total = out.n.back();
+    // Round, then keep total / N inside [1/sqrt2, sqrt2] where the edge allows it.
+    out.segments = std::max(1, static_cast<int>(std::lround(total)));
+    if (total / out.segments > std::sqrt(2.0)) ++out.segments;
+    if (out.segments > 1 && total / out.segments < 1 / std::sqrt(2.0)) --out.segments;
+    if (ei.closed && out.segments < 3) {  // a closed edge needs a real polygon
+        out.segments = 3;
+        out.forced = true;
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& sizes, Gradation& gradation,
+                                       NodeTable& nodes) {
+    const capmesh_kernel& K = k.kernel();
+    const int nv = k.count(CAPMESH_VERTEX), ne = k.count(CAPMESH_EDGE);
+    for (int v = 0; v < nv; ++v) {
+        std::array<double, 3> p{};
+        K.eval_vertex(k.model(), v, p.data());
+        nodes.add(p, CAPMESH_VERTEX, v, 0);
+    }
+    std::vector<EdgeMesh> meshes(static_cast<size_t>(ne));
+    std::vector<EdgeSamples> samples(static_cast<size_t>(ne));
+    std::vector<capmesh_edge_info> infos(static_cast<size_t>(ne));
+    for (int e = 0; e < ne; ++e) {
+        infos[static_cast<size_t>(e)] = k.edge(e);
+        if (!infos[static_cast<size_t>(e)].degenerate) samples[static_cast<size_t>(e)] = sample_edge(k, sizes, gradation, e, infos[static_cast<size_t>(e)]);
+    }
+    // Every loop needs at least 3 boundary nodes: give more segments to the
+    // longest edge of a loop that would have fewer.
+    for (int l = 0; l < k.count(CAPMESH_LOOP); ++l) {
+        int count = 0, longest = -1;
+        for (int co : k.adjacent(CAPMESH_LOOP, l, CAPMESH_COEDGE)) {
+            const int e = k.coedge(co).edge;
+            if (infos[static_cast<size_t>(e)].degenerate) continue;
+            count += samples[static_cast<size_t>(e)].segments;
+            if (longest < 0 || samples[static_cast<size_t>(e)].n.back() > samples[static_cast<size_t>(longest)].n.back()) longest = e;
+        }
+        if (longest >= 0 && count < 3) {
+            samples[static_cast<size_t>(longest)].segments += 3 - count;
+            samples[static_cast<size_t>(longest)].forced = true;
+        }
+    }
+    for (int e = 0; e < ne; ++e) {
+        capmesh_edge_info& ei = infos[static_cast<size_t>(e)];
+        EdgeMesh& m = meshes[static_cast<size_t>(e)];
+        m.degenerate = ei.degenerate != 0;
+        const double t0 = ei.t_range[0], t1 = ei.t_range[1];
+        // An edge without vertices (some closed curves in STEP/IGES) gets a node of its own.
+        if (ei.start_vertex < 0) {
+            capmesh_curve_eval c{};
+            K.eval_edge(k.model(), e, t0, 0, &c);
+            ei.start_vertex = ei.end_vertex = nodes.add({c.p[0], c.p[1], c.p[2]}, CAPMESH_EDGE, e, t0);
+        }
+        if (m.degenerate) {
+            m.t = {t0, t1};
+            m.nodes = {ei.start_vertex, ei.start_vertex};
+            m.size = {sizes.h(), sizes.h()};
+            continue;
+        }
+        const EdgeSamples& es = samples[static_cast<size_t>(e)];
+        m.forced = es.forced;
+        const double total = es.n.back();
+        m.t.push_back(t0);
+        m.nodes.push_back(ei.start_vertex);
+        m.size.push_back(es.h.front());
+        size_t j = 1;
+        for (int q = 1; q < es.segments; ++q) {
+            const double target = total * q / es.segments;
+            while (j < es.n.size() - 1 && es.n[j] < target) ++j;
+            const double f = (target - es.n[j - 1]) / std::max(es.n[j] - es.n[j - 1], 1e-300);
+            const double t = es.t[j - 1] + f * (es.t[j] - es.t[j - 1]);
+            capmesh_curve_eval c{};
+            K.eval_edge(k.model(), e, t, 0, &c);
+            m.t.push_back(t);
+            m.nodes.push_back(nodes.add({c.p[0], c.p[1], c.p[2]}, CAPMESH_EDGE, e, t));
+            m.size.push_back(es.h[j - 1] + f * (es.h[j] - es.h[j - 1]));
+        }
+        m.t.push_back(t1);
+        m.nodes.push_back(ei.end_vertex);
+        m.size.push_back(es.h.back());
+        for (size_t i = 0; i < m.nodes.size(); ++i) gradation.add(nodes.p[static_cast<size_t>(m.nodes[i])].data(), m.size[i]);
+    }
+    return meshes;
+}
+
+}  // namespace capmesh::mesher

@@ -1,0 +1,50 @@
+// Meshing the model's edges once, by the 3D size (paper §2): the number of
+// segments is the arc-length integral of 1/h, rounded so that every segment
+// stays within [h/sqrt2, h sqrt2] of its local target, and nodes sit at equal
+// steps of that integral. Every face that uses an edge shares its nodes, so
+// the surface mesh is conforming. Degenerate edges get no 3D nodes here: their
+// pcurves are subdivided by each face.
+#pragma once
+
+#include "gradation.h"
+#include "kernel_view.h"
+#include "size_field.h"
+
+#include <array>
+#include <vector>
+
+namespace capmesh::mesher {
+
+// The mesh of the whole model's nodes: one table, shared by all faces.
+struct NodeTable {
+    std::vector<std::array<double, 3>> p;
+    std::vector<capmesh_kind> dim;  // CAPMESH_VERTEX, CAPMESH_EDGE or CAPMESH_FACE
+    std::vector<int> entity;
+    std::vector<double> param;      // t on an edge
+
+    int add(const std::array<double, 3>& x, capmesh_kind d, int e, double t) {
+        p.push_back(x);
+        dim.push_back(d);
+        entity.push_back(e);
+        param.push_back(t);
+        return static_cast<int>(p.size() - 1);
+    }
+};
+
+struct EdgeMesh {
+    bool degenerate = false;
+    std::vector<double> t;     // node parameters, increasing, t.front() = t0, t.back() = t1
+    std::vector<int> nodes;    // node ids (ends are the vertices' nodes)
+    std::vector<double> size;  // the target size at each node
+    bool forced = false;       // more segments than the size asks for: a closed edge or a loop needed 3 nodes
+};
+
+// The size at a point of an edge: the smallest that the edge and every face
+// using it ask for there (face curvature taken at the pcurve's uv).
+double edge_point_size(const KernelView& k, const SizeField& sizes, int edge, double t);
+
+// Meshes every edge; vertex nodes come first in `nodes` (node i = vertex i).
+std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& sizes, Gradation& gradation,
+                                       NodeTable& nodes);
+
+}  // namespace capmesh::mesher

@@ -1,0 +1,30 @@
+// The initial parametric mesh of one face (paper §3.2, first part): the
+// constrained triangulation of its unfolded boundary, refined by the
+// longest/shortest-edge loop with lengths measured through the parametric
+// metric of the 3D size (eq. 11).
+#pragma once
+
+#include "face_boundary.h"
+#include "tri_mesh.h"
+
+#include <array>
+#include <vector>
+
+namespace capmesh::mesher {
+
+struct FaceMesh {
+    int face = -1;
+    TriMesh uv;
+    std::vector<int> node;                    // per uv vertex: the shared node id, or -1 for interior vertices
+    std::vector<std::array<double, 3>> xyz;   // per uv vertex: its 3D point
+    int boundary_vertices = 0;
+};
+
+FaceMesh initial_face_mesh(const KernelView& k, int face, const FaceBoundary& boundary, const NodeTable& nodes,
+                           const SizeField& sizes, const Gradation& gradation);
+
+// The size at a point of a face: the size field in its tangent plane, graded.
+double face_point_size(const KernelView& k, const SizeField& sizes, const Gradation& gradation, int face,
+                       const double uv[2]);
+
+}  // namespace capmesh::mesher

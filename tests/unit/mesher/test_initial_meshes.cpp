@@ -1,0 +1,129 @@
+// Issue-level checks of everything before the advancing front, on every file
+// of the shared corpus and every NURBS primitive: shared boundary nodes,
+// edge segments in band, and initial parametric meshes valid in uv.
+#include "edge_discretization.h"
+#include "face_boundary.h"
+#include "host_services.h"
+#include "initial_mesh.h"
+#include "mesh_checker.h"
+#include "model_loader.h"
+#include "plugin_registry.h"
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+using namespace capmesh;
+using namespace capmesh::mesher;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<fs::path> models() {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(fs::path(CAPMESH_SOURCE_DIR) / "examples/models"))
+        if (e.path().extension() == ".json") files.push_back(e.path());
+    const fs::path corpus = fs::path(CAPMESH_SOURCE_DIR).parent_path() / "shared/geometry";
+    if (!fs::is_directory(corpus)) FAIL("the geometry corpus is missing: expected " << corpus.string());
+    for (const auto& e : fs::directory_iterator(corpus)) {
+        const std::string ext = e.path().extension().string();
+        if (ext == ".brep" || ext == ".stp" || ext == ".step" || ext == ".igs" || ext == ".iges") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+double diagonal(const KernelView& k) {
+    const auto info = k.info();
+    return std::sqrt(std::pow(info.bbox[3] - info.bbox[0], 2) + std::pow(info.bbox[4] - info.bbox[1], 2) +
+                     std::pow(info.bbox[5] - info.bbox[2], 2));
+}
+
+}  // namespace
+
+TEST_CASE("edges, boundaries and initial meshes of every model, at h = diagonal / 50", "[mesher][corpus]") {
+    host::HostServices services;
+    host::PluginRegistry registry(services.table());
+    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
+    for (const fs::path& file : models()) {
+        const auto start = std::chrono::steady_clock::now();
+        auto model = host::load_model(registry, file.string(), "", "");
+        const KernelView k(model->k(), model->model());
+        const double diag = diagonal(k);
+        const SizeField sizes(SizeOptions{}, diag);
+        Gradation gradation(0, sizes.h());
+        NodeTable nodes;
+        const auto edges = discretize_edges(k, sizes, gradation, nodes);
+
+        // Segment lengths against the local target size.
+        size_t segments = 0, in_band = 0, short_edges = 0;
+        for (int e = 0; e < k.count(CAPMESH_EDGE); ++e) {
+            const EdgeMesh& em = edges[static_cast<size_t>(e)];
+            if (em.degenerate) continue;
+            double total = 0;
+            std::vector<double> lengths, targets;
+            for (size_t i = 0; i + 1 < em.nodes.size(); ++i) {
+                const auto& a = nodes.p[static_cast<size_t>(em.nodes[i])];
+                const auto& b = nodes.p[static_cast<size_t>(em.nodes[i + 1])];
+                const double l = std::sqrt(std::pow(a[0] - b[0], 2) + std::pow(a[1] - b[1], 2) + std::pow(a[2] - b[2], 2));
+                lengths.push_back(l);
+                targets.push_back(edge_point_size(k, sizes, e, 0.5 * (em.t[i] + em.t[i + 1])));
+                total += l;
+            }
+            // Exempt: an edge shorter than h (one segment), and an edge that had
+            // to take more segments than its size asks for (closed, or in a
+            // loop that needed 3 nodes).
+            if ((em.nodes.size() == 2 && total < targets[0]) || em.forced) {
+                ++short_edges;
+                continue;
+            }
+            for (size_t i = 0; i < lengths.size(); ++i) {
+                ++segments;
+                const double r = lengths[i] / targets[i];
+                const bool ok = r >= 1 / std::sqrt(2.0) * 0.97 && r <= std::sqrt(2.0) * 1.03;
+                in_band += ok;
+                if (!ok) UNSCOPED_INFO("edge " << e << " segment " << i << " of " << lengths.size() << ": length " << lengths[i] << ", target " << targets[i]);
+            }
+        }
+        INFO(file.filename().string() << ": " << in_band << " of " << segments << " segments in band");
+        CHECK(in_band >= segments * 0.97);
+
+        // Faces: shared nodes, pcurves landing on the nodes, valid initial meshes.
+        size_t faces_ok = 0, triangles = 0;
+        for (int f = 0; f < k.count(CAPMESH_FACE); ++f) {
+            INFO(file.filename().string() << " face " << f);
+            const FaceBoundary b = unfold_face_boundary(k, f, edges);
+            std::set<int> used;
+            for (const auto& loop : b.loops)
+                for (const auto& n : loop) {
+                    used.insert(n.node);
+                    capmesh_surface_eval s{};
+                    model->k().eval_face(model->model(), f, n.uv, 0, &s);
+                    const auto& p = nodes.p[static_cast<size_t>(n.node)];
+                    double tol = 0;
+                    model->k().tolerance(model->model(), {CAPMESH_FACE, f}, &tol);
+                    tol = std::max(tol, k.info().tolerance);  // vertices and edges may be looser than faces
+                    const double gap = std::sqrt(std::pow(s.p[0] - p[0], 2) + std::pow(s.p[1] - p[1], 2) + std::pow(s.p[2] - p[2], 2));
+                    CHECK(gap <= 10 * tol + 1e-6 * diag);
+                }
+            // Every interior node of every edge of the face is on its boundary: the faces share them.
+            for (int co : k.adjacent(CAPMESH_FACE, f, CAPMESH_COEDGE)) {
+                const EdgeMesh& em = edges[static_cast<size_t>(k.coedge(co).edge)];
+                for (size_t i = 1; i + 1 < em.nodes.size(); ++i) CHECK(used.count(em.nodes[i]) == 1);
+            }
+            const FaceMesh fm = initial_face_mesh(k, f, b, nodes, sizes, gradation);
+            const auto problems = check_mesh(fm.uv);
+            INFO((problems.empty() ? std::string("valid") : problems.front()));
+            CHECK(problems.empty());
+            faces_ok += problems.empty();
+            triangles += static_cast<size_t>(fm.uv.triangle_count());
+        }
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        WARN(file.filename().string() << ": " << k.count(CAPMESH_FACE) << " faces, " << faces_ok << " valid initial meshes, "
+                                      << triangles << " triangles, " << segments << " edge segments (" << in_band
+                                      << " in band, " << short_edges << " short edges), " << seconds << " s");
+    }
+}
