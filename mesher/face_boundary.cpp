@@ -1,14 +1,97 @@
 #include "face_boundary.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
 namespace capmesh::mesher {
 
-FaceBoundary unfold_face_boundary(const KernelView& k, int face, const std::vector<EdgeMesh>& edges) {
+namespace {
+
+// How far a loop fails to close in uv: the end of its last coedge minus its first node.
+std::array<double, 2> closing_gap(const KernelView& k, const std::vector<int>& coedges, const std::vector<EdgeMesh>& edges,
+                                  const BoundaryNode& first) {
+    const auto ci = k.coedge(coedges.back());
+    const EdgeMesh& em = edges[static_cast<size_t>(ci.edge)];
+    capmesh_pcurve_eval pc{};
+    k.kernel().eval_pcurve(k.model(), coedges.back(), ci.sense > 0 ? em.t.back() : em.t.front(), 0, &pc);
+    return {pc.uv[0] - first.uv[0], pc.uv[1] - first.uv[1]};
+}
+
+// Joins two loops that are open by +period and -period in direction `dir`
+// with a cut from loop a's first node to the nearest node of loop b.
+std::vector<BoundaryNode> cut_and_join(const KernelView& k, int face, std::vector<BoundaryNode> a,
+                                       std::vector<BoundaryNode> b, int dir, double gap_a, NodeTable& nodes,
+                                       const UvSize& size) {
+    const double period = std::abs(gap_a);
+    const BoundaryNode A = a.front();
+    // B: the node of b nearest to A in the periodic direction (modulo the period).
+    size_t best = 0;
+    double best_d = 1e300;
+    for (size_t i = 0; i < b.size(); ++i) {
+        double d = b[i].uv[dir] - A.uv[dir];
+        d -= period * std::round(d / period);
+        if (std::abs(d) < best_d) {
+            best_d = std::abs(d);
+            best = i;
+        }
+    }
+    std::rotate(b.begin(), b.begin() + static_cast<long>(best), b.end());
+    // A' closes loop a; shift b so that it starts next to A'.
+    BoundaryNode A2 = A;
+    A2.uv[dir] += gap_a;
+    const double shift = period * std::round((A2.uv[dir] - b.front().uv[dir]) / period);
+    for (auto& n : b) n.uv[dir] += shift;
+    BoundaryNode B2 = b.front();
+    B2.uv[dir] -= gap_a;  // b runs the other way round: it closes one period back
+    // The cut A' -> b.front(): nodes on the straight uv segment, spaced by the size.
+    auto segment_nodes = [&](const BoundaryNode& from, const BoundaryNode& to) {
+        double length = 0;
+        const int probes = 16;
+        std::array<double, 3> prev{};
+        for (int i = 0; i <= probes; ++i) {
+            const double f = double(i) / probes;
+            const double uv[2] = {from.uv[0] + f * (to.uv[0] - from.uv[0]), from.uv[1] + f * (to.uv[1] - from.uv[1])};
+            capmesh_surface_eval s{};
+            k.kernel().eval_face(k.model(), face, uv, 0, &s);
+            if (i > 0) length += std::sqrt(std::pow(s.p[0] - prev[0], 2) + std::pow(s.p[1] - prev[1], 2) + std::pow(s.p[2] - prev[2], 2));
+            prev = {s.p[0], s.p[1], s.p[2]};
+        }
+        const double mid[2] = {0.5 * (from.uv[0] + to.uv[0]), 0.5 * (from.uv[1] + to.uv[1])};
+        return std::max(1, static_cast<int>(std::lround(length / size(mid))));
+    };
+    const int pieces = segment_nodes(A2, b.front());
+    std::vector<BoundaryNode> cut;  // interior nodes, from A' to b.front()
+    for (int q = 1; q < pieces; ++q) {
+        const double f = double(q) / pieces;
+        BoundaryNode n{-1, {A2.uv[0] + f * (b.front().uv[0] - A2.uv[0]), A2.uv[1] + f * (b.front().uv[1] - A2.uv[1])}, -1, 0};
+        capmesh_surface_eval s{};
+        k.kernel().eval_face(k.model(), face, n.uv, 0, &s);
+        n.node = nodes.add({s.p[0], s.p[1], s.p[2]}, CAPMESH_FACE, face, 0);
+        cut.push_back(n);
+    }
+    std::vector<BoundaryNode> joined = a;
+    joined.push_back(A2);
+    joined.insert(joined.end(), cut.begin(), cut.end());
+    joined.insert(joined.end(), b.begin(), b.end());
+    joined.push_back(B2);
+    // Back along the cut, one period over: the same nodes, the other copy.
+    for (auto it = cut.rbegin(); it != cut.rend(); ++it) {
+        BoundaryNode n = *it;
+        n.uv[dir] -= gap_a;
+        joined.push_back(n);
+    }
+    return joined;
+}
+
+}  // namespace
+
+FaceBoundary unfold_face_boundary(const KernelView& k, int face, const std::vector<EdgeMesh>& edges, NodeTable& node_table,
+                                  const UvSize& size) {
     const capmesh_kernel& K = k.kernel();
     FaceBoundary b;
+    std::vector<std::array<double, 2>> gaps;
     for (int loop : k.adjacent(CAPMESH_FACE, face, CAPMESH_LOOP)) {
         const auto coedges = k.adjacent(CAPMESH_LOOP, loop, CAPMESH_COEDGE);
         std::vector<BoundaryNode> nodes;
@@ -61,11 +144,41 @@ FaceBoundary unfold_face_boundary(const KernelView& k, int face, const std::vect
             }
             nodes = std::move(filled);
         }
-        if (nodes.size() < 3)
-            throw BoundaryError("face " + std::to_string(face) + ": loop " + std::to_string(loop) + " has only " +
-                                std::to_string(nodes.size()) + " boundary nodes");
+        gaps.push_back(nodes.empty() ? std::array<double, 2>{0, 0} : closing_gap(k, coedges, edges, nodes.front()));
         b.loops.push_back(std::move(nodes));
     }
+    // Loops that close only up to a period: cut the face.
+    const auto fi = k.face(face);
+    std::vector<size_t> open;
+    int dir = -1;
+    // A loop is open when it misses closing by a period; a gap of the order
+    // of the tolerance (common in IGES) is not an opening.
+    for (size_t l = 0; l < gaps.size(); ++l) {
+        for (int d = 0; d < 2; ++d) {
+            const bool periodic = d == 0 ? fi.periodic_u : fi.periodic_v;
+            const double period = d == 0 ? fi.period_u : fi.period_v;
+            if (periodic && period > 0 && std::abs(std::abs(gaps[l][static_cast<size_t>(d)]) - period) <= 1e-3 * period) {
+                open.push_back(l);
+                dir = d;
+                break;
+            }
+        }
+    }
+    if (!open.empty()) {
+        if (open.size() != 2 || dir < 0 ||
+            gaps[open[0]][static_cast<size_t>(dir)] * gaps[open[1]][static_cast<size_t>(dir)] >= 0)
+            throw BoundaryError("face " + std::to_string(face) + " is closed without a seam edge and " +
+                                std::to_string(open.size()) +
+                                " of its loops close only up to a period: only a band between two loops can be cut");
+        auto joined = cut_and_join(k, face, b.loops[open[0]], b.loops[open[1]], dir,
+                                   gaps[open[0]][static_cast<size_t>(dir)], node_table, size);
+        b.loops.erase(b.loops.begin() + static_cast<long>(open[1]));
+        b.loops[open[0]] = std::move(joined);
+    }
+    for (size_t l = 0; l < b.loops.size(); ++l)
+        if (b.loops[l].size() < 3)
+            throw BoundaryError("face " + std::to_string(face) + ": loop " + std::to_string(l) + " has only " +
+                                std::to_string(b.loops[l].size()) + " boundary nodes");
     if (b.loops.empty()) throw BoundaryError("face " + std::to_string(face) + " has no loop");
     return b;
 }

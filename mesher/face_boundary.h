@@ -6,6 +6,7 @@
 
 #include "edge_discretization.h"
 
+#include <functional>
 #include <stdexcept>
 #include <vector>
 
@@ -27,6 +28,15 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-FaceBoundary unfold_face_boundary(const KernelView& k, int face, const std::vector<EdgeMesh>& edges);
+// The size at a uv point of the face, for the nodes of a cut.
+using UvSize = std::function<double(const double uv[2])>;
+
+// A face closed in u (or v) without a seam edge has two loops that close in
+// uv only up to a period (a band between two circles). Such a face is cut:
+// a straight uv segment joins the two loops, its new face nodes appear twice,
+// one period apart, exactly like a seam, and the two loops become one.
+// Other seamless configurations are refused with a BoundaryError.
+FaceBoundary unfold_face_boundary(const KernelView& k, int face, const std::vector<EdgeMesh>& edges, NodeTable& nodes,
+                                  const UvSize& size);
 
 }  // namespace capmesh::mesher

@@ -140,6 +140,15 @@ MaybeProblem finalize_model(Model& m) {
         Face& face = m.faces[f];
         const std::string at = "/faces" + idx(f);
         if (auto p = face.surface.validate()) return problem(at + "/surface" + p->where, p->what);
+        {
+            // Closed directions: the surface meets itself across the parameter domain.
+            const NurbsSurface& s = face.surface;
+            bool cu = true, cv = true;
+            for (int j = 0; j < s.nv(); ++j) cu = cu && distance(s.pole(0, j), s.pole(s.nu() - 1, j)) <= tol;
+            for (int i = 0; i < s.nu(); ++i) cv = cv && distance(s.pole(i, 0), s.pole(i, s.nv() - 1)) <= tol;
+            face.closed_u = s.u_knots().periodic() || cu;
+            face.closed_v = s.v_knots().periodic() || cv;
+        }
         if (face.loops.empty()) return problem(at + "/loops", "a face needs at least one loop");
         const KnotVector &ku = face.surface.u_knots(), &kv = face.surface.v_knots();
         double box[4] = {1e300, -1e300, 1e300, -1e300};
@@ -186,7 +195,11 @@ MaybeProblem finalize_model(Model& m) {
                 const Edge &ea = m.edges[static_cast<size_t>(a.edge)], &eb = m.edges[static_cast<size_t>(b.edge)];
                 const Vec2 end = a.pcurve.point(a.sense > 0 ? ea.t1 : ea.t0);
                 const Vec2 start = b.pcurve.point(b.sense > 0 ? eb.t0 : eb.t1);
-                const double gap = distance(end, start);
+                // On a closed surface a loop may close up to a period (no seam edge).
+                Vec2 d = start - end;
+                if (face.closed_u) d[0] -= ku.period() * std::round(d[0] / ku.period());
+                if (face.closed_v) d[1] -= kv.period() * std::round(d[1] / kv.period());
+                const double gap = norm(d);
                 if (gap > 1e-7 * extent)
                     return problem(ptr.of[static_cast<size_t>(loop.coedges[k])],
                                    "the loop is open: this coedge ends at (" + fmt(end[0]) + ", " + fmt(end[1]) +
@@ -259,16 +272,6 @@ MaybeProblem finalize_model(Model& m) {
                 return problem("/regions" + idx(r) + "/shells" + idx(k), "shell " + std::to_string(s) + " does not exist");
             m.shells[static_cast<size_t>(s)].region = static_cast<int>(r);
         }
-
-    // Closed directions: the surface meets itself across the parameter domain.
-    for (auto& face : m.faces) {
-        const NurbsSurface& s = face.surface;
-        bool cu = true, cv = true;
-        for (int j = 0; j < s.nv(); ++j) cu = cu && distance(s.pole(0, j), s.pole(s.nu() - 1, j)) <= tol;
-        for (int i = 0; i < s.nu(); ++i) cv = cv && distance(s.pole(i, 0), s.pole(i, s.nv() - 1)) <= tol;
-        face.closed_u = s.u_knots().periodic() || cu;
-        face.closed_v = s.v_knots().periodic() || cv;
-    }
 
     // Singularities the kernel can state exactly.
     for (size_t f = 0; f < m.faces.size(); ++f) {

@@ -95,7 +95,8 @@ TEST_CASE("edges, boundaries and initial meshes of every model, at h = diagonal 
         size_t faces_ok = 0, triangles = 0;
         for (int f = 0; f < k.count(CAPMESH_FACE); ++f) {
             INFO(file.filename().string() << " face " << f);
-            const FaceBoundary b = unfold_face_boundary(k, f, edges);
+            const FaceBoundary b = unfold_face_boundary(
+                k, f, edges, nodes, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, f, uv); });
             std::set<int> used;
             for (const auto& loop : b.loops)
                 for (const auto& n : loop) {
@@ -126,4 +127,74 @@ TEST_CASE("edges, boundaries and initial meshes of every model, at h = diagonal 
                                       << triangles << " triangles, " << segments << " edge segments (" << in_band
                                       << " in band, " << short_edges << " short edges), " << seconds << " s");
     }
+}
+
+#include "model_builder.h"
+#include "model_io.h"
+
+#include <nlohmann/json.hpp>
+
+TEST_CASE("a periodic face without a seam edge is cut into one loop", "[smoke][mesher]") {
+    using namespace capmesh::nurbs;
+    // A tube periodic in u (uniform cubic, 8 poles wrapped by 3), between two circles.
+    std::vector<Vec3> ring;
+    for (int i = 0; i < 8; ++i) ring.push_back({{std::cos(i * M_PI / 4), std::sin(i * M_PI / 4), 0}});
+    for (int i = 0; i < 3; ++i) ring.push_back(ring[static_cast<size_t>(i)]);
+    std::vector<double> uk;
+    for (int i = 0; i < 15; ++i) uk.push_back(i - 3.0);  // domain [0, 8]
+    const KnotVector ku(3, uk, 11, true), kv(1, {0, 0, 1, 1}, 2, false);
+    std::vector<Vec3> poles;
+    for (const auto& p : ring) {
+        poles.push_back(p);
+        poles.push_back(p + Vec3{{0, 0, 1}});
+    }
+    const NurbsSurface tube(ku, kv, poles);
+    auto lifted = [&](double z) {
+        std::vector<Vec3> r = ring;
+        for (auto& p : r) p[2] = z;
+        return Curve3(ku, r);
+    };
+    ModelBuilder b;
+    const int bottom = b.edge(lifted(0), "bottom"), top = b.edge(lifted(1), "top");
+    auto line = [&](double v0, double v1) { return line_pcurve({{0, v0}}, {{8, v1}}, 0, 8); };
+    b.face(tube, 1, {{{bottom, 1, line(0, 0)}}, {{top, -1, line(1, 1)}}}, "band");
+    const std::string text = write_model(b.finish()).dump();
+
+    host::HostServices services;
+    host::PluginRegistry registry(services.table());
+    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
+    const auto* nurbs = registry.find("nurbs", CAPMESH_PLUGIN_KERNEL);
+    REQUIRE(nurbs);
+    capmesh_model* m = nullptr;
+    REQUIRE(nurbs->kernel->load_memory(text.data(), text.size(), "band", nullptr, &m) == CAPMESH_OK);
+    const KernelView k(*nurbs->kernel, m);
+    REQUIRE(k.face(0).periodic_u);
+    CHECK(k.count(CAPMESH_EDGE) == 2);  // no seam edge
+
+    SizeOptions options;
+    options.h = 0.2;
+    const SizeField sizes(options, 3);
+    Gradation gradation(0, 0.2);
+    NodeTable nodes;
+    const auto edges = discretize_edges(k, sizes, gradation, nodes);
+    const size_t edge_nodes = nodes.p.size();
+    const FaceBoundary fb =
+        unfold_face_boundary(k, 0, edges, nodes, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, 0, uv); });
+    REQUIRE(fb.loops.size() == 1);
+    // The cut's nodes are new face nodes, each on the boundary twice, one period apart in u.
+    REQUIRE(nodes.p.size() > edge_nodes);
+    for (size_t id = edge_nodes; id < nodes.p.size(); ++id) {
+        std::vector<double> us;
+        for (const auto& n : fb.loops[0])
+            if (n.node == static_cast<int>(id)) us.push_back(n.uv[0]);
+        REQUIRE(us.size() == 2);
+        CHECK(std::abs(us[0] - us[1]) == Approx(8.0));
+        CHECK(nodes.dim[id] == CAPMESH_FACE);
+    }
+    const FaceMesh fm = initial_face_mesh(k, 0, fb, nodes, sizes, gradation);
+    const auto problems = check_mesh(fm.uv);
+    INFO((problems.empty() ? "" : problems.front()));
+    CHECK(problems.empty());
+    CHECK(fm.uv.triangle_count() > 100);
+    nurbs->kernel->release_model(m);
 }
