@@ -56,6 +56,7 @@ if(CAPMESH_WITH_OCC)
   add_subdirectory(kernels/occ)
 endif()
 add_subdirectory(mesher)
+add_subdirectory(plugins/afront)
 add_subdirectory(host)
 
 if(CAPMESH_BUILD_TESTS)

@@ -12,6 +12,9 @@ add_library(capmesh_host STATIC
   host_services.cpp
   atomic_file.cpp
   model_loader.cpp
+  mesh_data.cpp
+  mesh_quality.cpp
+  writers/msh41_writer.cpp
   kernel_conformance.cpp)
 target_include_directories(capmesh_host PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
@@ -27,6 +30,7 @@ add_executable(capmesh
   cli/plugins_command.cpp
   cli/make_model_command.cpp
   cli/inspect_command.cpp
-  cli/check_kernel_command.cpp)
+  cli/check_kernel_command.cpp
+  cli/mesh_command.cpp)
 target_link_libraries(capmesh PRIVATE capmesh_host CLI11::CLI11 capmesh_warnings)
 install(TARGETS capmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -12,7 +12,9 @@ add_library(capmesh_mesher STATIC
   gradation.cpp
   edge_discretization.cpp
   face_boundary.cpp
-  initial_mesh.cpp)
+  initial_mesh.cpp
+  optimize_3d.cpp
+  surface_mesher.cpp)
 target_include_directories(capmesh_mesher PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(capmesh_mesher PUBLIC capmesh_api PRIVATE Eigen3::Eigen capmesh_warnings)

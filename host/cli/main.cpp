@@ -5,6 +5,7 @@
 #include "check_kernel_command.h"
 #include "inspect_command.h"
 #include "make_model_command.h"
+#include "mesh_command.h"
 #include "plugins_command.h"
 
 #include <capmesh/common.h>
@@ -73,8 +74,17 @@ int main(int argc, char** argv) {
     check->add_option("--kernel-options", kernel_options, "Kernel options as a JSON object");
     check->add_flag("--json", check_json, "Print JSON");
 
+    MeshCommandOptions mesh_options;
+    auto* mesh = app.add_subcommand("mesh", "Mesh a model file and write Gmsh MSH 4.1");
+    mesh->add_option("model", mesh_options.model, "The model file")->required();
+    mesh->add_option("-o,--output", mesh_options.output, "The mesh file to write (.msh)")->required();
+    mesh->add_option("--size", mesh_options.size, "Target element size (default: bounding-box diagonal / 50)");
+    mesh->add_option("--threads", mesh_options.threads, "Threads for meshing faces")->capture_default_str();
+    mesh->add_option("--kernel", mesh_options.kernel, "Kernel id or name (default: by the file's extension)");
+    mesh->add_option("--kernel-options", mesh_options.kernel_options, "Kernel options as a JSON object");
+    mesh->add_option("--mesher", mesh_options.mesher, "Mesher id or name")->capture_default_str();
+
     const char* later[][2] = {
-        {"mesh", "Mesh a model file"},
         {"run", "Run a JSON job file"},
         {"validate", "Check a job file without meshing"},
         {"picture-uv", "Draw a face's parametric-plane mesh"},
@@ -124,6 +134,10 @@ int main(int argc, char** argv) {
                 std::cerr << "capmesh: " << e.what() << "\n";
                 return e.exit_code;
             }
+        }
+        if (mesh->parsed()) {
+            auto registry = load_plugins(global, services);
+            return run_mesh(*registry, mesh_options, services.table());
         }
         if (check->parsed()) {
             auto registry = load_plugins(global, services);

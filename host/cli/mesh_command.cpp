@@ -1,0 +1,94 @@
+#include "mesh_command.h"
+
+#include "atomic_file.h"
+#include "exit_codes.h"
+#include "mesh_data.h"
+#include "mesh_quality.h"
+#include "model_loader.h"
+#include "writers/msh41_writer.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+namespace capmesh::host {
+
+int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& o, const capmesh_host* host) {
+    namespace fs = std::filesystem;
+    if (o.output.empty()) {
+        std::cerr << "capmesh: mesh: give the output file with -o FILE\n";
+        return kExitBadInput;
+    }
+    if (fs::path(o.output).extension() != ".msh") {
+        std::cerr << "capmesh: mesh: " << o.output << ": only .msh (Gmsh MSH 4.1) is written so far\n";
+        return kExitBadInput;
+    }
+    std::error_code ec;
+    if (fs::exists(o.output, ec) && fs::equivalent(o.output, o.model, ec)) {
+        std::cerr << "capmesh: mesh: the output " << o.output << " is the input model\n";
+        return kExitBadInput;
+    }
+    const LoadedPlugin* mesher = registry.find(o.mesher, CAPMESH_PLUGIN_MESHER);
+    if (!mesher) {
+        std::cerr << "capmesh: mesh: no mesher plugin '" << o.mesher << "' is loaded (see capmesh plugins)\n";
+        return kExitPluginError;
+    }
+    std::unique_ptr<LoadedModel> model;
+    try {
+        model = load_model(registry, o.model, o.kernel, o.kernel_options);
+    } catch (const LoadError& e) {
+        std::cerr << "capmesh: " << e.what() << "\n";
+        return e.exit_code;
+    }
+    nlohmann::json params = nlohmann::json::object();
+    if (o.size > 0) params["size"] = o.size;
+    const std::string params_text = params.dump();
+    MeshData data;
+    const capmesh_mesh_sink sink = make_sink(data);
+    capmesh_mesh_request request{};
+    request.struct_size = sizeof request;
+    request.kernel = &model->k();
+    request.model = model->model();
+    request.parameters_json = params_text.c_str();
+    request.host = host;
+    request.threads = std::max(1, o.threads);
+    char message[1024] = "";
+    const auto start = std::chrono::steady_clock::now();
+    const capmesh_status status = mesher->mesher->mesh(&request, &sink, message, sizeof message);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (status == CAPMESH_CANCELLED) {
+        std::cerr << "capmesh: mesh: interrupted; nothing written\n";
+        return kExitInterrupted;
+    }
+    if (!CAPMESH_SUCCEEDED(status)) {
+        std::cerr << "capmesh: mesh: " << o.model << ": " << message << "\n";
+        return status == CAPMESH_BAD_INPUT ? kExitBadInput : kExitMeshingFailed;
+    }
+    ModelCounts counts;
+    int32_t n = 0;
+    model->k().count(model->model(), CAPMESH_VERTEX, &n);
+    counts.vertices = n;
+    model->k().count(model->model(), CAPMESH_EDGE, &n);
+    counts.edges = n;
+    model->k().count(model->model(), CAPMESH_FACE, &n);
+    counts.faces = n;
+    try {
+        write_file_atomically(o.output, write_msh41(data, counts));
+    } catch (const std::exception& e) {
+        std::cerr << "capmesh: mesh: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+    const MeshQuality q = measure(data, model->k(), model->model());
+    std::printf("%s: %zu triangles, %zu nodes in %.3f s; min angle %.2f deg, gamma mean %.4f min %.4f; %zu inverted, %zu open edges\n",
+                o.output.c_str(), q.triangles, q.nodes, seconds, q.min_angle_deg, q.gamma_mean, q.gamma_min, q.inverted,
+                q.open_edges);
+    if (status == CAPMESH_DEGRADED) {
+        std::cerr << "capmesh: mesh: degraded: " << message << "\n";
+        return kExitDegraded;
+    }
+    return kExitOk;
+}
+
+}  // namespace capmesh::host

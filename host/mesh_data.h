@@ -1,0 +1,20 @@
+// A surface mesh as the host receives it from a mesher plugin, and the sink
+// that collects it.
+#pragma once
+
+#include <capmesh/mesher.h>
+
+#include <vector>
+
+namespace capmesh::host {
+
+struct MeshData {
+    std::vector<capmesh_node> nodes;          // indexed by position; ids are checked to be 0..n-1
+    std::vector<capmesh_triangle> triangles;
+    std::vector<capmesh_segment> segments;
+};
+
+// A sink writing into `data` (which must outlive the mesh call).
+capmesh_mesh_sink make_sink(MeshData& data);
+
+}  // namespace capmesh::host

@@ -1,0 +1,110 @@
+#include "optimize_3d.h"
+
+#include "predicates.h"
+#include "quality.h"
+
+#include <algorithm>
+
+namespace capmesh::mesher {
+
+namespace {
+
+P3 at(const FaceMesh& m, int v) { return m.xyz[static_cast<size_t>(v)]; }
+
+double tri_quality(const FaceMesh& m, int a, int b, int c) { return gamma_quality(at(m, a), at(m, b), at(m, c)); }
+
+}  // namespace
+
+bool agrees_with_surface(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
+    const double uv[2] = {(m.uv.uv(a)[0] + m.uv.uv(b)[0] + m.uv.uv(c)[0]) / 3, (m.uv.uv(a)[1] + m.uv.uv(b)[1] + m.uv.uv(c)[1]) / 3};
+    double n[3];
+    if (!CAPMESH_SUCCEEDED(k.kernel().face_normal(k.model(), m.face, uv, n))) return true;  // no normal to compare with
+    const P3 t = cross(sub(at(m, b), at(m, a)), sub(at(m, c), at(m, a)));
+    // uv counter-clockwise is du x dv; the outward normal carries the sense.
+    const double sense = k.face(m.face).sense;
+    return sense * (t[0] * n[0] + t[1] * n[1] + t[2] * n[2]) > 0;
+}
+
+OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
+    OptimizeStats stats;
+    const capmesh_kernel& K = k.kernel();
+    TriMesh& t = m.uv;
+    for (int pass = 0; pass < passes; ++pass) {
+        int changed = 0;
+        // Swaps: improve the worse of the two triangles sharing an edge.
+        for (int s = 0; s < t.triangle_slots(); ++s) {
+            for (int i = 0; i < 3; ++i) {
+                if (!t.alive(s)) break;
+                const auto x = t.tri(s);
+                const int n = x.nb[static_cast<size_t>(i)];
+                if (n == TriMesh::kNone || n < s) continue;
+                const int c = x.v[static_cast<size_t>(i)], a = x.v[static_cast<size_t>((i + 1) % 3)],
+                          b = x.v[static_cast<size_t>((i + 2) % 3)];
+                if (t.constrained(a, b)) continue;
+                const int j = t.edge_index(n, b, a);
+                const int d = t.tri(n).v[static_cast<size_t>(j)];
+                const double before = std::min(tri_quality(m, c, a, b), tri_quality(m, d, b, a));
+                const double after = std::min(tri_quality(m, c, a, d), tri_quality(m, c, d, b));
+                if (after <= before * 1.001) continue;
+                if (orient2d(t.uv(c), t.uv(a), t.uv(d)) <= 0 || orient2d(t.uv(c), t.uv(d), t.uv(b)) <= 0) continue;
+                if (!agrees_with_surface(k, m, c, a, d) || !agrees_with_surface(k, m, c, d, b)) continue;
+                if (t.swap(s, i)) {
+                    ++stats.swaps;
+                    ++changed;
+                }
+            }
+        }
+        // Smoothing of interior vertices towards the 3D centroid of their ring.
+        for (int v = 0; v < t.vertex_count(); ++v) {
+            if (m.node[static_cast<size_t>(v)] >= 0 || t.vertex_triangle(v) == TriMesh::kNone) continue;
+            const auto ring = t.ring(v);
+            P3 centre{0, 0, 0};
+            int count = 0;
+            double worst = 1;
+            bool closed = true;
+            for (int s : ring) {
+                const auto& x = t.tri(s);
+                worst = std::min(worst, tri_quality(m, x.v[0], x.v[1], x.v[2]));
+                for (int i = 0; i < 3; ++i) {
+                    if (x.v[static_cast<size_t>(i)] == v) {
+                        // The edges through v must all be interior (v is inside the face).
+                        closed = closed && x.nb[static_cast<size_t>((i + 1) % 3)] != TriMesh::kNone &&
+                                 x.nb[static_cast<size_t>((i + 2) % 3)] != TriMesh::kNone;
+                        continue;
+                    }
+                    const P3 p = at(m, x.v[static_cast<size_t>(i)]);
+                    for (int c = 0; c < 3; ++c) centre[static_cast<size_t>(c)] += p[static_cast<size_t>(c)];
+                    ++count;
+                }
+            }
+            if (!closed || count == 0) continue;
+            for (auto& c : centre) c /= count;
+            capmesh_face_projection pr{};
+            const double seed[2] = {t.uv(v)[0], t.uv(v)[1]};
+            if (!CAPMESH_SUCCEEDED(K.project_face(k.model(), m.face, centre.data(), seed, &pr))) continue;
+            const double old_uv[2] = {seed[0], seed[1]};
+            const P3 old_p = at(m, v);
+            t.move_vertex(v, pr.uv[0], pr.uv[1]);
+            m.xyz[static_cast<size_t>(v)] = {pr.p[0], pr.p[1], pr.p[2]};
+            double after = 1;
+            bool valid = true;
+            for (int s : ring) {
+                const auto& x = t.tri(s);
+                valid = valid && orient2d(t.uv(x.v[0]), t.uv(x.v[1]), t.uv(x.v[2])) > 0 &&
+                        agrees_with_surface(k, m, x.v[0], x.v[1], x.v[2]);
+                after = std::min(after, tri_quality(m, x.v[0], x.v[1], x.v[2]));
+            }
+            if (!valid || after < worst) {
+                t.move_vertex(v, old_uv[0], old_uv[1]);
+                m.xyz[static_cast<size_t>(v)] = old_p;
+            } else {
+                ++stats.moves;
+                ++changed;
+            }
+        }
+        if (changed == 0) break;
+    }
+    return stats;
+}
+
+}  // namespace capmesh::mesher

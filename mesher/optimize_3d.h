@@ -1,0 +1,23 @@
+// Optimization of a face mesh evaluated in 3D (paper §3.2): edge swaps that
+// raise the worse quality of the two triangles, and smoothing that moves an
+// interior vertex towards the 3D centroid of its neighbours, projected back
+// onto the surface. Both keep the parametric mesh valid (the operators check
+// orient2d) and never turn a triangle against the surface normal.
+#pragma once
+
+#include "initial_mesh.h"
+#include "kernel_view.h"
+
+namespace capmesh::mesher {
+
+struct OptimizeStats {
+    int swaps = 0, moves = 0;
+};
+
+OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& mesh, int passes = 4);
+
+// True when the 3D triangle (a, b, c) of a face, as ordered in uv, faces the
+// same way as the surface's outward normal at its uv centroid.
+bool agrees_with_surface(const KernelView& k, const FaceMesh& mesh, int a, int b, int c);
+
+}  // namespace capmesh::mesher

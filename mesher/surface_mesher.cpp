@@ -1,0 +1,154 @@
+#include "surface_mesher.h"
+
+#include "face_boundary.h"
+#include "initial_mesh.h"
+#include "mesh_checker.h"
+#include "optimize_3d.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+namespace capmesh::mesher {
+
+namespace {
+
+struct FaceOutput {
+    FaceResult result;
+    std::vector<std::array<double, 3>> new_points;  // interior nodes, face-local numbering
+    std::vector<std::array<double, 2>> new_uv;
+    std::vector<std::array<int, 3>> triangles;      // >= 0: shared node id; < 0: -(1 + local index)
+};
+
+FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>& edges, const NodeTable& shared,
+                     const SizeField& sizes, const Gradation& gradation, int passes) {
+    FaceOutput out;
+    out.result.face = face;
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        // Cut nodes go into a face-local copy of the table, then become interior nodes.
+        NodeTable local = shared;
+        const size_t shared_count = local.p.size();
+        const FaceBoundary boundary = unfold_face_boundary(
+            k, face, edges, local, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, face, uv); });
+        FaceMesh fm = initial_face_mesh(k, face, boundary, local, sizes, gradation);
+        optimize_face_mesh(k, fm, passes);
+        const auto problems = check_mesh(fm.uv);
+        if (!problems.empty()) throw std::runtime_error("invalid parametric mesh: " + problems.front());
+        // Interior vertices and cut nodes become face nodes, numbered locally;
+        // the two uv copies of a cut node share one.
+        std::vector<int> local_of(static_cast<size_t>(fm.uv.vertex_count()), 0);
+        std::vector<int> by_cut_node(local.p.size() - shared_count, 0);
+        for (int v = 0; v < fm.uv.vertex_count(); ++v) {
+            const int node = fm.node[static_cast<size_t>(v)];
+            if (fm.uv.vertex_triangle(v) == TriMesh::kNone) continue;  // collapsed away, or a box corner
+            if (node >= 0 && static_cast<size_t>(node) < shared_count) {
+                local_of[static_cast<size_t>(v)] = node;
+                continue;
+            }
+            if (node >= 0) {
+                int& first = by_cut_node[static_cast<size_t>(node) - shared_count];
+                if (first != 0) {
+                    local_of[static_cast<size_t>(v)] = first;
+                    continue;
+                }
+                first = -1 - static_cast<int>(out.new_points.size());
+            }
+            local_of[static_cast<size_t>(v)] = -1 - static_cast<int>(out.new_points.size());
+            out.new_points.push_back(node >= 0 ? local.p[static_cast<size_t>(node)] : fm.xyz[static_cast<size_t>(v)]);
+            out.new_uv.push_back({fm.uv.uv(v)[0], fm.uv.uv(v)[1]});
+        }
+        const int sense = k.face(face).sense;
+        for (int t = 0; t < fm.uv.triangle_slots(); ++t) {
+            if (!fm.uv.alive(t)) continue;
+            const auto& x = fm.uv.tri(t);
+            std::array<int, 3> tri = {local_of[static_cast<size_t>(x.v[0])], local_of[static_cast<size_t>(x.v[1])],
+                                      local_of[static_cast<size_t>(x.v[2])]};
+            if (sense < 0) std::swap(tri[1], tri[2]);  // counter-clockwise seen from the outward normal
+            // A triangle on a degenerate edge has two uv copies of the pole
+            // node: it has no area in 3D and is not part of the surface mesh.
+            if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
+            out.triangles.push_back(tri);
+        }
+        out.result.ok = true;
+        out.result.triangles = static_cast<int>(out.triangles.size());
+    } catch (const std::exception& e) {
+        out.result.error = e.what();
+        out.triangles.clear();
+        out.new_points.clear();
+    }
+    out.result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return out;
+}
+
+}  // namespace
+
+SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCallbacks& cb) {
+    const auto info = k.info();
+    const double diag = std::sqrt(std::pow(info.bbox[3] - info.bbox[0], 2) + std::pow(info.bbox[4] - info.bbox[1], 2) +
+                                  std::pow(info.bbox[5] - info.bbox[2], 2));
+    const SizeField sizes(o.sizes, diag);
+    Gradation gradation(o.sizes.gradation, sizes.h());
+    SurfaceMesh out;
+    out.h = sizes.h();
+    if (cb.progress) cb.progress(0.0, "meshing edges");
+    const auto edges = discretize_edges(k, sizes, gradation, out.nodes);
+    for (size_t e = 0; e < edges.size(); ++e)
+        for (size_t i = 0; i + 1 < edges[e].nodes.size(); ++i) {
+            if (edges[e].degenerate) break;
+            out.segments.push_back({edges[e].nodes[i], edges[e].nodes[i + 1]});
+            out.segment_edge.push_back(static_cast<int>(e));
+        }
+
+    std::vector<int> faces = o.faces;
+    if (faces.empty())
+        for (int f = 0; f < k.count(CAPMESH_FACE); ++f) faces.push_back(f);
+    std::vector<FaceOutput> results(faces.size());
+    std::atomic<size_t> next{0}, done{0};
+    std::mutex progress_mutex;
+    auto worker = [&] {
+        for (size_t i = next++; i < faces.size(); i = next++) {
+            if (cb.cancelled && cb.cancelled()) return;
+            results[i] = mesh_face(k, faces[i], edges, out.nodes, sizes, gradation, o.optimize_passes);
+            const size_t finished = ++done;
+            if (cb.progress) {
+                std::lock_guard<std::mutex> lock(progress_mutex);
+                cb.progress(0.05 + 0.95 * static_cast<double>(finished) / static_cast<double>(faces.size()), "meshing faces");
+            }
+        }
+    };
+    const bool parallel = o.threads > 1 && k.kernel().thread_safety == CAPMESH_THREAD_CONCURRENT_QUERIES;
+    if (parallel) {
+        std::vector<std::thread> pool;
+        for (int t = 0; t < std::min<int>(o.threads, static_cast<int>(faces.size())); ++t) pool.emplace_back(worker);
+        for (auto& t : pool) t.join();
+    } else {
+        worker();
+    }
+    // Merge in face order, so the numbering does not depend on the threads.
+    out.node_uv.assign(out.nodes.p.size() * 2, 0.0);
+    for (size_t n = 0; n < out.nodes.p.size(); ++n) out.node_uv[2 * n] = out.nodes.param[n];
+    for (size_t i = 0; i < faces.size(); ++i) {
+        FaceOutput& r = results[i];
+        r.result.face = faces[i];
+        const int base = static_cast<int>(out.nodes.p.size());
+        for (size_t j = 0; j < r.new_points.size(); ++j) {
+            out.nodes.add(r.new_points[j], CAPMESH_FACE, faces[i], 0);
+            out.node_uv.push_back(r.new_uv[j][0]);
+            out.node_uv.push_back(r.new_uv[j][1]);
+        }
+        for (auto tri : r.triangles) {
+            for (int& v : tri)
+                if (v < 0) v = base + (-1 - v);
+            out.triangles.push_back(tri);
+            out.triangle_face.push_back(faces[i]);
+        }
+        out.faces.push_back(r.result);
+    }
+    if (cb.progress) cb.progress(1.0, "done");
+    return out;
+}
+
+}  // namespace capmesh::mesher

@@ -1,0 +1,51 @@
+// Meshing a whole model: edges once (shared), then every face, in parallel
+// when the kernel allows concurrent queries. The result does not depend on
+// the number of threads: faces are meshed independently and their new nodes
+// are numbered in face order afterwards.
+#pragma once
+
+#include "edge_discretization.h"
+#include "kernel_view.h"
+#include "size_field.h"
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace capmesh::mesher {
+
+struct MeshOptions {
+    SizeOptions sizes;
+    int threads = 1;
+    int optimize_passes = 4;
+    std::vector<int> faces;  // empty: all
+};
+
+struct FaceResult {
+    int face = -1;
+    bool ok = false;
+    std::string error;  // why the face failed
+    int triangles = 0;
+    double seconds = 0;
+};
+
+struct SurfaceMesh {
+    NodeTable nodes;
+    std::vector<double> node_uv;  // 2 per node: uv for face nodes, (t, 0) for edge nodes
+    std::vector<std::array<int, 3>> triangles;  // counter-clockwise seen from the outward normal
+    std::vector<int> triangle_face;
+    std::vector<std::array<int, 2>> segments;  // along increasing edge parameter
+    std::vector<int> segment_edge;
+    std::vector<FaceResult> faces;
+    double h = 0;  // the global target size used
+};
+
+struct MeshCallbacks {
+    std::function<bool()> cancelled;                          // polled between faces
+    std::function<void(double, const char*)> progress;        // fraction, stage
+};
+
+SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& options, const MeshCallbacks& callbacks = {});
+
+}  // namespace capmesh::mesher

@@ -1,0 +1,173 @@
+// The mesher plugin org.capmesh.afront: a thin C-ABI wrapper over the
+// mesher library. Parses and checks its parameters, meshes through the
+// kernel it is handed, and emits the result into the host's sink.
+#include "surface_mesher.h"
+
+#include <capmesh/capmesh.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace {
+
+using capmesh::KernelView;
+using namespace capmesh::mesher;
+
+const char* const kSchema = R"({
+  "$schema": "https://json-schema.org/draft/2020-12/schema",
+  "title": "afront mesher parameters",
+  "type": "object",
+  "additionalProperties": false,
+  "properties": {
+    "size": {"type": "number", "exclusiveMinimum": 0, "description": "global target size; default 1/50 of the bounding-box diagonal"},
+    "min_size": {"type": "number", "exclusiveMinimum": 0},
+    "max_size": {"type": "number", "exclusiveMinimum": 0},
+    "face_sizes": {"type": "object", "additionalProperties": {"type": "number", "exclusiveMinimum": 0}, "description": "face index -> size"},
+    "edge_sizes": {"type": "object", "additionalProperties": {"type": "number", "exclusiveMinimum": 0}, "description": "edge index -> size"},
+    "chordal_tolerance": {"type": "number", "minimum": 0},
+    "max_angle_deg": {"type": "number", "minimum": 0, "maximum": 180},
+    "gradation": {"type": "number", "minimum": 1},
+    "optimize_passes": {"type": "integer", "minimum": 0, "maximum": 50}
+  }
+})";
+
+const char* parameter_schema() { return kSchema; }
+
+void say(char* message, size_t capacity, const std::string& text) {
+    if (message && capacity) std::snprintf(message, capacity, "%s", text.c_str());
+}
+
+// Reads the parameters; throws std::invalid_argument naming the bad one.
+MeshOptions parse(const char* text) {
+    MeshOptions o;
+    if (!text || !*text) return o;
+    const auto j = nlohmann::json::parse(text, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) throw std::invalid_argument("the mesher parameters are not a JSON object");
+    auto positive = [&](const std::string& key) {
+        const auto& v = j.at(key);
+        if (!v.is_number() || !(v.get<double>() > 0)) throw std::invalid_argument("parameter '" + key + "' must be a positive number");
+        return v.get<double>();
+    };
+    for (const auto& [key, value] : j.items()) {
+        if (key == "size") o.sizes.h = positive(key);
+        else if (key == "min_size") o.sizes.h_min = positive(key);
+        else if (key == "max_size") o.sizes.h_max = positive(key);
+        else if (key == "chordal_tolerance") o.sizes.chordal_tolerance = value.get<double>();
+        else if (key == "max_angle_deg") o.sizes.max_angle_deg = value.get<double>();
+        else if (key == "gradation") o.sizes.gradation = value.get<double>();
+        else if (key == "optimize_passes") o.optimize_passes = value.get<int>();
+        else if (key == "face_sizes" || key == "edge_sizes") {
+            if (!value.is_object()) throw std::invalid_argument("parameter '" + key + "' must map indices to sizes");
+            for (const auto& [id, h] : value.items()) {
+                if (!h.is_number() || !(h.get<double>() > 0))
+                    throw std::invalid_argument("parameter '" + key + "/" + id + "' must be a positive number");
+                (key == "face_sizes" ? o.sizes.face_h : o.sizes.edge_h)[std::stoi(id)] = h.get<double>();
+            }
+        } else {
+            throw std::invalid_argument("unknown parameter '" + key + "'");
+        }
+    }
+    return o;
+}
+
+capmesh_status mesh(const capmesh_mesh_request* request, const capmesh_mesh_sink* sink, char* message, size_t capacity) {
+    try {
+        if (!request || !sink || !request->kernel || !request->model) {
+            say(message, capacity, "the mesh request is incomplete");
+            return CAPMESH_BAD_INPUT;
+        }
+        MeshOptions o = parse(request->parameters_json);
+        o.threads = std::max(1, request->threads);
+        if (request->faces)
+            o.faces.assign(request->faces, request->faces + request->face_count);
+        const KernelView k(*request->kernel, request->model);
+        const capmesh_host* host = request->host;
+        MeshCallbacks cb;
+        if (host && host->is_cancelled) cb.cancelled = [host] { return host->is_cancelled(host) != 0; };
+        if (host && host->progress) cb.progress = [host](double f, const char* stage) { host->progress(host, f, stage); };
+        const SurfaceMesh m = mesh_surface(k, o, cb);
+        if (cb.cancelled && cb.cancelled()) {
+            say(message, capacity, "cancelled");
+            return CAPMESH_CANCELLED;
+        }
+        // Emit: nodes first, then triangles and segments (ids are 0-based node indices).
+        std::vector<capmesh_node> nodes(m.nodes.p.size());
+        for (size_t i = 0; i < nodes.size(); ++i) {
+            nodes[i].id = static_cast<int64_t>(i);
+            std::copy(m.nodes.p[i].begin(), m.nodes.p[i].end(), nodes[i].p);
+            nodes[i].dim = m.nodes.dim[i];
+            nodes[i].entity = m.nodes.entity[i];
+            nodes[i].param[0] = m.node_uv[2 * i];
+            nodes[i].param[1] = m.node_uv[2 * i + 1];
+        }
+        capmesh_status s = sink->add_nodes(sink->sink_data, nodes.data(), nodes.size());
+        if (s != CAPMESH_OK) return s;
+        std::vector<capmesh_triangle> tris(m.triangles.size());
+        for (size_t i = 0; i < tris.size(); ++i) {
+            for (int c = 0; c < 3; ++c) tris[i].nodes[c] = m.triangles[i][static_cast<size_t>(c)];
+            tris[i].face = m.triangle_face[i];
+        }
+        if ((s = sink->add_triangles(sink->sink_data, tris.data(), tris.size())) != CAPMESH_OK) return s;
+        std::vector<capmesh_segment> segs(m.segments.size());
+        for (size_t i = 0; i < segs.size(); ++i) {
+            segs[i].nodes[0] = m.segments[i][0];
+            segs[i].nodes[1] = m.segments[i][1];
+            segs[i].edge = m.segment_edge[i];
+        }
+        if ((s = sink->add_segments(sink->sink_data, segs.data(), segs.size())) != CAPMESH_OK) return s;
+        int failed = 0;
+        std::string first_failure;
+        for (const auto& f : m.faces)
+            if (!f.ok) {
+                if (failed++ == 0) first_failure = "face " + std::to_string(f.face) + ": " + f.error;
+            }
+        if (failed) {
+            say(message, capacity, std::to_string(failed) + " of " + std::to_string(m.faces.size()) +
+                                       " faces failed; first: " + first_failure);
+            return failed == static_cast<int>(m.faces.size()) ? CAPMESH_FAILURE : CAPMESH_DEGRADED;
+        }
+        say(message, capacity, std::to_string(tris.size()) + " triangles on " + std::to_string(m.faces.size()) + " faces");
+        return CAPMESH_OK;
+    } catch (const std::invalid_argument& e) {
+        say(message, capacity, e.what());
+        return CAPMESH_BAD_INPUT;
+    } catch (const std::exception& e) {
+        say(message, capacity, std::string("internal error: ") + e.what());
+        return CAPMESH_FAILURE;
+    } catch (...) {
+        say(message, capacity, "internal error: unknown exception");
+        return CAPMESH_FAILURE;
+    }
+}
+
+const void* no_extension(const char*) { return nullptr; }
+
+const capmesh_mesher k_mesher = {sizeof(capmesh_mesher), parameter_schema, mesh, no_extension};
+
+capmesh_status init(const capmesh_host*, char*, size_t) { return CAPMESH_OK; }
+void deinit() {}
+const void* get_interface(const char* id) {
+    return id && std::strcmp(id, CAPMESH_MESHER_INTERFACE) == 0 ? &k_mesher : nullptr;
+}
+
+const capmesh_plugin_descriptor k_descriptor = {
+    sizeof(capmesh_plugin_descriptor),
+    "org.capmesh.afront",
+    "afront",
+    "0.1.0",
+    "Parametric surface mesher with 3D sizes (advancing front in progress)",
+    CAPMESH_PLUGIN_MESHER,
+    CAPMESH_CAP_MESHER_SURFACE | CAPMESH_CAP_MESHER_PARALLEL,
+};
+
+const capmesh_plugin k_plugin = {sizeof(capmesh_plugin), {CAPMESH_ABI_MAJOR, CAPMESH_ABI_MINOR}, &k_descriptor, init, deinit,
+                                 get_interface};
+
+}  // namespace
+
+extern "C" CAPMESH_EXPORT const capmesh_plugin* capmesh_plugin_entry(const capmesh_abi_version* host_abi) {
+    return host_abi && host_abi->major == CAPMESH_ABI_MAJOR ? &k_plugin : nullptr;
+}
