@@ -14,6 +14,7 @@ add_library(capmesh_mesher STATIC
   face_boundary.cpp
   initial_mesh.cpp
   optimize_3d.cpp
+  advancing_front.cpp
   surface_mesher.cpp)
 target_include_directories(capmesh_mesher PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

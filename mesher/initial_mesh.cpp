@@ -19,7 +19,7 @@ double face_point_size(const KernelView& k, const SizeField& sizes, const Gradat
 }
 
 FaceMesh initial_face_mesh(const KernelView& k, int face, const FaceBoundary& boundary, const NodeTable& nodes,
-                           const SizeField& sizes, const Gradation& gradation) {
+                           const SizeField& sizes, const Gradation& gradation, bool refine) {
     const capmesh_kernel& K = k.kernel();
     FaceMesh fm;
     fm.face = face;
@@ -51,7 +51,7 @@ FaceMesh initial_face_mesh(const KernelView& k, int face, const FaceBoundary& bo
         return std::sqrt(d3) / face_point_size(k, sizes, gradation, face, mid);
     };
     const int budget = 4 * fm.uv.vertex_count() + 200000;
-    refine_longest_shortest(fm.uv, length, budget);
+    if (refine) refine_longest_shortest(fm.uv, length, budget);
     // 3D points of the vertices the loop added.
     fm.node.resize(static_cast<size_t>(fm.uv.vertex_count()), -1);
     fm.xyz.resize(static_cast<size_t>(fm.uv.vertex_count()), {0, 0, 0});

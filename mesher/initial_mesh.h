@@ -20,8 +20,10 @@ struct FaceMesh {
     int boundary_vertices = 0;
 };
 
+// With `refine` false, only the constrained triangulation of the boundary
+// (the start of the advancing front).
 FaceMesh initial_face_mesh(const KernelView& k, int face, const FaceBoundary& boundary, const NodeTable& nodes,
-                           const SizeField& sizes, const Gradation& gradation);
+                           const SizeField& sizes, const Gradation& gradation, bool refine = true);
 
 // The size at a point of a face: the size field in its tangent plane, graded.
 double face_point_size(const KernelView& k, const SizeField& sizes, const Gradation& gradation, int face,

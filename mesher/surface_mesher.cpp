@@ -1,9 +1,11 @@
 #include "surface_mesher.h"
 
+#include "advancing_front.h"
 #include "face_boundary.h"
 #include "initial_mesh.h"
 #include "mesh_checker.h"
 #include "optimize_3d.h"
+#include "quality.h"
 
 #include <atomic>
 #include <chrono>
@@ -15,6 +17,28 @@ namespace capmesh::mesher {
 
 namespace {
 
+// How good a face mesh is: triangles facing against the surface, worst gamma.
+struct FaceScore {
+    int against = 0;
+    double worst = 1;
+};
+
+FaceScore score(const KernelView& k, const FaceMesh& m) {
+    FaceScore s;
+    for (int t = 0; t < m.uv.triangle_slots(); ++t) {
+        if (!m.uv.alive(t)) continue;
+        const auto& x = m.uv.tri(t);
+        const auto &a = m.xyz[static_cast<size_t>(x.v[0])], &b = m.xyz[static_cast<size_t>(x.v[1])],
+                   &c = m.xyz[static_cast<size_t>(x.v[2])];
+        if (m.node[static_cast<size_t>(x.v[0])] >= 0 && m.node[static_cast<size_t>(x.v[0])] == m.node[static_cast<size_t>(x.v[1])]) continue;
+        if (m.node[static_cast<size_t>(x.v[1])] >= 0 && m.node[static_cast<size_t>(x.v[1])] == m.node[static_cast<size_t>(x.v[2])]) continue;
+        if (m.node[static_cast<size_t>(x.v[0])] >= 0 && m.node[static_cast<size_t>(x.v[0])] == m.node[static_cast<size_t>(x.v[2])]) continue;
+        s.worst = std::min(s.worst, gamma_quality(a, b, c));
+        s.against += !agrees_with_surface(k, m, x.v[0], x.v[1], x.v[2]);
+    }
+    return s;
+}
+
 struct FaceOutput {
     FaceResult result;
     std::vector<std::array<double, 3>> new_points;  // interior nodes, face-local numbering
@@ -23,7 +47,7 @@ struct FaceOutput {
 };
 
 FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>& edges, const NodeTable& shared,
-                     const SizeField& sizes, const Gradation& gradation, int passes) {
+                     const SizeField& sizes, const Gradation& gradation, int passes, bool front) {
     FaceOutput out;
     out.result.face = face;
     const auto start = std::chrono::steady_clock::now();
@@ -33,8 +57,24 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
         const size_t shared_count = local.p.size();
         const FaceBoundary boundary = unfold_face_boundary(
             k, face, edges, local, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, face, uv); });
-        FaceMesh fm = initial_face_mesh(k, face, boundary, local, sizes, gradation);
-        optimize_face_mesh(k, fm, passes);
+        // The advancing front, and the refined initial mesh as the fallback:
+        // the face keeps whichever has fewer triangles against the surface
+        // normal, then the better worst element.
+        auto build = [&](bool use_front) {
+            FaceMesh m = initial_face_mesh(k, face, boundary, local, sizes, gradation, !use_front);
+            if (use_front) advance_front(k, m, sizes, gradation);
+            optimize_face_mesh(k, m, passes);
+            return m;
+        };
+        FaceMesh fm = build(front);
+        if (front) {
+            const FaceScore a = score(k, fm);
+            if (a.against > 0 || a.worst < 0.2) {
+                FaceMesh alt = build(false);
+                const FaceScore b = score(k, alt);
+                if (b.against < a.against || (b.against == a.against && b.worst > a.worst)) fm = std::move(alt);
+            }
+        }
         const auto problems = check_mesh(fm.uv);
         if (!problems.empty()) throw std::runtime_error("invalid parametric mesh: " + problems.front());
         // Interior vertices and cut nodes become face nodes, numbered locally;
@@ -111,7 +151,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     auto worker = [&] {
         for (size_t i = next++; i < faces.size(); i = next++) {
             if (cb.cancelled && cb.cancelled()) return;
-            results[i] = mesh_face(k, faces[i], edges, out.nodes, sizes, gradation, o.optimize_passes);
+            results[i] = mesh_face(k, faces[i], edges, out.nodes, sizes, gradation, o.optimize_passes, o.advancing_front);
             const size_t finished = ++done;
             if (cb.progress) {
                 std::lock_guard<std::mutex> lock(progress_mutex);

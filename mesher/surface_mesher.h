@@ -19,6 +19,7 @@ struct MeshOptions {
     SizeOptions sizes;
     int threads = 1;
     int optimize_passes = 4;
+    bool advancing_front = true;  // false: the refined initial mesh, optimized
     std::vector<int> faces;  // empty: all
 };
 

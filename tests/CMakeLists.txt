@@ -59,7 +59,8 @@ add_executable(capmesh_tests
   unit/mesher/test_predicates.cpp
   unit/mesher/test_tri_mesh.cpp
   unit/mesher/test_initial_meshes.cpp
-  unit/mesher/test_size_field.cpp)
+  unit/mesher/test_size_field.cpp
+  unit/mesher/test_surface_mesher.cpp)
 target_link_libraries(capmesh_tests PRIVATE capmesh_host capmesh_nurbs_core capmesh_mesher Catch2::Catch2 capmesh_warnings)
 target_compile_definitions(capmesh_tests PRIVATE
   CAPMESH_TEST_PLUGIN_ROOT="${TEST_PLUGIN_ROOT}"
@@ -214,6 +215,25 @@ add_cli_test(check_kernel_catches_inward_normals
   STDOUT "FAIL  closed-shell-volume.*checks: 7 passed, 1 failed")
 add_cli_test(inspect_json_sphere JSON ARGS inspect --json "${PROJECT_SOURCE_DIR}/examples/models/sphere.json"
   STDOUT "\"degenerate_edges\": 2.*\"seam_edges\": 1.*\"kind\": \"collapsed-side\"")
+
+# ---- capmesh mesh ------------------------------------------------------------------
+set(_models "${PROJECT_SOURCE_DIR}/examples/models")
+add_cli_test(mesh_torus_closed ARGS mesh "${_models}/torus.json" -o "${CMAKE_BINARY_DIR}/tests/torus.msh"
+  STDOUT "torus.msh: [0-9]+ triangles.* 0 inverted, 0 open edges")
+add_cli_test(mesh_sphere_closed ARGS mesh "${_models}/sphere.json" -o "${CMAKE_BINARY_DIR}/tests/sphere.msh" --threads 2
+  STDOUT "sphere.msh: [0-9]+ triangles.* 0 inverted, 0 open edges")
+add_cli_test(mesh_plane_with_hole ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/plane.msh" --size 0.05
+  STDOUT "plane.msh: [0-9]+ triangles.* 0 inverted")
+add_cli_test(mesh_unknown_mesher ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh" --mesher nope
+  RC 3 STDERR "capmesh: mesh: no mesher plugin 'nope' is loaded")
+add_cli_test(mesh_refuses_to_overwrite_input ARGS mesh "${_models}/plane.json" -o "${_models}/plane.json"
+  RC 2 STDERR "capmesh: mesh: .*plane.json: only .msh")
+add_cli_test(mesh_bad_model ARGS mesh "${CMAKE_CURRENT_SOURCE_DIR}/data/bad_models/12_missing_vertex.json"
+  -o "${CMAKE_BINARY_DIR}/tests/never.msh" RC 2 STDERR "/edges/1/vertices/1: vertex 9 does not exist")
+if(CAPMESH_WITH_OCC)
+  add_cli_test(mesh_occ_box ARGS mesh "${CMAKE_CURRENT_SOURCE_DIR}/data/box.step" -o "${CMAKE_BINARY_DIR}/tests/box.msh"
+    STDOUT "box.msh: [0-9]+ triangles.* 0 inverted, 0 open edges")
+endif()
 
 # ---- the promise to third parties ---------------------------------------------
 add_test(NAME third_party_plugin_out_of_tree

@@ -1,0 +1,30 @@
+// The hybrid advancing front of paper §3.2 (second part), on a parametric
+// mesh that stays valid at every iteration. The front starts on the face's
+// boundary; for each front edge (layers from the boundary first) a point is
+// placed in 3D to make a well-shaped triangle, projected onto the surface
+// with a seed, and the triangle is built in the uv mesh by inserting the point
+// (splitting the face that contains it) and recovering its two new edges.
+// Existing vertices close to the ideal point are used instead when they make
+// a better triangle. Built triangles are frozen behind constrained edges, so
+// no later operator touches them. What the front cannot close is left as the
+// valid triangles the background mesh already has there.
+#pragma once
+
+#include "initial_mesh.h"
+
+namespace capmesh::mesher {
+
+struct FrontStats {
+    int triangles = 0;     // built by the front
+    int new_points = 0;    // points it placed
+    int reused = 0;        // existing vertices it used instead
+    int postponed = 0;     // edges that had to wait
+    int leftovers = 0;     // background triangles kept where the front gave up
+};
+
+// `fm` holds the constrained triangulation of the face's boundary (no
+// interior vertices needed). On return it holds the front's mesh, with only
+// the face boundary constrained.
+FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& sizes, const Gradation& gradation);
+
+}  // namespace capmesh::mesher
