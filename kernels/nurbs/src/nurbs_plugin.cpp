@@ -1,5 +1,6 @@
 // The C ABI of the NURBS kernel (org.capmesh.nurbs): a thin wrapper that maps
 // every slot onto the C++ model and catches every exception at the boundary.
+#include "abi_support.h"
 #include "adjacency.h"
 #include "model_io.h"
 #include "primitives.h"
@@ -23,27 +24,23 @@ struct capmesh_model {
 
 namespace {
 
-thread_local std::string g_error;
+namespace ks = capmesh::kernel_support;
+using ks::fail;
 
-capmesh_status fail(capmesh_status status, std::string message) {
-    g_error = std::move(message);
-    return status;
-}
-
-// Runs `body`, turning every exception into a status and an error text.
-template <class F>
-capmesh_status guarded(F&& body) noexcept {
+// Model errors are bad input; the rest as every kernel maps them.
+capmesh_status translate(std::exception_ptr error) noexcept {
     try {
-        return body();
+        std::rethrow_exception(error);
     } catch (const ModelError& e) {
         return fail(CAPMESH_BAD_INPUT, e.what());
-    } catch (const std::invalid_argument& e) {
-        return fail(CAPMESH_BAD_INPUT, e.what());
-    } catch (const std::exception& e) {
-        return fail(CAPMESH_FAILURE, std::string("internal error: ") + e.what());
     } catch (...) {
-        return fail(CAPMESH_FAILURE, "internal error: unknown exception");
+        return ks::standard_failure(std::current_exception());
     }
+}
+
+template <class F>
+capmesh_status guarded(F&& body) noexcept {
+    return ks::guarded(std::forward<F>(body), translate);
 }
 
 size_t count_of(const Model& m, capmesh_kind kind) {
@@ -64,10 +61,8 @@ bool valid_index(const Model& m, capmesh_kind kind, int32_t index) {
     return kind >= 0 && kind < CAPMESH_KIND_COUNT && index >= 0 && static_cast<size_t>(index) < count_of(m, kind);
 }
 
-#define CHECK_INDEX(model, kind, index, what)                                                          \
-    if (!valid_index((model)->m, kind, index))                                                         \
-        return fail(CAPMESH_BAD_INPUT, std::string("no ") + what + " " + std::to_string(index) + " (the model has " + \
-                                           std::to_string(count_of((model)->m, kind)) + ")");
+#define CHECK_INDEX(model, kind, index, what) \
+    if (!valid_index((model)->m, kind, index)) return ks::no_such(what, index, count_of((model)->m, kind));
 
 void copy3(const Vec3& v, double out[3]) {
     out[0] = v[0];
@@ -112,7 +107,7 @@ capmesh_status nurbs_load_memory(const char* data, size_t size, const char* name
 
 void nurbs_release(capmesh_model* model) { delete model; }
 
-const char* nurbs_last_error() { return g_error.c_str(); }
+const char* nurbs_last_error() { return ks::last_error_text().c_str(); }
 
 capmesh_status nurbs_count(const capmesh_model* model, capmesh_kind kind, int32_t* out) {
     if (kind < 0 || kind >= CAPMESH_KIND_COUNT) return fail(CAPMESH_BAD_INPUT, "unknown entity kind");
@@ -319,32 +314,22 @@ capmesh_status nurbs_face_normal(const capmesh_model* model, int32_t face, const
     double u = uv[0], v = uv[1];
     const bool inside = to_domain(f, u, v);
     const SurfaceDerivatives d = f.surface.evaluate(u, v, 1);
-    Vec3 c = cross(d.du, d.dv);
-    // Relative to the larger tangent, so that a vanishing du (collapsed row)
-    // counts as singular even though du x dv is then tiny against |du| too.
-    const double scale = std::pow(std::max(norm(d.du), norm(d.dv)), 2);
-    if (norm(c) > 1e-10 * scale && norm(c) > 0) {
-        copy3(normalized(c) * f.sense, n);
+    ks::P3 n3;
+    if (ks::regular_normal(d.du.v, d.dv.v, n3)) {
+        copy3(normalized(Vec3{n3}) * f.sense, n);
         return inside ? CAPMESH_OK : CAPMESH_DEGRADED;
     }
-    // Singular point: average the normals on growing rings of nearby points
-    // (the mesher's regularization of paper §4.1 is finer; this is the limit).
+    // Singular point: the limit of the normals around it.
     const KnotVector &ku = f.surface.u_knots(), &kv = f.surface.v_knots();
-    for (double r = 1e-6; r < 0.5; r *= 4) {
-        Vec3 sum{};
-        for (int k = 0; k < 16; ++k) {
-            const double a = 2 * 3.14159265358979323846 * k / 16;
-            const double uu = std::clamp(u + r * (ku.end() - ku.start()) * std::cos(a), ku.start(), ku.end());
-            const double vv = std::clamp(v + r * (kv.end() - kv.start()) * std::sin(a), kv.start(), kv.end());
-            const SurfaceDerivatives q = f.surface.evaluate(uu, vv, 1);
-            const Vec3 qc = cross(q.du, q.dv);
-            if (norm(qc) > 1e-10 * std::pow(std::max(norm(q.du), norm(q.dv)), 2) && norm(qc) > 0)
-                sum += normalized(qc);
-        }
-        if (norm(sum) > 1e-3) {
-            copy3(normalized(sum) * f.sense, n);
-            return CAPMESH_DEGRADED;
-        }
+    const double box[4] = {ku.start(), ku.end(), kv.start(), kv.end()};
+    auto tangents = [&](double uu, double vv, ks::P3& du, ks::P3& dv) {
+        const SurfaceDerivatives q = f.surface.evaluate(uu, vv, 1);
+        du = q.du.v;
+        dv = q.dv.v;
+    };
+    if (ks::ring_normal(tangents, u, v, box, n3)) {
+        copy3(Vec3{n3} * f.sense, n);
+        return CAPMESH_DEGRADED;
     }
     return fail(CAPMESH_FAILURE, "face_normal: no tangent plane near this point");
 }
@@ -401,19 +386,9 @@ capmesh_status nurbs_face_curvature(const capmesh_model* model, int32_t face, co
     const Face& f = model->m.faces[static_cast<size_t>(face)];
     double u = uv[0], v = uv[1];
     to_domain(f, u, v);
-    const PrincipalCurvatures pc = principal_curvatures(f.surface.evaluate(u, v, 2));
-    // Against the outward normal: a reversed face flips both signs (and the order).
-    if (f.sense > 0) {
-        out->k1 = pc.k1;
-        out->k2 = pc.k2;
-        copy3(pc.dir1, out->dir1);
-        copy3(pc.dir2, out->dir2);
-    } else {
-        out->k1 = -pc.k2;
-        out->k2 = -pc.k1;
-        copy3(pc.dir2, out->dir1);
-        copy3(pc.dir1, out->dir2);
-    }
+    const SurfaceDerivatives d = f.surface.evaluate(u, v, 2);
+    const auto pc = ks::principal_curvatures({d.p.v, d.du.v, d.dv.v, d.duu.v, d.duv.v, d.dvv.v});
+    ks::write_curvature(pc, f.sense, out);
     return pc.valid ? CAPMESH_OK : CAPMESH_DEGRADED;
 }
 

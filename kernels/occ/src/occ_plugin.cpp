@@ -1,6 +1,7 @@
 // The C ABI of the OpenCASCADE kernel (org.capmesh.occ): every slot maps onto
 // OccModel, evaluates through this thread's adaptors, and catches every OCC
 // and C++ exception at the boundary.
+#include "abi_support.h"
 #include "adjacency.h"
 #include "curvature.h"
 #include "occ_model.h"
@@ -37,26 +38,24 @@ struct capmesh_model {
 
 namespace {
 
-thread_local std::string g_error;
+using ks::fail;
 
-capmesh_status fail(capmesh_status status, std::string message) {
-    g_error = std::move(message);
-    return status;
-}
-
-template <class F>
-capmesh_status guarded(F&& body) noexcept {
+// Bad files are bad input, OCC exceptions failures; the rest as every kernel maps them.
+capmesh_status translate(std::exception_ptr error) noexcept {
     try {
-        return body();
+        std::rethrow_exception(error);
     } catch (const ReadError& e) {
         return fail(CAPMESH_BAD_INPUT, e.what());
     } catch (const Standard_Failure& e) {
         return fail(CAPMESH_FAILURE, std::string("OpenCASCADE: ") + e.DynamicType()->Name() + ": " + e.GetMessageString());
-    } catch (const std::exception& e) {
-        return fail(CAPMESH_FAILURE, std::string("internal error: ") + e.what());
     } catch (...) {
-        return fail(CAPMESH_FAILURE, "internal error: unknown exception");
+        return ks::standard_failure(std::current_exception());
     }
+}
+
+template <class F>
+capmesh_status guarded(F&& body) noexcept {
+    return ks::guarded(std::forward<F>(body), translate);
 }
 
 size_t count_of(const OccModel& m, capmesh_kind kind) {
@@ -77,10 +76,8 @@ bool valid(const OccModel& m, capmesh_kind kind, int32_t i) {
     return kind >= 0 && kind < CAPMESH_KIND_COUNT && i >= 0 && static_cast<size_t>(i) < count_of(m, kind);
 }
 
-#define CHECK_INDEX(model, kind, index, what)                                                                  \
-    if (!valid((model)->m, kind, index))                                                                       \
-        return fail(CAPMESH_BAD_INPUT, std::string("no ") + what + " " + std::to_string(index) + " (the model has " + \
-                                           std::to_string(count_of((model)->m, kind)) + ")");
+#define CHECK_INDEX(model, kind, index, what) \
+    if (!valid((model)->m, kind, index)) return ks::no_such(what, index, count_of((model)->m, kind));
 
 void put(const gp_Pnt& p, double out[3]) {
     out[0] = p.X();
@@ -104,7 +101,7 @@ capmesh_status occ_load_file(const char* path, const char* options, capmesh_mode
 }
 
 void occ_release(capmesh_model* m) { delete m; }
-const char* occ_last_error() { return g_error.c_str(); }
+const char* occ_last_error() { return ks::last_error_text().c_str(); }
 
 capmesh_status occ_count(const capmesh_model* model, capmesh_kind kind, int32_t* out) {
     if (kind < 0 || kind >= CAPMESH_KIND_COUNT) return fail(CAPMESH_BAD_INPUT, "unknown entity kind");
@@ -323,33 +320,25 @@ capmesh_status occ_face_normal(const capmesh_model* model, int32_t face, const d
     return guarded([&]() -> capmesh_status {
         const FaceRec& f = model->m.faces[static_cast<size_t>(face)];
         BRepAdaptor_Surface& s = model->m.cache().surface(face);
-        auto normal_at = [&](double u, double v, gp_Vec& out) {
+        auto tangents = [&](double u, double v, ks::P3& du, ks::P3& dv) {
             gp_Pnt p;
-            gp_Vec du, dv;
-            s.D1(u, v, p, du, dv);
-            out = du.Crossed(dv);
-            const double scale = std::pow(std::max(du.Magnitude(), dv.Magnitude()), 2);
-            return out.Magnitude() > 1e-10 * scale && out.Magnitude() > 0;
+            gp_Vec a, b;
+            s.D1(u, v, p, a, b);
+            du = {a.X(), a.Y(), a.Z()};
+            dv = {b.X(), b.Y(), b.Z()};
         };
-        gp_Vec c;
-        if (normal_at(uv[0], uv[1], c)) {
-            put(c.Normalized() * f.sense, n);
+        ks::P3 du, dv, c;
+        tangents(uv[0], uv[1], du, dv);
+        if (ks::regular_normal(du, dv, c)) {
+            const ks::P3 unit = ks::unit3(c);
+            for (int i = 0; i < 3; ++i) n[i] = unit[static_cast<size_t>(i)] * f.sense;
             return CAPMESH_OK;
         }
-        // Singular point: average normals on growing rings around it.
-        for (double r = 1e-6; r < 0.5; r *= 4) {
-            gp_Vec sum(0, 0, 0);
-            for (int k = 0; k < 16; ++k) {
-                const double a = 2 * M_PI * k / 16;
-                const double uu = std::clamp(uv[0] + r * (f.u1 - f.u0) * std::cos(a), f.u0, f.u1);
-                const double vv = std::clamp(uv[1] + r * (f.v1 - f.v0) * std::sin(a), f.v0, f.v1);
-                gp_Vec q;
-                if (normal_at(uu, vv, q)) sum += q.Normalized();
-            }
-            if (sum.Magnitude() > 1e-3) {
-                put(sum.Normalized() * f.sense, n);
-                return CAPMESH_DEGRADED;
-            }
+        // Singular point: the limit of the normals around it.
+        const double box[4] = {f.u0, f.u1, f.v0, f.v1};
+        if (ks::ring_normal(tangents, uv[0], uv[1], box, c)) {
+            for (int i = 0; i < 3; ++i) n[i] = c[static_cast<size_t>(i)] * f.sense;
+            return CAPMESH_DEGRADED;
         }
         return fail(CAPMESH_FAILURE, "face_normal: no tangent plane near this point");
     });
@@ -443,17 +432,7 @@ capmesh_status occ_face_curvature(const capmesh_model* model, int32_t face, cons
         const FaceRec& f = model->m.faces[static_cast<size_t>(face)];
         const ks::SurfacePoint2 d = d2_at(model->m.cache().surface(face), uv[0], uv[1]);
         const ks::PrincipalCurvatures pc = ks::principal_curvatures(d);
-        if (f.sense > 0) {
-            out->k1 = pc.k1;
-            out->k2 = pc.k2;
-            std::copy(pc.dir1.begin(), pc.dir1.end(), out->dir1);
-            std::copy(pc.dir2.begin(), pc.dir2.end(), out->dir2);
-        } else {
-            out->k1 = -pc.k2;
-            out->k2 = -pc.k1;
-            std::copy(pc.dir2.begin(), pc.dir2.end(), out->dir1);
-            std::copy(pc.dir1.begin(), pc.dir1.end(), out->dir2);
-        }
+        ks::write_curvature(pc, f.sense, out);
         return pc.valid ? CAPMESH_OK : CAPMESH_DEGRADED;
     });
 }
