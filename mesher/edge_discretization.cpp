@@ -153,7 +153,18 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
         m.t.push_back(t1);
         m.nodes.push_back(ei.end_vertex);
         m.size.push_back(es.h.back());
-        for (size_t i = 0; i < m.nodes.size(); ++i) gradation.add(nodes.p[static_cast<size_t>(m.nodes[i])].data(), m.size[i]);
+        // A node's size is at most its segments' lengths: a short edge is a
+        // small feature, and gradation grows the faces' sizes away from it.
+        auto length = [&](size_t i, size_t k) {
+            const auto& a = nodes.p[static_cast<size_t>(m.nodes[i])];
+            const auto& b = nodes.p[static_cast<size_t>(m.nodes[k])];
+            return std::sqrt(std::pow(a[0] - b[0], 2) + std::pow(a[1] - b[1], 2) + std::pow(a[2] - b[2], 2));
+        };
+        for (size_t i = 0; i < m.nodes.size(); ++i) {
+            if (i > 0) m.size[i] = std::min(m.size[i], length(i - 1, i));
+            if (i + 1 < m.nodes.size()) m.size[i] = std::min(m.size[i], length(i, i + 1));
+            gradation.add(nodes.p[static_cast<size_t>(m.nodes[i])].data(), std::max(m.size[i], sizes.h_min()));
+        }
     }
     return meshes;
 }
