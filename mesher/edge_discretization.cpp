@@ -155,9 +155,9 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
         m.size.push_back(es.h.back());
         // A node's size is at most its segments' lengths: a short edge is a
         // small feature, and gradation grows the faces' sizes away from it.
-        auto length = [&](size_t i, size_t k) {
+        auto length = [&](size_t i, size_t i2) {
             const auto& a = nodes.p[static_cast<size_t>(m.nodes[i])];
-            const auto& b = nodes.p[static_cast<size_t>(m.nodes[k])];
+            const auto& b = nodes.p[static_cast<size_t>(m.nodes[i2])];
             return std::sqrt(std::pow(a[0] - b[0], 2) + std::pow(a[1] - b[1], 2) + std::pow(a[2] - b[2], 2));
         };
         for (size_t i = 0; i < m.nodes.size(); ++i) {
