@@ -14,6 +14,7 @@ add_library(capmesh_host STATIC
   model_loader.cpp
   mesh_data.cpp
   mesh_quality.cpp
+  report.cpp
   writers/msh41_writer.cpp
   kernel_conformance.cpp)
 target_include_directories(capmesh_host PUBLIC

@@ -46,6 +46,33 @@ capmesh_status add_segments(void* data, const capmesh_segment* s, size_t count) 
     }
 }
 
+capmesh_status add_node_sizes(void* data, const int64_t* ids, const double* sizes, size_t count) {
+    auto& d = *static_cast<MeshData*>(data);
+    try {
+        d.node_size.resize(d.nodes.size(), 0.0);
+        for (size_t i = 0; i < count; ++i) {
+            if (ids[i] < 0 || ids[i] >= static_cast<int64_t>(d.nodes.size()) || !(sizes[i] > 0)) return CAPMESH_BAD_INPUT;
+            d.node_size[static_cast<size_t>(ids[i])] = sizes[i];
+        }
+        return CAPMESH_OK;
+    } catch (...) {
+        return CAPMESH_FAILURE;
+    }
+}
+
+capmesh_status add_face_results(void* data, const capmesh_face_result* results, size_t count) {
+    auto& d = *static_cast<MeshData*>(data);
+    try {
+        for (size_t i = 0; i < count; ++i) {
+            d.faces.push_back(results[i]);
+            d.faces.back().message[sizeof results[i].message - 1] = '\0';
+        }
+        return CAPMESH_OK;
+    } catch (...) {
+        return CAPMESH_FAILURE;
+    }
+}
+
 }  // namespace
 
 capmesh_mesh_sink make_sink(MeshData& data) {
@@ -55,6 +82,8 @@ capmesh_mesh_sink make_sink(MeshData& data) {
     sink.add_nodes = add_nodes;
     sink.add_triangles = add_triangles;
     sink.add_segments = add_segments;
+    sink.add_node_sizes = add_node_sizes;
+    sink.add_face_results = add_face_results;
     return sink;
 }
 

@@ -12,6 +12,8 @@ struct MeshData {
     std::vector<capmesh_node> nodes;          // indexed by position; ids are checked to be 0..n-1
     std::vector<capmesh_triangle> triangles;
     std::vector<capmesh_segment> segments;
+    std::vector<double> node_size;            // target size per node, when the mesher reports it (else empty)
+    std::vector<capmesh_face_result> faces;   // per-face outcome, when the mesher reports it
 };
 
 // A sink writing into `data` (which must outlive the mesh call).

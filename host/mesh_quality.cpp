@@ -1,52 +1,140 @@
 #include "mesh_quality.h"
 
+#include "corner_angles.h"
+#include "kernel_view.h"
 #include "quality.h"
 
 #include <algorithm>
-#include <map>
+#include <cmath>
+#include <unordered_map>
 
 namespace capmesh::host {
 
 using mesher::P3;
 
-MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_model* model) {
+namespace {
+
+P3 point(const MeshData& m, int64_t n) {
+    const auto& p = m.nodes[static_cast<size_t>(n)].p;
+    return {p[0], p[1], p[2]};
+}
+
+// The angle at corner c of a triangle.
+double angle_at(const P3& o, const P3& x, const P3& y) {
+    const P3 u = mesher::sub(x, o), v = mesher::sub(y, o);
+    const double nu = mesher::norm(u), nv = mesher::norm(v);
+    if (!(nu > 0 && nv > 0)) return 0;
+    return std::acos(std::clamp(mesher::dot(u, v) / (nu * nv), -1.0, 1.0)) * 180 / M_PI;
+}
+
+bool inverted(const MeshData& m, const capmesh_kernel& K, const capmesh_model* model, const capmesh_triangle& t,
+              const P3& a, const P3& b, const P3& c) {
+    // Project the centroid, seeded by a face node's uv, and compare normals.
+    const double centre[3] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
+    const double* seed = nullptr;
+    for (int k = 0; k < 3; ++k) {
+        const auto& n = m.nodes[static_cast<size_t>(t.nodes[k])];
+        if (n.dim == CAPMESH_FACE && n.entity == t.face) seed = n.param;
+    }
+    capmesh_face_projection pr{};
+    double normal[3];
+    if (!CAPMESH_SUCCEEDED(K.project_face(model, t.face, centre, seed, &pr)) ||
+        !CAPMESH_SUCCEEDED(K.face_normal(model, t.face, pr.uv, normal)))
+        return false;
+    const P3 n = mesher::cross(mesher::sub(b, a), mesher::sub(c, a));
+    return n[0] * normal[0] + n[1] * normal[1] + n[2] * normal[2] <= 0;
+}
+
+void finish(QualityStats& s, std::vector<double>& gammas) {
+    if (gammas.empty()) {
+        s.min_angle_deg = s.gamma_min = s.gamma_p1 = 0;
+        return;
+    }
+    double sum = 0;
+    for (double g : gammas) sum += g;
+    s.gamma_mean = sum / static_cast<double>(gammas.size());
+    const size_t k = gammas.size() / 100;
+    std::nth_element(gammas.begin(), gammas.begin() + static_cast<std::ptrdiff_t>(k), gammas.end());
+    s.gamma_p1 = gammas[k];
+}
+
+}  // namespace
+
+MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_model* model, double h) {
     MeshQuality q;
     q.triangles = m.triangles.size();
     q.nodes = m.nodes.size();
-    std::map<std::pair<int64_t, int64_t>, int> uses;
-    double sum = 0;
+    // Sharp corners of the model, by (face, vertex).
+    std::map<std::pair<int, int>, double> corner;
+    for (const auto& c : mesher::face_corners(KernelView(K, model))) {
+        auto& a = corner.try_emplace({c.face, c.vertex}, 360).first->second;
+        a = std::min(a, c.angle_deg);
+        q.sharpest_corner_deg = std::min(q.sharpest_corner_deg, c.angle_deg);
+    }
+    struct EdgeUse {
+        int forward = 0, backward = 0;
+    };
+    std::map<std::pair<int64_t, int64_t>, EdgeUse> uses;
+    std::vector<double> all;
+    std::map<int, std::vector<double>> per_face;
+    all.reserve(m.triangles.size());
     for (const auto& t : m.triangles) {
-        const P3 a{m.nodes[static_cast<size_t>(t.nodes[0])].p[0], m.nodes[static_cast<size_t>(t.nodes[0])].p[1], m.nodes[static_cast<size_t>(t.nodes[0])].p[2]};
-        const P3 b{m.nodes[static_cast<size_t>(t.nodes[1])].p[0], m.nodes[static_cast<size_t>(t.nodes[1])].p[1], m.nodes[static_cast<size_t>(t.nodes[1])].p[2]};
-        const P3 c{m.nodes[static_cast<size_t>(t.nodes[2])].p[0], m.nodes[static_cast<size_t>(t.nodes[2])].p[1], m.nodes[static_cast<size_t>(t.nodes[2])].p[2]};
-        const double g = mesher::gamma_quality(a, b, c);
-        sum += g;
-        q.gamma_min = std::min(q.gamma_min, g);
-        q.min_angle_deg = std::min(q.min_angle_deg, mesher::min_angle_deg(a, b, c));
+        const P3 p[3] = {point(m, t.nodes[0]), point(m, t.nodes[1]), point(m, t.nodes[2])};
+        const double g = mesher::gamma_quality(p[0], p[1], p[2]);
+        QualityStats& f = q.faces[t.face];
+        ++f.triangles;
+        const bool inv = inverted(m, K, model, t, p[0], p[1], p[2]);
+        bool small = false, forced = true;
+        for (int c = 0; c < 3; ++c) {
+            const double a = angle_at(p[c], p[(c + 1) % 3], p[(c + 2) % 3]);
+            for (QualityStats* s : {static_cast<QualityStats*>(&q), &f}) {
+                s->min_angle_deg = std::min(s->min_angle_deg, a);
+                s->max_angle_deg = std::max(s->max_angle_deg, a);
+            }
+            if (a < kSmallAngleDeg) {
+                small = true;
+                // Forced: the angle sits at a model vertex whose corner on
+                // this face is itself that sharp (with 20 % slack for chords).
+                const auto& n = m.nodes[static_cast<size_t>(t.nodes[c])];
+                const auto it = n.dim == CAPMESH_VERTEX ? corner.find({t.face, n.entity}) : corner.end();
+                forced = forced && it != corner.end() && it->second < 1.2 * kSmallAngleDeg;
+            }
+        }
+        q.small_angle_triangles += small;
+        q.small_angle_forced += small && forced;
+        for (QualityStats* s : {static_cast<QualityStats*>(&q), &f}) {
+            s->gamma_min = std::min(s->gamma_min, g);
+            s->inverted += inv;
+        }
+        all.push_back(g);
+        per_face[t.face].push_back(g);
         for (int e = 0; e < 3; ++e) {
             const int64_t x = t.nodes[e], y = t.nodes[(e + 1) % 3];
-            ++uses[{std::min(x, y), std::max(x, y)}];
-        }
-        // Against the surface: project the centroid, seeded by a face node's uv.
-        const double centre[3] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
-        const double* seed = nullptr;
-        for (int k = 0; k < 3; ++k) {
-            const auto& n = m.nodes[static_cast<size_t>(t.nodes[k])];
-            if (n.dim == CAPMESH_FACE && n.entity == t.face) seed = n.param;
-        }
-        capmesh_face_projection pr{};
-        double normal[3];
-        if (CAPMESH_SUCCEEDED(K.project_face(model, t.face, centre, seed, &pr)) &&
-            CAPMESH_SUCCEEDED(K.face_normal(model, t.face, pr.uv, normal))) {
-            const P3 n = mesher::cross(mesher::sub(b, a), mesher::sub(c, a));
-            if (n[0] * normal[0] + n[1] * normal[1] + n[2] * normal[2] <= 0) ++q.inverted;
+            EdgeUse& u = uses[{std::min(x, y), std::max(x, y)}];
+            (x < y ? u.forward : u.backward)++;
         }
     }
-    if (q.triangles) q.gamma_mean = sum / static_cast<double>(q.triangles);
-    else q.min_angle_deg = 0, q.gamma_min = 0;
-    for (const auto& [edge, n] : uses) {
+    finish(q, all);
+    for (auto& [face, gammas] : per_face) finish(q.faces[face], gammas);
+    q.band_from_size_field = m.node_size.size() == m.nodes.size() && !m.nodes.empty();
+    size_t in_band = 0, in_band_global = 0;
+    const double lo = 1 / std::sqrt(2.0), hi = std::sqrt(2.0);
+    for (const auto& [edge, u] : uses) {
+        const int n = u.forward + u.backward;
         q.open_edges += n == 1;
         q.nonmanifold_edges += n > 2;
+        q.orientation_conflicts += n == 2 && (u.forward == 2 || u.backward == 2);
+        const double length = mesher::norm(mesher::sub(point(m, edge.first), point(m, edge.second)));
+        const double target = q.band_from_size_field
+                                  ? 0.5 * (m.node_size[static_cast<size_t>(edge.first)] + m.node_size[static_cast<size_t>(edge.second)])
+                                  : h;
+        in_band += length >= lo * target && length <= hi * target;
+        in_band_global += length >= lo * h && length <= hi * h;
+    }
+    q.edges = uses.size();
+    if (q.edges) {
+        q.band_share = static_cast<double>(in_band) / static_cast<double>(q.edges);
+        q.band_share_global = static_cast<double>(in_band_global) / static_cast<double>(q.edges);
     }
     return q;
 }

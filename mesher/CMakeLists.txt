@@ -10,6 +10,8 @@ add_library(capmesh_mesher STATIC
   parametric_refinement.cpp
   size_field.cpp
   gradation.cpp
+  feature_size.cpp
+  corner_angles.cpp
   edge_discretization.cpp
   face_boundary.cpp
   initial_mesh.cpp

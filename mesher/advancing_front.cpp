@@ -16,6 +16,14 @@ namespace capmesh::mesher {
 
 namespace {
 
+// An existing vertex replaces the ideal point when its triangle is at least
+// this good relative to the ideal triangle (reusing more eagerly leaves
+// poorer elements that smoothing cannot repair).
+constexpr double kReuseRatio = 0.5;
+// A vertex closer than this (in units of the ideal side) to the ideal point
+// must be used: a new point there would make a short edge.
+constexpr double kTooClose = 0.6;
+
 struct FrontEdge {
     int layer;
     double length;
@@ -174,12 +182,15 @@ struct Front {
             const double d = norm(sub(p(v), ideal));
             if (d > 0.9 * side) return;
             if (orient2d(fm.uv.uv(a), fm.uv.uv(b), fm.uv.uv(v)) <= 0) return;
-            if (d < 0.5 * side) too_close = true;
+            if (d < kTooClose * side) too_close = true;
             candidates.push_back({gamma_quality(p(a), p(b), p(v)), v});
         });
         std::sort(candidates.rbegin(), candidates.rend());
+        // Without a point too close to the ideal one, an existing vertex is
+        // only worth it when its triangle is nearly as good as the ideal one.
+        const double ideal_quality = gamma_quality(p(a), p(b), ideal);
         for (const auto& [q, v] : candidates) {
-            if (q < 0.3 && !too_close) break;
+            if (!too_close && q < kReuseRatio * ideal_quality) break;
             if (build(a, b, v, fe.layer)) {
                 ++stats.reused;
                 return;

@@ -130,6 +130,7 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
             m.t = {t0, t1};
             m.nodes = {ei.start_vertex, ei.start_vertex};
             m.size = {sizes.h(), sizes.h()};
+            m.target = m.size;
             continue;
         }
         const EdgeSamples& es = samples[static_cast<size_t>(e)];
@@ -153,6 +154,7 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
         m.t.push_back(t1);
         m.nodes.push_back(ei.end_vertex);
         m.size.push_back(es.h.back());
+        m.target = m.size;
         // A node's size is at most its segments' lengths: a short edge is a
         // small feature, and gradation grows the faces' sizes away from it.
         auto length = [&](size_t i, size_t i2) {

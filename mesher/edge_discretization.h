@@ -35,7 +35,8 @@ struct EdgeMesh {
     bool degenerate = false;
     std::vector<double> t;     // node parameters, increasing, t.front() = t0, t.back() = t1
     std::vector<int> nodes;    // node ids (ends are the vertices' nodes)
-    std::vector<double> size;  // the target size at each node
+    std::vector<double> size;  // the size at each node, at most its segments' lengths (a gradation source)
+    std::vector<double> target;  // the size field's value at each node
     bool forced = false;       // more segments than the size asks for: a closed edge or a loop needed 3 nodes
 };
 

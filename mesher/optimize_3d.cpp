@@ -9,6 +9,9 @@ namespace capmesh::mesher {
 
 namespace {
 
+// A ring whose worst triangle stays above this may trade it for a better mean.
+const double kGoodEnough = 0.5;
+
 P3 at(const FaceMesh& m, int v) { return m.xyz[static_cast<size_t>(v)]; }
 
 double tri_quality(const FaceMesh& m, int a, int b, int c) { return gamma_quality(at(m, a), at(m, b), at(m, c)); }
@@ -60,11 +63,13 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
             const auto ring = t.ring(v);
             P3 centre{0, 0, 0};
             int count = 0;
-            double worst = 1;
+            double worst = 1, sum_before = 0;
             bool closed = true;
             for (int s : ring) {
                 const auto& x = t.tri(s);
-                worst = std::min(worst, tri_quality(m, x.v[0], x.v[1], x.v[2]));
+                const double q = tri_quality(m, x.v[0], x.v[1], x.v[2]);
+                worst = std::min(worst, q);
+                sum_before += q;
                 for (int i = 0; i < 3; ++i) {
                     if (x.v[static_cast<size_t>(i)] == v) {
                         // The edges through v must all be interior (v is inside the face).
@@ -86,15 +91,20 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
             const P3 old_p = at(m, v);
             t.move_vertex(v, pr.uv[0], pr.uv[1]);
             m.xyz[static_cast<size_t>(v)] = {pr.p[0], pr.p[1], pr.p[2]};
-            double after = 1;
+            double after = 1, sum_after = 0;
             bool valid = true;
             for (int s : ring) {
                 const auto& x = t.tri(s);
                 valid = valid && orient2d(t.uv(x.v[0]), t.uv(x.v[1]), t.uv(x.v[2])) > 0 &&
                         agrees_with_surface(k, m, x.v[0], x.v[1], x.v[2]);
-                after = std::min(after, tri_quality(m, x.v[0], x.v[1], x.v[2]));
+                const double q = tri_quality(m, x.v[0], x.v[1], x.v[2]);
+                after = std::min(after, q);
+                sum_after += q;
             }
-            if (!valid || after < worst) {
+            // Keep the move when the worst triangle does not get worse, or
+            // when the ring gets better on average and its worst stays good.
+            const bool better = after >= worst || (after >= kGoodEnough && sum_after > sum_before);
+            if (!valid || !better) {
                 t.move_vertex(v, old_uv[0], old_uv[1]);
                 m.xyz[static_cast<size_t>(v)] = old_p;
             } else {

@@ -29,7 +29,7 @@ struct SizeOptions {
     std::map<int, double> edge_h;  // per-edge target sizes
     double chordal_tolerance = 0;  // > 0: the distance from chord to surface stays below it
     double max_angle_deg = 0;      // > 0: the surface turns at most this much per element
-    double gradation = 0;          // > 1: neighbouring sizes differ by at most this ratio per element length
+    double gradation = 1.2;        // > 1: sizes grow by at most (ratio - 1) per unit length; <= 1: off
     std::optional<Metric3> metric; // a constant anisotropic 3D metric
     std::vector<MetricBox> boxes;  // metrics applying inside boxes
 };

@@ -2,6 +2,7 @@
 
 #include "advancing_front.h"
 #include "face_boundary.h"
+#include "feature_size.h"
 #include "initial_mesh.h"
 #include "mesh_checker.h"
 #include "optimize_3d.h"
@@ -43,6 +44,7 @@ struct FaceOutput {
     FaceResult result;
     std::vector<std::array<double, 3>> new_points;  // interior nodes, face-local numbering
     std::vector<std::array<double, 2>> new_uv;
+    std::vector<double> new_size;
     std::vector<std::array<int, 3>> triangles;      // >= 0: shared node id; < 0: -(1 + local index)
 };
 
@@ -99,6 +101,7 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
             local_of[static_cast<size_t>(v)] = -1 - static_cast<int>(out.new_points.size());
             out.new_points.push_back(node >= 0 ? local.p[static_cast<size_t>(node)] : fm.xyz[static_cast<size_t>(v)]);
             out.new_uv.push_back({fm.uv.uv(v)[0], fm.uv.uv(v)[1]});
+            out.new_size.push_back(face_point_size(k, sizes, gradation, face, fm.uv.uv(v)));
         }
         const int sense = k.face(face).sense;
         for (int t = 0; t < fm.uv.triangle_slots(); ++t) {
@@ -134,6 +137,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     SurfaceMesh out;
     out.h = sizes.h();
     if (cb.progress) cb.progress(0.0, "meshing edges");
+    add_feature_sizes(k, sizes, gradation);
     const auto edges = discretize_edges(k, sizes, gradation, out.nodes);
     for (size_t e = 0; e < edges.size(); ++e)
         for (size_t i = 0; i + 1 < edges[e].nodes.size(); ++i) {
@@ -170,6 +174,15 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     // Merge in face order, so the numbering does not depend on the threads.
     out.node_uv.assign(out.nodes.p.size() * 2, 0.0);
     for (size_t n = 0; n < out.nodes.p.size(); ++n) out.node_uv[2 * n] = out.nodes.param[n];
+    // Edge nodes carry their edge's size; a vertex the smallest of its edges'.
+    out.node_size.assign(out.nodes.p.size(), 0.0);
+    for (const EdgeMesh& e : edges)
+        for (size_t i = 0; i < e.nodes.size(); ++i) {
+            double& s = out.node_size[static_cast<size_t>(e.nodes[i])];
+            s = s > 0 ? std::min(s, e.target[i]) : e.target[i];
+        }
+    for (double& s : out.node_size)
+        if (!(s > 0)) s = sizes.h();
     for (size_t i = 0; i < faces.size(); ++i) {
         FaceOutput& r = results[i];
         r.result.face = faces[i];
@@ -178,6 +191,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
             out.nodes.add(r.new_points[j], CAPMESH_FACE, faces[i], 0);
             out.node_uv.push_back(r.new_uv[j][0]);
             out.node_uv.push_back(r.new_uv[j][1]);
+            out.node_size.push_back(r.new_size[j]);
         }
         for (auto tri : r.triangles) {
             for (int& v : tri)

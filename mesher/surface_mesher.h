@@ -34,6 +34,7 @@ struct FaceResult {
 struct SurfaceMesh {
     NodeTable nodes;
     std::vector<double> node_uv;  // 2 per node: uv for face nodes, (t, 0) for edge nodes
+    std::vector<double> node_size;  // the size field's value at each node
     std::vector<std::array<int, 3>> triangles;  // counter-clockwise seen from the outward normal
     std::vector<int> triangle_face;
     std::vector<std::array<int, 2>> segments;  // along increasing edge parameter

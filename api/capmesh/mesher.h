@@ -41,6 +41,15 @@ typedef struct capmesh_segment {
     int32_t edge;
 } capmesh_segment;
 
+/* How one face went, for reports and partial failure. */
+typedef struct capmesh_face_result {
+    int32_t face;            /* face index                                              */
+    capmesh_status status;   /* CAPMESH_OK, CAPMESH_DEGRADED, or why the face is missing */
+    int32_t triangles;       /* triangles emitted on it                                 */
+    double seconds;          /* wall time spent on it                                   */
+    char message[256];       /* NUL-terminated; the reason when status is not OK        */
+} capmesh_face_result;
+
 /* Where the mesher writes its result. Host-owned; valid for the duration of
  * the mesh() call. [serialized]: the mesher never calls the sink's slots from
  * two threads at once (it serializes them itself when meshing in parallel).
@@ -54,6 +63,12 @@ typedef struct capmesh_mesh_sink {
     capmesh_status (*add_nodes)(void* sink_data, const capmesh_node* nodes, size_t count);
     capmesh_status (*add_triangles)(void* sink_data, const capmesh_triangle* triangles, size_t count);
     capmesh_status (*add_segments)(void* sink_data, const capmesh_segment* segments, size_t count);
+    /* Optional: the mesher checks CAPMESH_HAS_SLOT and non-NULL before calling.
+     * The target element size (model units) the mesher aimed at at each node,
+     * for quality reports that measure edges against the size field. */
+    capmesh_status (*add_node_sizes)(void* sink_data, const int64_t* ids, const double* sizes, size_t count);
+    /* Optional, as above: one record per face of the request, emitted last. */
+    capmesh_status (*add_face_results)(void* sink_data, const capmesh_face_result* results, size_t count);
 } capmesh_mesh_sink;
 
 /* Everything a mesher needs for one job. Host-owned, borrowed for the call. */

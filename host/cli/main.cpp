@@ -83,6 +83,9 @@ int main(int argc, char** argv) {
     mesh->add_option("--kernel", mesh_options.kernel, "Kernel id or name (default: by the file's extension)");
     mesh->add_option("--kernel-options", mesh_options.kernel_options, "Kernel options as a JSON object");
     mesh->add_option("--mesher", mesh_options.mesher, "Mesher id or name")->capture_default_str();
+    mesh->add_option("--mesher-options", mesh_options.mesher_options, "Mesher parameters as a JSON object");
+    mesh->add_option("--report", mesh_options.report, "Write the quality report (JSON) to this file");
+    mesh->add_option("--param", mesh_options.params, "One mesher parameter, KEY=VALUE (repeatable)");
 
     const char* later[][2] = {
         {"run", "Run a JSON job file"},

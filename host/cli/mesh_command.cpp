@@ -4,12 +4,15 @@
 #include "exit_codes.h"
 #include "mesh_data.h"
 #include "mesh_quality.h"
+#include "kernel_view.h"
 #include "model_loader.h"
+#include "report.h"
 #include "writers/msh41_writer.h"
 
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -43,6 +46,23 @@ int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& o, const 
         return e.exit_code;
     }
     nlohmann::json params = nlohmann::json::object();
+    if (!o.mesher_options.empty()) {
+        params = nlohmann::json::parse(o.mesher_options, nullptr, false);
+        if (!params.is_object()) {
+            std::cerr << "capmesh: mesh: --mesher-options: not a JSON object: " << o.mesher_options << "\n";
+            return kExitBadInput;
+        }
+    }
+    for (const std::string& kv : o.params) {
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos || eq == 0) {
+            std::cerr << "capmesh: mesh: --param " << kv << ": expected KEY=VALUE\n";
+            return kExitBadInput;
+        }
+        const std::string value = kv.substr(eq + 1);
+        nlohmann::json v = nlohmann::json::parse(value, nullptr, false);
+        params[kv.substr(0, eq)] = v.is_discarded() ? nlohmann::json(value) : v;
+    }
     if (o.size > 0) params["size"] = o.size;
     const std::string params_text = params.dump();
     MeshData data;
@@ -80,10 +100,35 @@ int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& o, const 
         std::cerr << "capmesh: mesh: " << e.what() << "\n";
         return kExitBadInput;
     }
-    const MeshQuality q = measure(data, model->k(), model->model());
+    double h = o.size;
+    if (!(h > 0)) {  // the mesher's documented default: 1/50 of the bounding-box diagonal
+        auto info = capmesh::sized<capmesh_model_info>();
+        model->k().model_info(model->model(), &info);
+        h = std::sqrt(std::pow(info.bbox[3] - info.bbox[0], 2) + std::pow(info.bbox[4] - info.bbox[1], 2) +
+                      std::pow(info.bbox[5] - info.bbox[2], 2)) / 50;
+    }
+    const MeshQuality q = measure(data, model->k(), model->model(), h);
     std::printf("%s: %zu triangles, %zu nodes in %.3f s; min angle %.2f deg, gamma mean %.4f min %.4f; %zu inverted, %zu open edges\n",
                 o.output.c_str(), q.triangles, q.nodes, seconds, q.min_angle_deg, q.gamma_mean, q.gamma_min, q.inverted,
                 q.open_edges);
+    RunInfo run;
+    run.model = o.model;
+    run.kernel = model->plugin().descriptor->id;
+    run.mesher = mesher->descriptor->id;
+    run.size = h;
+    run.seconds = seconds;
+    run.threads = std::max(1, o.threads);
+    run.status = status == CAPMESH_DEGRADED ? "degraded" : "ok";
+    run.message = message;
+    std::printf("%s", summary_table(run, q).c_str());
+    if (!o.report.empty()) {
+        try {
+            write_file_atomically(o.report, make_report(run, q, data).dump(2) + "\n");
+        } catch (const std::exception& e) {
+            std::cerr << "capmesh: mesh: " << e.what() << "\n";
+            return kExitBadInput;
+        }
+    }
     if (status == CAPMESH_DEGRADED) {
         std::cerr << "capmesh: mesh: degraded: " << message << "\n";
         return kExitDegraded;

@@ -4,11 +4,15 @@
 #include "plugin_registry.h"
 
 #include <string>
+#include <vector>
 
 namespace capmesh::host {
 
 struct MeshCommandOptions {
     std::string model, output, kernel, kernel_options, mesher = "afront";
+    std::string report;                  // report.json path, or empty
+    std::string mesher_options;          // a JSON object of mesher parameters
+    std::vector<std::string> params;     // KEY=VALUE, VALUE read as JSON when it parses
     double size = 0;
     int threads = 1;
     bool quiet = false;

@@ -29,7 +29,7 @@ const char* const kSchema = R"({
     "edge_sizes": {"type": "object", "additionalProperties": {"type": "number", "exclusiveMinimum": 0}, "description": "edge index -> size"},
     "chordal_tolerance": {"type": "number", "minimum": 0},
     "max_angle_deg": {"type": "number", "minimum": 0, "maximum": 180},
-    "gradation": {"type": "number", "minimum": 1},
+    "gradation": {"type": "number", "minimum": 1, "default": 1.2, "description": "sizes grow by at most (ratio - 1) per unit length away from small features and refined places; 1 turns grading off"},
     "optimize_passes": {"type": "integer", "minimum": 0, "maximum": 50}
   }
 })";
@@ -118,6 +118,23 @@ capmesh_status mesh(const capmesh_mesh_request* request, const capmesh_mesh_sink
             segs[i].edge = m.segment_edge[i];
         }
         if ((s = sink->add_segments(sink->sink_data, segs.data(), segs.size())) != CAPMESH_OK) return s;
+        if (CAPMESH_HAS_SLOT(sink, capmesh_mesh_sink, add_node_sizes) && sink->add_node_sizes) {
+            std::vector<int64_t> ids(m.node_size.size());
+            for (size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int64_t>(i);
+            if ((s = sink->add_node_sizes(sink->sink_data, ids.data(), m.node_size.data(), ids.size())) != CAPMESH_OK) return s;
+        }
+        if (CAPMESH_HAS_SLOT(sink, capmesh_mesh_sink, add_face_results) && sink->add_face_results) {
+            std::vector<capmesh_face_result> results(m.faces.size());
+            for (size_t i = 0; i < results.size(); ++i) {
+                const auto& f = m.faces[i];
+                results[i].face = f.face;
+                results[i].status = f.ok ? CAPMESH_OK : CAPMESH_FAILURE;
+                results[i].triangles = f.triangles;
+                results[i].seconds = f.seconds;
+                std::snprintf(results[i].message, sizeof results[i].message, "%s", f.error.c_str());
+            }
+            if ((s = sink->add_face_results(sink->sink_data, results.data(), results.size())) != CAPMESH_OK) return s;
+        }
         int failed = 0;
         std::string first_failure;
         for (const auto& f : m.faces)

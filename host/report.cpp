@@ -1,0 +1,76 @@
+#include "report.h"
+
+#include <cstdio>
+
+namespace capmesh::host {
+
+namespace {
+
+nlohmann::json stats_json(const QualityStats& s) {
+    return {{"triangles", s.triangles},
+            {"gamma", {{"min", s.gamma_min}, {"mean", s.gamma_mean}, {"p1", s.gamma_p1}}},
+            {"angle_deg", {{"min", s.min_angle_deg}, {"max", s.max_angle_deg}}},
+            {"inverted", s.inverted}};
+}
+
+}  // namespace
+
+nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshData& mesh) {
+    nlohmann::json overall = stats_json(q);
+    overall["nodes"] = q.nodes;
+    overall["edges"] = q.edges;
+    overall["band_share"] = q.band_share;
+    overall["band_share_global"] = q.band_share_global;
+    overall["band_reference"] = q.band_from_size_field ? "size-field" : "global-size";
+    overall["open_edges"] = q.open_edges;
+    overall["nonmanifold_edges"] = q.nonmanifold_edges;
+    overall["orientation_conflicts"] = q.orientation_conflicts;
+    overall["small_angle_deg"] = kSmallAngleDeg;
+    overall["small_angle_triangles"] = q.small_angle_triangles;
+    overall["small_angle_forced_by_corners"] = q.small_angle_forced;
+    overall["sharpest_model_corner_deg"] = q.sharpest_corner_deg;
+    nlohmann::json faces = nlohmann::json::array();
+    std::map<int, const capmesh_face_result*> results;
+    for (const auto& r : mesh.faces) results[r.face] = &r;
+    std::map<int, bool> ids;
+    for (const auto& [f, s] : q.faces) ids[f] = true;
+    for (const auto& [f, r] : results) ids[f] = true;
+    for (const auto& [f, unused] : ids) {
+        (void)unused;
+        const auto it = q.faces.find(f);
+        nlohmann::json j = stats_json(it != q.faces.end() ? it->second : QualityStats{});
+        if (it == q.faces.end()) j["triangles"] = 0;
+        j["face"] = f;
+        const auto r = results.find(f);
+        if (r != results.end()) {
+            j["seconds"] = r->second->seconds;
+            j["ok"] = CAPMESH_SUCCEEDED(r->second->status);
+            if (r->second->message[0]) j["message"] = r->second->message;
+        }
+        faces.push_back(std::move(j));
+    }
+    return {{"capmesh_report", 1},
+            {"model", run.model},
+            {"kernel", run.kernel},
+            {"mesher", run.mesher},
+            {"size", run.size},
+            {"threads", run.threads},
+            {"seconds", run.seconds},
+            {"status", run.status},
+            {"message", run.message},
+            {"overall", overall},
+            {"faces", faces}};
+}
+
+std::string summary_table(const RunInfo& run, const MeshQuality& q) {
+    char buffer[1024];
+    std::snprintf(buffer, sizeof buffer,
+                  "  %-10s %-9s %-8s %-8s %-8s %-9s %-8s %-9s %s\n"
+                  "  %-10zu %-9.3f %-8.4f %-8.4f %-8.2f %-9zu %-8.1f %-9zu %zu/%zu\n",
+                  "triangles", "seconds", "gamma", "gmin", "min deg", "inverted", "band %", "open", "<10deg (forced)",
+                  q.triangles, run.seconds, q.gamma_mean, q.gamma_min, q.min_angle_deg, q.inverted, 100 * q.band_share,
+                  q.open_edges, q.small_angle_triangles, q.small_angle_forced);
+    return buffer;
+}
+
+}  // namespace capmesh::host

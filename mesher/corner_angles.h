@@ -1,0 +1,25 @@
+// The angles of a model's faces at their corners, measured in 3D on the
+// surface. A face corner sharper than an element's smallest allowed angle
+// bounds the mesh's minimum angle from above: no mesh that keeps the model's
+// vertices can do better there. Quality checks use this to tell a poor element
+// from one the geometry forces.
+#pragma once
+
+#include "kernel_view.h"
+
+#include <vector>
+
+namespace capmesh::mesher {
+
+struct FaceCorner {
+    int face = -1;
+    int vertex = -1;
+    double angle_deg = 180;  // interior angle, in (0, 360)
+};
+
+// Every corner between two consecutive non-degenerate coedges of a loop
+// (corners next to a degenerate edge, and corners where the surface's first
+// derivatives vanish, are left out: they have no tangent-plane angle).
+std::vector<FaceCorner> face_corners(const KernelView& k);
+
+}  // namespace capmesh::mesher

@@ -1,0 +1,154 @@
+#include "feature_size.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+namespace capmesh::mesher {
+
+namespace {
+
+using Point = std::array<double, 3>;
+
+double distance(const Point& a, const Point& b) {
+    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// An edge sampled at steps of at most a quarter of the size.
+struct EdgeSamples {
+    std::vector<Point> p;
+    std::vector<double> s;  // arc length from the start
+    int v0 = -1, v1 = -1;
+    bool closed = false;
+    // The arc length between two samples (the shorter way round on a closed edge).
+    double arc(size_t i, size_t j) const {
+        const double d = std::abs(s[i] - s[j]);
+        return closed ? std::min(d, s.back() - d) : d;
+    }
+};
+
+EdgeSamples sample(const KernelView& k, int e, const capmesh_edge_info& ei, double step) {
+    auto at = [&](double t) {
+        capmesh_curve_eval c{};
+        k.kernel().eval_edge(k.model(), e, t, 0, &c);
+        return Point{c.p[0], c.p[1], c.p[2]};
+    };
+    const double t0 = ei.t_range[0], t1 = ei.t_range[1];
+    // A coarse pass for the length, then the real samples.
+    double length = 0;
+    Point previous = at(t0);
+    for (int i = 1; i <= 64; ++i) {
+        const Point p = at(t0 + (t1 - t0) * i / 64.0);
+        length += distance(previous, p);
+        previous = p;
+    }
+    const int n = std::clamp(static_cast<int>(std::ceil(length / step)), 8, 1024);
+    EdgeSamples out;
+    out.v0 = ei.start_vertex;
+    out.v1 = ei.end_vertex;
+    out.closed = ei.closed != 0;
+    for (int i = 0; i <= n; ++i) {
+        out.p.push_back(at(t0 + (t1 - t0) * i / n));
+        out.s.push_back(i == 0 ? 0.0 : out.s.back() + distance(out.p[out.p.size() - 2], out.p.back()));
+    }
+    return out;
+}
+
+const double kStripSide = 2 / std::sqrt(3.0);
+
+// The arc length from sample i of `a` to the nearest vertex `a` shares with
+// `b`, or infinity when they share none.
+double arc_to_shared_vertex(const EdgeSamples& a, size_t i, const EdgeSamples& b) {
+    auto shared = [&](int v) { return v >= 0 && (v == b.v0 || v == b.v1); };
+    double arc = 1e300;
+    if (shared(a.v0)) arc = std::min(arc, a.s[i]);
+    if (shared(a.v1)) arc = std::min(arc, a.s.back() - a.s[i]);
+    return arc;
+}
+
+}  // namespace
+
+FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, Gradation& gradation) {
+    FeatureSizeStats stats;
+    if (!gradation.enabled()) return stats;
+    const double h = sizes.h_max(), floor = sizes.h_min();
+    const int ne = k.count(CAPMESH_EDGE);
+    std::vector<EdgeSamples> edges(static_cast<size_t>(ne));
+    std::vector<bool> usable(static_cast<size_t>(ne), false);
+    auto add = [&](const Point& p, double d) {
+        gradation.add(p.data(), std::max(d, floor));
+        ++stats.sources;
+        stats.smallest = stats.smallest > 0 ? std::min(stats.smallest, d) : d;
+    };
+    for (int e = 0; e < ne; ++e) {
+        const capmesh_edge_info ei = k.edge(e);
+        if (ei.degenerate) continue;
+        edges[static_cast<size_t>(e)] = sample(k, e, ei, h / 4);
+        usable[static_cast<size_t>(e)] = true;
+        // A short edge is a feature of its own length at both ends.
+        const EdgeSamples& s = edges[static_cast<size_t>(e)];
+        if (s.s.back() < h) {
+            add(s.p.front(), s.s.back());
+            add(s.p.back(), s.s.back());
+        }
+    }
+    // Per face: samples of its boundary edges in a grid of cell h, and for
+    // every sample the nearest sample of another curve of the face.
+    const double cell = h;
+    auto key = [](std::int64_t i, std::int64_t j, std::int64_t l) { return (i * 73856093) ^ (j * 19349663) ^ (l * 83492791); };
+    auto index = [&](double x) { return static_cast<std::int64_t>(std::floor(x / cell)); };
+    for (int f = 0; f < k.count(CAPMESH_FACE); ++f) {
+        std::vector<int> face_edges;
+        for (int l : k.adjacent(CAPMESH_FACE, f, CAPMESH_LOOP))
+            for (int co : k.adjacent(CAPMESH_LOOP, l, CAPMESH_COEDGE)) {
+                const int e = k.coedge(co).edge;
+                if (e >= 0 && e < ne && usable[static_cast<size_t>(e)] &&
+                    std::find(face_edges.begin(), face_edges.end(), e) == face_edges.end())
+                    face_edges.push_back(e);
+            }
+        std::unordered_map<std::int64_t, std::vector<std::pair<int, int>>> grid;  // (edge, sample)
+        for (int e : face_edges) {
+            const auto& s = edges[static_cast<size_t>(e)];
+            for (size_t i = 0; i < s.p.size(); ++i)
+                grid[key(index(s.p[i][0]), index(s.p[i][1]), index(s.p[i][2]))].push_back({e, static_cast<int>(i)});
+        }
+        for (int e : face_edges) {
+            const auto& s = edges[static_cast<size_t>(e)];
+            for (size_t i = 0; i < s.p.size(); ++i) {
+                const Point& p = s.p[i];
+                double nearest = h;
+                const auto ci = index(p[0]), cj = index(p[1]), ck = index(p[2]);
+                for (auto a = ci - 1; a <= ci + 1; ++a)
+                    for (auto b = cj - 1; b <= cj + 1; ++b)
+                        for (auto c = ck - 1; c <= ck + 1; ++c) {
+                            const auto it = grid.find(key(a, b, c));
+                            if (it == grid.end()) continue;
+                            for (const auto& [e2, j] : it->second) {
+                                const auto& s2 = edges[static_cast<size_t>(e2)];
+                                const double d = distance(p, s2.p[static_cast<size_t>(j)]);
+                                if (d >= nearest) continue;
+                                // Curves meeting at a vertex are close near it
+                                // by construction, and do not count (grading
+                                // into a sharp corner gains nothing: the
+                                // corner's angle bounds the elements there).
+                                // The same curve counts where it folds back
+                                // (the arc between is much longer than the
+                                // chord: a small hole).
+                                if (e2 == e ? s.arc(i, static_cast<size_t>(j)) <= 1.5 * d
+                                            : arc_to_shared_vertex(s, i, s2) < 1e300)
+                                    continue;
+                                nearest = d;
+                            }
+                        }
+                // Across a strip of width w, equilateral triangles have sides
+                // w / (sqrt(3) / 2).
+                if (nearest < h) add(p, std::min(h, nearest * kStripSide));
+            }
+        }
+    }
+    return stats;
+}
+
+}  // namespace capmesh::mesher
