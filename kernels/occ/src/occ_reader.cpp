@@ -1,6 +1,12 @@
 #include "occ_reader.h"
 
+#include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <IGESControl_Reader.hxx>
@@ -17,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
@@ -100,6 +107,23 @@ ReadResult read_iges(const std::string& path) {
     return result;
 }
 
+// Edges used by one face only (degenerate edges aside).
+int free_edge_count(const TopoDS_Shape& shape) {
+    TopTools_IndexedDataMapOfShapeListOfShape faces_of;
+    TopExp::MapShapesAndAncestors(shape, TopAbs_EDGE, TopAbs_FACE, faces_of);
+    int count = 0;
+    for (int i = 1; i <= faces_of.Extent(); ++i)
+        if (faces_of(i).Extent() == 1 && !BRep_Tool::Degenerated(TopoDS::Edge(faces_of.FindKey(i)))) ++count;
+    return count;
+}
+
+double diagonal(const TopoDS_Shape& shape) {
+    Bnd_Box box;
+    BRepBndLib::Add(shape, box);
+    if (box.IsVoid()) return 1;
+    return std::sqrt(box.SquareExtent());
+}
+
 ReadResult read_brep(const std::string& path) {
     ReadResult result;
     BRep_Builder builder;
@@ -120,6 +144,10 @@ ReadOptions parse_options(const std::string& path, const char* options_json) {
         if (key == "heal") {
             if (!value.is_boolean()) fail(path, "option heal must be true or false");
             o.heal = value.get<bool>();
+        } else if (key == "sew") {
+            if (value.is_boolean()) o.sew = value.get<bool>() ? ReadOptions::Sew::always : ReadOptions::Sew::never;
+            else if (value == "auto") o.sew = ReadOptions::Sew::automatic;
+            else fail(path, "option sew must be true, false or \"auto\"");
         } else if (key == "sewing_tolerance") {
             if (!value.is_number() || !(value.get<double>() >= 0))
                 fail(path, "option sewing_tolerance must be a number >= 0");
@@ -131,7 +159,7 @@ ReadOptions parse_options(const std::string& path, const char* options_json) {
                 o.step_roots.push_back(r.get<int>());
             }
         } else {
-            fail(path, "the occ kernel has no option '" + key + "' (it has: heal, sewing_tolerance, step_roots)");
+            fail(path, "the occ kernel has no option '" + key + "' (it has: heal, sew, sewing_tolerance, step_roots)");
         }
     }
     return o;
@@ -167,8 +195,11 @@ ReadResult read_shape(const std::string& path, const ReadOptions& options) {
     // OCC converts STEP and IGES lengths to millimetres; BREP has no unit.
     result.length_unit_m = result.format == "brep" ? 0 : 1e-3;
 
-    if (options.sewing_tolerance > 0) {
-        BRepBuilderAPI_Sewing sewing(options.sewing_tolerance);
+    const bool sew = options.sew == ReadOptions::Sew::always ||
+                     (options.sew == ReadOptions::Sew::automatic && free_edge_count(result.shape) > 0);
+    if (sew) {
+        BRepBuilderAPI_Sewing sewing(options.sewing_tolerance > 0 ? options.sewing_tolerance
+                                                                  : 1e-5 * diagonal(result.shape));
         sewing.Add(result.shape);
         sewing.Perform();
         if (!sewing.SewedShape().IsNull()) result.shape = sewing.SewedShape();

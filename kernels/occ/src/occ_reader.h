@@ -11,12 +11,16 @@ namespace capmesh::occ {
 
 struct ReadOptions {
     bool heal = true;                 // ShapeFix_Shape after reading
-    double sewing_tolerance = 0;      // > 0: sew faces with BRepBuilderAPI_Sewing
+    // Sewing with BRepBuilderAPI_Sewing joins faces that a file stores apart
+    // (IGES always, STEP often), so that a closed model meshes watertight.
+    enum class Sew { automatic, always, never } sew = Sew::automatic;  // automatic: when the shape has free edges
+    double sewing_tolerance = 0;      // 0: 1e-5 of the bounding-box diagonal
     std::vector<int> step_roots;      // 1-based STEP roots to transfer; empty: all
 };
 
-// Parses the kernel options JSON ({"heal": bool, "sewing_tolerance": number,
-// "step_roots": [int...]}). Throws ReadError naming the option.
+// Parses the kernel options JSON ({"heal": bool, "sew": true|false|"auto",
+// "sewing_tolerance": number, "step_roots": [int...]}). Throws ReadError
+// naming the option.
 ReadOptions parse_options(const std::string& path, const char* options_json);
 
 struct ReadResult {

@@ -57,9 +57,10 @@ TEST_CASE("occ: a STEP box: topology, unit, orientation", "[smoke][occ]") {
 TEST_CASE("occ: options are checked", "[smoke][occ]") {
     OccFixture f;
     CHECK_THROWS_WITH(f.load(kBox, "{\"heel\": true}"),
-                      kBox.string() + ": the occ kernel has no option 'heel' (it has: heal, sewing_tolerance, step_roots)");
+                      kBox.string() + ": the occ kernel has no option 'heel' (it has: heal, sew, sewing_tolerance, step_roots)");
     CHECK_THROWS_WITH(f.load(kBox, "{\"step_roots\": [7]}"),
                       kBox.string() + ": option step_roots: root 7 does not exist (the file has 1)");
+    CHECK_THROWS_WITH(f.load(kBox, "{\"sew\": 1}"), kBox.string() + ": option sew must be true, false or \"auto\"");
     CHECK_THROWS_WITH(f.load(kBox, "{\"sewing_tolerance\": -1}"),
                       kBox.string() + ": option sewing_tolerance must be a number >= 0");
     auto sewn = f.load(kBox, "{\"sewing_tolerance\": 1e-6, \"heal\": false}");

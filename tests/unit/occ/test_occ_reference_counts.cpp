@@ -87,18 +87,23 @@ TEST_CASE("inspect counts agree with OpenCASCADE's TopExp on every corpus file",
         REQUIRE_FALSE(raw.IsNull());
         // Without healing the kernel must see exactly what the file holds...
         const Counts want = reference_counts(raw);
-        const auto got = inspect(entry.path(), "{\"heal\": false}")["counts"];
+        const auto got = inspect(entry.path(), "{\"heal\": false, \"sew\": false}")["counts"];
         CHECK(got["faces"] == want.faces);
         CHECK(got["edges"] == want.edges);
         CHECK(got["degenerate_edges"] == want.degenerate);
-        // ...and with healing (the default), what ShapeFix makes of it.
+        // ...and with healing, what ShapeFix makes of it.
         ShapeFix_Shape fix(raw);
         fix.Perform();
         const Counts healed = reference_counts(fix.Shape());
-        const auto got_healed = inspect(entry.path(), "{}")["counts"];
+        const auto got_healed = inspect(entry.path(), "{\"sew\": false}")["counts"];
         CHECK(got_healed["faces"] == healed.faces);
         CHECK(got_healed["edges"] == healed.edges);
         CHECK(got_healed["degenerate_edges"] == healed.degenerate);
+        // By default, faces stored apart are sewn: sewing never adds free
+        // edges, and never loses a face.
+        const auto sewn = inspect(entry.path(), "{}");
+        CHECK(sewn["counts"]["faces"] == healed.faces);
+        CHECK(sewn["counts"]["free_edges"].get<int>() <= inspect(entry.path(), "{\"sew\": false}")["counts"]["free_edges"].get<int>());
         ++files;
     }
     CHECK(files >= 16);
