@@ -6,7 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <set>
 
 namespace capmesh::host {
 
@@ -66,7 +66,7 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
     q.nodes = m.nodes.size();
     // Sharp corners of the model, by (face, vertex).
     std::map<std::pair<int, int>, double> corner;
-    for (const auto& c : mesher::face_corners(KernelView(K, model))) {
+    for (const auto& c : mesher::face_corners(capmesh::KernelView(K, model))) {
         auto& a = corner.try_emplace({c.face, c.vertex}, 360).first->second;
         a = std::min(a, c.angle_deg);
         q.sharpest_corner_deg = std::min(q.sharpest_corner_deg, c.angle_deg);
@@ -116,12 +116,20 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
     }
     finish(q, all);
     for (auto& [face, gammas] : per_face) finish(q.faces[face], gammas);
+    // Segments of the model's free edges (one face, not degenerate): the
+    // mesh is open there by design.
+    const capmesh::KernelView view(K, model);
+    std::set<std::pair<int64_t, int64_t>> free_segments;
+    for (const auto& s : m.segments)
+        if (view.adjacent(CAPMESH_EDGE, s.edge, CAPMESH_COEDGE).size() == 1)
+            free_segments.insert({std::min(s.nodes[0], s.nodes[1]), std::max(s.nodes[0], s.nodes[1])});
     q.band_from_size_field = m.node_size.size() == m.nodes.size() && !m.nodes.empty();
     size_t in_band = 0, in_band_global = 0;
     const double lo = 1 / std::sqrt(2.0), hi = std::sqrt(2.0);
     for (const auto& [edge, u] : uses) {
         const int n = u.forward + u.backward;
         q.open_edges += n == 1;
+        q.cracks += n == 1 && !free_segments.count(edge);
         q.nonmanifold_edges += n > 2;
         q.orientation_conflicts += n == 2 && (u.forward == 2 || u.backward == 2);
         const double length = mesher::norm(mesher::sub(point(m, edge.first), point(m, edge.second)));

@@ -25,6 +25,7 @@ struct QualityStats {
 struct MeshQuality : QualityStats {
     size_t nodes = 0;
     size_t open_edges = 0;               // edges used by one triangle only
+    size_t cracks = 0;                   // of which not on a free edge of the model (0: watertight where the model is closed)
     size_t nonmanifold_edges = 0;        // edges used by more than two triangles
     size_t orientation_conflicts = 0;    // edges two triangles run the same way
     size_t edges = 0;                    // distinct mesh edges

@@ -23,6 +23,7 @@ nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshD
     overall["band_share_global"] = q.band_share_global;
     overall["band_reference"] = q.band_from_size_field ? "size-field" : "global-size";
     overall["open_edges"] = q.open_edges;
+    overall["cracks"] = q.cracks;
     overall["nonmanifold_edges"] = q.nonmanifold_edges;
     overall["orientation_conflicts"] = q.orientation_conflicts;
     overall["small_angle_deg"] = kSmallAngleDeg;
@@ -67,9 +68,9 @@ std::string summary_table(const RunInfo& run, const MeshQuality& q) {
     std::snprintf(buffer, sizeof buffer,
                   "  %-10s %-9s %-8s %-8s %-8s %-9s %-8s %-9s %s\n"
                   "  %-10zu %-9.3f %-8.4f %-8.4f %-8.2f %-9zu %-8.1f %-9zu %zu/%zu\n",
-                  "triangles", "seconds", "gamma", "gmin", "min deg", "inverted", "band %", "open", "<10deg (forced)",
+                  "triangles", "seconds", "gamma", "gmin", "min deg", "inverted", "band %", "cracks", "<10deg (forced)",
                   q.triangles, run.seconds, q.gamma_mean, q.gamma_min, q.min_angle_deg, q.inverted, 100 * q.band_share,
-                  q.open_edges, q.small_angle_triangles, q.small_angle_forced);
+                  q.cracks, q.small_angle_triangles, q.small_angle_forced);
     return buffer;
 }
 

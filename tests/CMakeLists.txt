@@ -235,6 +235,48 @@ if(CAPMESH_WITH_OCC)
     STDOUT "box.msh: [0-9]+ triangles.* 0 inverted, 0 open edges")
 endif()
 
+# ---- quality at 1/50 of the diagonal, per model (tests/data/mesh_thresholds.tsv) ----
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/data/mesh_thresholds.tsv" _rows REGEX "^[^#]")
+foreach(row IN LISTS _rows)
+  string(REPLACE "\t" ";" row "${row}")
+  list(GET row 0 _file)
+  list(SUBLIST row 1 5 _limits)
+  string(MAKE_C_IDENTIFIER "${_file}" _id)
+  set(_limits_${_id} ${_limits})
+endforeach()
+function(add_threshold_test file)
+  cmake_parse_arguments(T "SINGULAR" "" "" ${ARGN})
+  get_filename_component(name "${file}" NAME)
+  string(MAKE_C_IDENTIFIER "${name}" id)
+  if(DEFINED _limits_${id})
+    set(limits ${_limits_${id}})
+  else()
+    set(limits ${_limits_default})
+  endif()
+  list(GET limits 0 gamma)
+  list(GET limits 1 band)
+  list(GET limits 2 small)
+  list(GET limits 3 inverted)
+  list(GET limits 4 pinched)
+  add_test(NAME mesh_quality_${name}
+    COMMAND "${CMAKE_COMMAND}" -DCAPMESH=$<TARGET_FILE:capmesh> -DMODEL=${file}
+            -DOUT=${CMAKE_BINARY_DIR}/tests/quality -DGAMMA=${gamma} -DBAND=${band} -DSMALL=${small}
+            -DINVERTED=${inverted} -DPINCHED=${pinched} -DSINGULAR=${T_SINGULAR}
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/mesh_meets_thresholds.cmake")
+  set_tests_properties(mesh_quality_${name} PROPERTIES LABELS "quality;cli")
+endfunction()
+if(CAPMESH_WITH_OCC)
+  foreach(file IN LISTS _corpus)
+    add_threshold_test("${file}")
+  endforeach()
+endif()
+foreach(name cylinder torus plane)
+  add_threshold_test("${_models}/${name}.json")
+endforeach()
+foreach(name cone sphere octant triangle blade fighter)
+  add_threshold_test("${_models}/${name}.json" SINGULAR)
+endforeach()
+
 # ---- the promise to third parties ---------------------------------------------
 add_test(NAME third_party_plugin_out_of_tree
   COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${CMAKE_BINARY_DIR}

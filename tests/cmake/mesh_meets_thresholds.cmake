@@ -1,0 +1,57 @@
+# cmake -DCAPMESH=exe -DMODEL=file -DOUT=dir -DGAMMA=0.95 -DBAND=0.95 -DSMALL=0 -DINVERTED=0
+#       -DPINCHED=0 [-DSINGULAR=ON] -P mesh_meets_thresholds.cmake
+# Meshes MODEL at the default size (1/50 of the bounding-box diagonal) with
+# a report, then checks the report against the thresholds: mean gamma >=
+# GAMMA; share of edges in [h/sqrt2, h sqrt2] of the target >= BAND; at most
+# SMALL triangles with an angle under 10 degrees that no sharp model corner
+# forces; at most INVERTED inverted triangles; at most PINCHED edges shared
+# by more than two triangles; no crack, no edge two triangles run the same way. SINGULAR models (issue of the
+# singularity layers) are only held to INVERTED and watertightness.
+get_filename_component(name "${MODEL}" NAME)
+file(MAKE_DIRECTORY "${OUT}")
+set(msh "${OUT}/${name}.msh")
+set(json "${OUT}/${name}.report.json")
+file(REMOVE "${json}")
+execute_process(COMMAND "${CAPMESH}" mesh "${MODEL}" -o "${msh}" --report "${json}" --threads 2
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 600)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "capmesh mesh ${MODEL} exited with ${rc}\n${out}\n${err}")
+endif()
+file(READ "${json}" report)
+macro(get var)
+  string(JSON ${var} GET "${report}" overall ${ARGN})
+endmacro()
+get(gamma gamma mean)
+get(band band_share)
+get(small small_angle_triangles)
+get(forced small_angle_forced_by_corners)
+get(inverted inverted)
+get(cracks cracks)
+get(nonmanifold nonmanifold_edges)
+get(conflicts orientation_conflicts)
+math(EXPR unforced "${small} - ${forced}")
+set(problems "")
+if(NOT SINGULAR)
+  if(gamma LESS GAMMA)
+    string(APPEND problems "mean gamma ${gamma} < ${GAMMA}; ")
+  endif()
+  if(band LESS BAND)
+    string(APPEND problems "edges in band ${band} < ${BAND}; ")
+  endif()
+  if(unforced GREATER SMALL)
+    string(APPEND problems "${unforced} triangles with an angle under 10 deg not forced by a model corner (allowed ${SMALL}); ")
+  endif()
+endif()
+if(inverted GREATER INVERTED)
+  string(APPEND problems "${inverted} inverted triangles (allowed ${INVERTED}); ")
+endif()
+if(nonmanifold GREATER PINCHED)
+  string(APPEND problems "${nonmanifold} edges shared by more than two triangles (allowed ${PINCHED}); ")
+endif()
+if(NOT cracks EQUAL 0 OR NOT conflicts EQUAL 0)
+  string(APPEND problems "not watertight or not consistently oriented: ${cracks} cracks, ${conflicts} orientation conflicts; ")
+endif()
+message(STATUS "${name}: gamma ${gamma}, band ${band}, small angles ${small} (${forced} forced), inverted ${inverted}, cracks ${cracks}")
+if(problems)
+  message(FATAL_ERROR "${name}: ${problems}\n${out}")
+endif()
