@@ -29,7 +29,8 @@ struct FrontEdge {
     double length;
     int a, b;
     int tries;
-    bool operator>(const FrontEdge& o) const { return layer != o.layer ? layer > o.layer : length > o.length; }
+    int rank;  // the layer, or 0 when ordering by length alone
+    bool operator>(const FrontEdge& o) const { return rank != o.rank ? rank > o.rank : length > o.length; }
 };
 
 // A 3D grid of the mesh's vertices, for the "close points" queries.
@@ -69,6 +70,7 @@ struct Front {
     VertexGrid grid;
     std::priority_queue<FrontEdge, std::vector<FrontEdge>, std::greater<>> queue;
     FrontStats stats;
+    FrontOrder order = FrontOrder::layers;
 
     Front(const KernelView& kv, FaceMesh& m, const SizeField& s, const Gradation& g)
         : k(kv), fm(m), sizes(s), gradation(g), grid(s.h()) {}
@@ -79,7 +81,7 @@ struct Front {
     void push(int a, int b, int layer) {
         edges.insert({a, b});
         fm.uv.set_constrained(a, b);
-        queue.push({layer, dist(a, b), a, b, 0});
+        queue.push({layer, dist(a, b), a, b, 0, order == FrontOrder::layers ? layer : 0});
     }
 
     static std::array<int, 3> sorted(int a, int b, int c) {
@@ -224,14 +226,18 @@ struct Front {
         ++stats.postponed;
         if (++fe.tries > 3) return;  // left to the background mesh
         fe.layer += 2;
+        if (order == FrontOrder::layers) fe.rank = fe.layer;
+        else fe.length *= 2;  // shortest first: a postponed edge waits behind its peers
         queue.push(fe);
     }
 };
 
 }  // namespace
 
-FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& sizes, const Gradation& gradation) {
+FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& sizes, const Gradation& gradation,
+                         FrontOrder order) {
     Front f(k, fm, sizes, gradation);
+    f.order = order;
     // The initial front: the face boundary, interior on the left of each edge.
     for (int t = 0; t < fm.uv.triangle_slots(); ++t) {
         if (!fm.uv.alive(t)) continue;

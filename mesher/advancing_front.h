@@ -22,9 +22,15 @@ struct FrontStats {
     int leftovers = 0;     // background triangles kept where the front gave up
 };
 
+// Which front edge goes next: the paper advises layers from the boundary
+// (all edges of layer n before layer n + 1, shortest first within a layer);
+// the classic alternative takes the shortest 3D edge of the whole front.
+enum class FrontOrder { layers, shortest };
+
 // `fm` holds the constrained triangulation of the face's boundary (no
 // interior vertices needed). On return it holds the front's mesh, with only
 // the face boundary constrained.
-FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& sizes, const Gradation& gradation);
+FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& sizes, const Gradation& gradation,
+                         FrontOrder order = FrontOrder::layers);
 
 }  // namespace capmesh::mesher

@@ -49,7 +49,7 @@ struct FaceOutput {
 };
 
 FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>& edges, const NodeTable& shared,
-                     const SizeField& sizes, const Gradation& gradation, int passes, bool front) {
+                     const SizeField& sizes, const Gradation& gradation, int passes, bool front, FrontOrder order) {
     FaceOutput out;
     out.result.face = face;
     const auto start = std::chrono::steady_clock::now();
@@ -64,7 +64,7 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
         // normal, then the better worst element.
         auto build = [&](bool use_front) {
             FaceMesh m = initial_face_mesh(k, face, boundary, local, sizes, gradation, !use_front);
-            if (use_front) advance_front(k, m, sizes, gradation);
+            if (use_front) advance_front(k, m, sizes, gradation, order);
             optimize_face_mesh(k, m, passes);
             return m;
         };
@@ -155,7 +155,8 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     auto worker = [&] {
         for (size_t i = next++; i < faces.size(); i = next++) {
             if (cb.cancelled && cb.cancelled()) return;
-            results[i] = mesh_face(k, faces[i], edges, out.nodes, sizes, gradation, o.optimize_passes, o.advancing_front);
+            results[i] = mesh_face(k, faces[i], edges, out.nodes, sizes, gradation, o.optimize_passes, o.advancing_front,
+                                   o.front_order);
             const size_t finished = ++done;
             if (cb.progress) {
                 std::lock_guard<std::mutex> lock(progress_mutex);

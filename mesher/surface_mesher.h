@@ -4,6 +4,7 @@
 // are numbered in face order afterwards.
 #pragma once
 
+#include "advancing_front.h"
 #include "edge_discretization.h"
 #include "kernel_view.h"
 #include "size_field.h"
@@ -20,6 +21,7 @@ struct MeshOptions {
     int threads = 1;
     int optimize_passes = 4;
     bool advancing_front = true;  // false: the refined initial mesh, optimized
+    FrontOrder front_order = FrontOrder::layers;
     std::vector<int> faces;  // empty: all
 };
 

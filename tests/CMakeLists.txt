@@ -224,6 +224,14 @@ add_cli_test(mesh_sphere_closed ARGS mesh "${_models}/sphere.json" -o "${CMAKE_B
   STDOUT "sphere.msh: [0-9]+ triangles.* 0 inverted, 0 open edges")
 add_cli_test(mesh_plane_with_hole ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/plane.msh" --size 0.05
   STDOUT "plane.msh: [0-9]+ triangles.* 0 inverted")
+add_cli_test(mesh_front_order_shortest ARGS mesh "${_models}/torus.json" -o "${CMAKE_BINARY_DIR}/tests/torus_shortest.msh"
+  --param front_order=shortest STDOUT "torus_shortest.msh: [0-9]+ triangles.* 0 inverted, 0 open edges")
+add_cli_test(mesh_refined_delaunay ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/plane_rd.msh"
+  --param algorithm=refined-delaunay STDOUT "plane_rd.msh: [0-9]+ triangles.* 0 inverted")
+add_cli_test(mesh_bad_front_order ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh"
+  --param front_order=sideways RC 2 STDERR "plane.json: parameter 'front_order' must be \"layers\" or \"shortest\"")
+add_cli_test(mesh_bad_param_syntax ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh"
+  --param gradation RC 2 STDERR "--param gradation: expected KEY=VALUE")
 add_cli_test(mesh_unknown_mesher ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh" --mesher nope
   RC 3 STDERR "capmesh: mesh: no mesher plugin 'nope' is loaded")
 add_cli_test(mesh_refuses_to_overwrite_input ARGS mesh "${_models}/plane.json" -o "${_models}/plane.json"

@@ -30,7 +30,9 @@ const char* const kSchema = R"({
     "chordal_tolerance": {"type": "number", "minimum": 0},
     "max_angle_deg": {"type": "number", "minimum": 0, "maximum": 180},
     "gradation": {"type": "number", "minimum": 1, "default": 1.2, "description": "sizes grow by at most (ratio - 1) per unit length away from small features and refined places; 1 turns grading off"},
-    "optimize_passes": {"type": "integer", "minimum": 0, "maximum": 50}
+    "optimize_passes": {"type": "integer", "minimum": 0, "maximum": 50},
+    "front_order": {"enum": ["layers", "shortest"], "default": "layers", "description": "layers from the boundary (paper section 3.2), or the shortest 3D front edge first"},
+    "algorithm": {"enum": ["front", "refined-delaunay"], "default": "front", "description": "the advancing front with the refined initial mesh as per-face fallback, or the refined initial mesh alone"}
   }
 })";
 
@@ -59,6 +61,16 @@ MeshOptions parse(const char* text) {
         else if (key == "max_angle_deg") o.sizes.max_angle_deg = value.get<double>();
         else if (key == "gradation") o.sizes.gradation = value.get<double>();
         else if (key == "optimize_passes") o.optimize_passes = value.get<int>();
+        else if (key == "front_order" || key == "algorithm") {
+            const std::string v = value.is_string() ? value.get<std::string>() : "";
+            if (key == "front_order" && (v == "layers" || v == "shortest"))
+                o.front_order = v == "layers" ? FrontOrder::layers : FrontOrder::shortest;
+            else if (key == "algorithm" && (v == "front" || v == "refined-delaunay"))
+                o.advancing_front = v == "front";
+            else
+                throw std::invalid_argument("parameter '" + key + "' must be " +
+                                            (key == "front_order" ? "\"layers\" or \"shortest\"" : "\"front\" or \"refined-delaunay\""));
+        }
         else if (key == "face_sizes" || key == "edge_sizes") {
             if (!value.is_object()) throw std::invalid_argument("parameter '" + key + "' must map indices to sizes");
             for (const auto& [id, h] : value.items()) {
