@@ -19,13 +19,30 @@ double tri_quality(const FaceMesh& m, int a, int b, int c) { return gamma_qualit
 }  // namespace
 
 bool agrees_with_surface(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
-    const double uv[2] = {(m.uv.uv(a)[0] + m.uv.uv(b)[0] + m.uv.uv(c)[0]) / 3, (m.uv.uv(a)[1] + m.uv.uv(b)[1] + m.uv.uv(c)[1]) / 3};
-    double n[3];
-    if (!CAPMESH_SUCCEEDED(k.kernel().face_normal(k.model(), m.face, uv, n))) return true;  // no normal to compare with
     const P3 t = cross(sub(at(m, b), at(m, a)), sub(at(m, c), at(m, a)));
     // uv counter-clockwise is du x dv; the outward normal carries the sense.
     const double sense = k.face(m.face).sense;
-    return sense * (t[0] * n[0] + t[1] * n[1] + t[2] * n[2]) > 0;
+    auto agrees_at = [&](const double uv[2]) {
+        double n[3];
+        if (!CAPMESH_SUCCEEDED(k.kernel().face_normal(k.model(), m.face, uv, n))) return true;  // no normal to compare with
+        return sense * (t[0] * n[0] + t[1] * n[1] + t[2] * n[2]) > 0;
+    };
+    // At the corners where the surface is regular (at a singular point the
+    // normal is only a regularized average): near a pole or an apex a
+    // triangle can span most of the period in uv while being small in 3D,
+    // and its uv centroid then lies on the other side of the surface.
+    auto agrees_at_corner = [&](const double uv[2]) {
+        capmesh_surface_eval s{};
+        if (!CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, uv, 1, &s))) return true;
+        const P3 du{s.du[0], s.du[1], s.du[2]}, dv{s.dv[0], s.dv[1], s.dv[2]};
+        const double scale = norm(du) + norm(dv);
+        if (!(norm(cross(du, dv)) > 1e-6 * scale * scale)) return true;
+        return agrees_at(uv);
+    };
+    const double centre[2] = {(m.uv.uv(a)[0] + m.uv.uv(b)[0] + m.uv.uv(c)[0]) / 3,
+                              (m.uv.uv(a)[1] + m.uv.uv(b)[1] + m.uv.uv(c)[1]) / 3};
+    return agrees_at(centre) && agrees_at_corner(m.uv.uv(a)) && agrees_at_corner(m.uv.uv(b)) &&
+           agrees_at_corner(m.uv.uv(c));
 }
 
 OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
