@@ -5,17 +5,25 @@
 
 namespace capmesh::mesher {
 
+double turn_limited_size(double kappa) {
+    constexpr double kMaxTurnRad = kMaxTurnDeg * 3.14159265358979323846 / 180;
+    return kappa > 0 ? kMaxTurnRad / kappa : 1e300;
+}
+
 double edge_point_size(const KernelView& k, const SizeField& sizes, int edge, double t) {
     const capmesh_kernel& K = k.kernel();
     capmesh_curve_eval c{};
     K.eval_edge(k.model(), edge, t, 2, &c);
     const double speed = std::sqrt(c.d1[0] * c.d1[0] + c.d1[1] * c.d1[1] + c.d1[2] * c.d1[2]);
     double h = sizes.h_max();
-    // The edge's own curvature refines it like a face's would.
+    // The edge's own curvature refines it like a face's would, and however
+    // large the size, a curve turns by at most kMaxTurnDeg per segment.
     if (speed > 0 && K.edge_curvature) {
         double kappa = 0;
-        if (CAPMESH_SUCCEEDED(K.edge_curvature(k.model(), edge, t, &kappa)))
+        if (CAPMESH_SUCCEEDED(K.edge_curvature(k.model(), edge, t, &kappa))) {
             h = std::min(h, std::max(sizes.curvature_size(kappa), sizes.h_min()));
+            h = std::min(h, std::max(turn_limited_size(kappa), kTurnFloor * sizes.h()));
+        }
     }
     bool any_face = false;
     for (int co : k.adjacent(CAPMESH_EDGE, edge, CAPMESH_COEDGE)) {

@@ -40,6 +40,16 @@ struct EdgeMesh {
     bool forced = false;       // more segments than the size asks for: a closed edge or a loop needed 3 nodes
 };
 
+// A chord coarser than this cuts through the model and folds the faces on
+// both sides: a circle gets 7 segments at least (as Gmsh's
+// MinimumCirclePoints), whatever the size asks for, down to kTurnFloor times
+// the global size (below it, on blade tips whose curvature spikes, the
+// refinement made folded elements rather than prevented them).
+constexpr double kMaxTurnDeg = 360.0 / 7;
+constexpr double kTurnFloor = 0.25;
+// The largest segment that turns by at most kMaxTurnDeg on a curve of curvature kappa.
+double turn_limited_size(double kappa);
+
 // The size at a point of an edge: the smallest that the edge and every face
 // using it ask for there (face curvature taken at the pcurve's uv).
 double edge_point_size(const KernelView& k, const SizeField& sizes, int edge, double t);

@@ -1,5 +1,7 @@
 #include "feature_size.h"
 
+#include "edge_discretization.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -22,6 +24,7 @@ struct EdgeSamples {
     std::vector<double> s;  // arc length from the start
     int v0 = -1, v1 = -1;
     bool closed = false;
+    std::vector<double> turn;  // the size at which a segment turns by kMaxTurnDeg
     // The arc length between two samples (the shorter way round on a closed edge).
     double arc(size_t i, size_t j) const {
         const double d = std::abs(s[i] - s[j]);
@@ -34,6 +37,11 @@ EdgeSamples sample(const KernelView& k, int e, const capmesh_edge_info& ei, doub
         capmesh_curve_eval c{};
         k.kernel().eval_edge(k.model(), e, t, 0, &c);
         return Point{c.p[0], c.p[1], c.p[2]};
+    };
+    auto turn_size = [&](double t) {
+        double kappa = 0;
+        if (!k.kernel().edge_curvature || !CAPMESH_SUCCEEDED(k.kernel().edge_curvature(k.model(), e, t, &kappa))) return 1e300;
+        return turn_limited_size(kappa);
     };
     const double t0 = ei.t_range[0], t1 = ei.t_range[1];
     // A coarse pass for the length, then the real samples.
@@ -51,12 +59,14 @@ EdgeSamples sample(const KernelView& k, int e, const capmesh_edge_info& ei, doub
     out.closed = ei.closed != 0;
     for (int i = 0; i <= n; ++i) {
         out.p.push_back(at(t0 + (t1 - t0) * i / n));
+        out.turn.push_back(turn_size(t0 + (t1 - t0) * i / n));
         out.s.push_back(i == 0 ? 0.0 : out.s.back() + distance(out.p[out.p.size() - 2], out.p.back()));
     }
     return out;
 }
 
 const double kStripSide = 2 / std::sqrt(3.0);
+
 
 // The arc length from sample i of `a` to the nearest vertex `a` shares with
 // `b`, or infinity when they share none.
@@ -93,6 +103,9 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
             add(s.p.front(), s.s.back());
             add(s.p.back(), s.s.back());
         }
+        // A tightly curved edge is a feature too: its faces grade towards it.
+        for (size_t i = 0; i < s.p.size(); ++i)
+            if (s.turn[i] < h) add(s.p[i], std::max(s.turn[i], kTurnFloor * h));
     }
     // Per face: samples of its boundary edges in a grid of cell h, and for
     // every sample the nearest sample of another curve of the face.

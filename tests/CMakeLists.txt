@@ -245,6 +245,7 @@ endif()
 
 # ---- quality at 1/50 of the diagonal, per model (tests/data/mesh_thresholds.tsv) ----
 file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/data/mesh_thresholds.tsv" _rows REGEX "^[^#]")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/mesh_thresholds.tsv")
 foreach(row IN LISTS _rows)
   string(REPLACE "\t" ";" row "${row}")
   list(GET row 0 _file)

@@ -70,7 +70,9 @@ TEST_CASE("edges, boundaries and initial meshes of every model, at h = diagonal 
                 const auto& b = nodes.p[static_cast<size_t>(em.nodes[i + 1])];
                 const double l = std::sqrt(std::pow(a[0] - b[0], 2) + std::pow(a[1] - b[1], 2) + std::pow(a[2] - b[2], 2));
                 lengths.push_back(l);
-                targets.push_back(edge_point_size(k, sizes, e, 0.5 * (em.t[i] + em.t[i + 1])));
+                // The size the edge aimed at: the point size, graded along the edge.
+                targets.push_back(std::min(edge_point_size(k, sizes, e, 0.5 * (em.t[i] + em.t[i + 1])),
+                                           0.5 * (em.target[i] + em.target[i + 1])));
                 total += l;
             }
             // Exempt: an edge shorter than h (one segment), and an edge that had
