@@ -16,6 +16,10 @@ add_library(capmesh_host STATIC
   mesh_quality.cpp
   report.cpp
   writers/msh41_writer.cpp
+  writers/msh22_writer.cpp
+  writers/vtu_writer.cpp
+  writers/stl_obj_writers.cpp
+  writers/mesh_formats.cpp
   kernel_conformance.cpp)
 target_include_directories(capmesh_host PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")

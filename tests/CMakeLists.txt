@@ -234,14 +234,37 @@ add_cli_test(mesh_bad_param_syntax ARGS mesh "${_models}/plane.json" -o "${CMAKE
   --param gradation RC 2 STDERR "--param gradation: expected KEY=VALUE")
 add_cli_test(mesh_unknown_mesher ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh" --mesher nope
   RC 3 STDERR "capmesh: mesh: no mesher plugin 'nope' is loaded")
-add_cli_test(mesh_refuses_to_overwrite_input ARGS mesh "${_models}/plane.json" -o "${_models}/plane.json"
-  RC 2 STDERR "capmesh: mesh: .*plane.json: only .msh")
+add_cli_test(mesh_refuses_to_overwrite_input ARGS mesh "${_models}/plane.json" -o "${_models}/plane.json" --format obj
+  RC 2 STDERR "capmesh: mesh: the output .*plane.json is the input model")
 add_cli_test(mesh_bad_model ARGS mesh "${CMAKE_CURRENT_SOURCE_DIR}/data/bad_models/12_missing_vertex.json"
   -o "${CMAKE_BINARY_DIR}/tests/never.msh" RC 2 STDERR "/edges/1/vertices/1: vertex 9 does not exist")
 if(CAPMESH_WITH_OCC)
   add_cli_test(mesh_occ_box ARGS mesh "${CMAKE_CURRENT_SOURCE_DIR}/data/box.step" -o "${CMAKE_BINARY_DIR}/tests/box.msh"
     STDOUT "box.msh: [0-9]+ triangles.* 0 inverted, 0 open edges")
 endif()
+
+# ---- every output format, read back by an independent reader -------------------
+find_program(GMSH_EXECUTABLE gmsh)
+foreach(format msh41 msh41-binary msh22 vtu stl stl-ascii obj)
+  add_test(NAME mesh_read_back_${format}
+    COMMAND "${CMAKE_COMMAND}" -DCAPMESH=$<TARGET_FILE:capmesh> -DMODEL=${_models}/fighter.json
+            -DOUT=${CMAKE_BINARY_DIR}/tests/fighter_${format}.out -DFORMAT=${format} -DGMSH=${GMSH_EXECUTABLE}
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/mesh_read_back.cmake")
+  set_tests_properties(mesh_read_back_${format} PROPERTIES LABELS "cli;writers")
+endforeach()
+if(CAPMESH_WITH_OCC)
+  add_test(NAME mesh_read_back_msh41_binary_corpus
+    COMMAND "${CMAKE_COMMAND}" -DCAPMESH=$<TARGET_FILE:capmesh> -DMODEL=${GEOMETRY_CORPUS}/gmsh__Torus_1.brep
+            -DOUT=${CMAKE_BINARY_DIR}/tests/torus_1.msh -DFORMAT=msh41-binary -DGMSH=${GMSH_EXECUTABLE}
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/mesh_read_back.cmake")
+  set_tests_properties(mesh_read_back_msh41_binary_corpus PROPERTIES LABELS "cli;writers")
+endif()
+add_cli_test(mesh_unknown_format ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh" --format ply
+  RC 2 STDERR "--format ply: unknown format \\(known: msh41, msh41-binary, msh22, vtu, stl, stl-ascii, obj\\)")
+add_cli_test(mesh_unknown_extension ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.ply"
+  RC 2 STDERR "never.ply: cannot tell the format from the extension")
+add_cli_test(mesh_missing_output_folder ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/no/such/dir/out.msh"
+  RC 2 STDERR "out.msh: the output folder does not exist")
 
 # ---- quality at 1/50 of the diagonal, per model (tests/data/mesh_thresholds.tsv) ----
 file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/data/mesh_thresholds.tsv" _rows REGEX "^[^#]")

@@ -75,9 +75,11 @@ int main(int argc, char** argv) {
     check->add_flag("--json", check_json, "Print JSON");
 
     MeshCommandOptions mesh_options;
-    auto* mesh = app.add_subcommand("mesh", "Mesh a model file and write Gmsh MSH 4.1");
+    auto* mesh = app.add_subcommand("mesh", "Mesh a model file and write the mesh (MSH 4.1/2.2, VTU, STL, OBJ)");
     mesh->add_option("model", mesh_options.model, "The model file")->required();
-    mesh->add_option("-o,--output", mesh_options.output, "The mesh file to write (.msh)")->required();
+    mesh->add_option("-o,--output", mesh_options.output, "The mesh file to write (.msh, .vtu, .stl, .obj)")->required();
+    mesh->add_option("--format", mesh_options.format,
+                     "msh41, msh41-binary, msh22, vtu, stl, stl-ascii or obj (default: from the extension)");
     mesh->add_option("--size", mesh_options.size, "Target element size (default: bounding-box diagonal / 50)");
     mesh->add_option("--threads", mesh_options.threads, "Threads for meshing faces")->capture_default_str();
     mesh->add_option("--kernel", mesh_options.kernel, "Kernel id or name (default: by the file's extension)");

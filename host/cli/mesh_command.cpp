@@ -7,7 +7,7 @@
 #include "kernel_view.h"
 #include "model_loader.h"
 #include "report.h"
-#include "writers/msh41_writer.h"
+#include "writers/mesh_formats.h"
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace capmesh::host {
 
@@ -24,8 +25,18 @@ int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& o, const 
         std::cerr << "capmesh: mesh: give the output file with -o FILE\n";
         return kExitBadInput;
     }
-    if (fs::path(o.output).extension() != ".msh") {
-        std::cerr << "capmesh: mesh: " << o.output << ": only .msh (Gmsh MSH 4.1) is written so far\n";
+    std::optional<MeshFormat> format =
+        o.format.empty() ? format_from_extension(o.output) : format_from_name(o.format);
+    if (!format) {
+        if (o.format.empty())
+            std::cerr << "capmesh: mesh: " << o.output
+                      << ": cannot tell the format from the extension (.msh, .vtu, .stl, .obj); give --format\n";
+        else
+            std::cerr << "capmesh: mesh: --format " << o.format << ": unknown format (known: " << format_names() << ")\n";
+        return kExitBadInput;
+    }
+    if (!fs::is_directory(fs::absolute(o.output).parent_path())) {
+        std::cerr << "capmesh: mesh: " << o.output << ": the output folder does not exist\n";
         return kExitBadInput;
     }
     std::error_code ec;
@@ -94,8 +105,11 @@ int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& o, const 
     counts.edges = n;
     model->k().count(model->model(), CAPMESH_FACE, &n);
     counts.faces = n;
+    MeshOutput output{data, counts, {}};
+    const capmesh::KernelView view(model->k(), model->model());
+    for (int f = 0; f < counts.faces; ++f) output.face_names.push_back(view.name(CAPMESH_FACE, f));
     try {
-        write_file_atomically(o.output, write_msh41(data, counts));
+        write_file_atomically(o.output, render_mesh(output, *format));
     } catch (const std::exception& e) {
         std::cerr << "capmesh: mesh: " << e.what() << "\n";
         return kExitBadInput;

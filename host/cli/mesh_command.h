@@ -10,6 +10,7 @@ namespace capmesh::host {
 
 struct MeshCommandOptions {
     std::string model, output, kernel, kernel_options, mesher = "afront";
+    std::string format;                  // empty: from the output's extension
     std::string report;                  // report.json path, or empty
     std::string mesher_options;          // a JSON object of mesher parameters
     std::vector<std::string> params;     // KEY=VALUE, VALUE read as JSON when it parses

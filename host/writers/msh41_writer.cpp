@@ -1,23 +1,56 @@
 #include "msh41_writer.h"
 
+#include "binary_text.h"
+
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <map>
-#include <sstream>
 #include <vector>
 
 namespace capmesh::host {
 
-std::string write_msh41(const MeshData& m, const ModelCounts& counts) {
-    std::ostringstream out;
-    out.precision(17);
-    out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+std::string MeshOutput::face_name(int face) const {
+    if (face >= 0 && static_cast<size_t>(face) < face_names.size() && !face_names[static_cast<size_t>(face)].empty())
+        return face_names[static_cast<size_t>(face)];
+    return "face_" + std::to_string(face);
+}
+
+namespace {
+
+int dim_of(capmesh_kind kind) { return kind == CAPMESH_VERTEX ? 0 : kind == CAPMESH_EDGE ? 1 : 2; }
+
+}  // namespace
+
+std::string write_msh41(const MeshOutput& o, bool binary) {
+    const MeshData& m = o.mesh;
+    std::string text;
+    RecordWriter w(text, binary);
+    w.line("$MeshFormat");
+    w.line(binary ? "4.1 1 8" : "4.1 0 8");
+    if (binary) {
+        w.i32(1);  // lets readers tell the byte order
+        text += '\n';
+    }
+    w.line("$EndMeshFormat");
+
+    // Physical groups: one per face that has triangles (always ASCII).
+    std::map<int, std::vector<size_t>> by_face, by_edge;
+    for (size_t i = 0; i < m.triangles.size(); ++i) by_face[m.triangles[i].face + 1].push_back(i);
+    for (size_t i = 0; i < m.segments.size(); ++i) by_edge[m.segments[i].edge + 1].push_back(i);
+    w.line("$PhysicalNames");
+    w.line(std::to_string(by_face.size()));
+    for (const auto& [tag, list] : by_face) {
+        std::string name = o.face_name(tag - 1);
+        std::replace(name.begin(), name.end(), '"', '\'');
+        w.line("2 " + std::to_string(tag) + " \"" + name + "\"");
+    }
+    w.line("$EndPhysicalNames");
 
     // Entities: bounding boxes from the nodes classified on each.
+    const int n_of[3] = {o.counts.vertices, o.counts.edges, o.counts.faces};
     std::array<std::vector<std::array<double, 6>>, 3> boxes;
-    const int n_of[3] = {counts.vertices, counts.edges, counts.faces};
-    for (int d = 0; d < 3; ++d) boxes[static_cast<size_t>(d)].assign(static_cast<size_t>(n_of[d]), {1e300, 1e300, 1e300, -1e300, -1e300, -1e300});
+    for (int d = 0; d < 3; ++d)
+        boxes[static_cast<size_t>(d)].assign(static_cast<size_t>(n_of[d]), {1e300, 1e300, 1e300, -1e300, -1e300, -1e300});
     auto grow = [&](int dim, int entity, const double* p) {
         if (dim < 0 || dim > 2 || entity < 0 || entity >= n_of[dim]) return;
         auto& b = boxes[static_cast<size_t>(dim)][static_cast<size_t>(entity)];
@@ -26,69 +59,75 @@ std::string write_msh41(const MeshData& m, const ModelCounts& counts) {
             b[static_cast<size_t>(c + 3)] = std::max(b[static_cast<size_t>(c + 3)], p[c]);
         }
     };
-    for (const auto& n : m.nodes) grow(n.dim == CAPMESH_VERTEX ? 0 : n.dim == CAPMESH_EDGE ? 1 : 2, n.entity, n.p);
+    for (const auto& n : m.nodes) grow(dim_of(n.dim), n.entity, n.p);
     for (const auto& s : m.segments)
         for (int c = 0; c < 2; ++c) grow(1, s.edge, m.nodes[static_cast<size_t>(s.nodes[c])].p);
     for (const auto& t : m.triangles)
         for (int c = 0; c < 3; ++c) grow(2, t.face, m.nodes[static_cast<size_t>(t.nodes[c])].p);
-    out << "$Entities\n" << counts.vertices << " " << counts.edges << " " << counts.faces << " 0\n";
-    for (int v = 0; v < counts.vertices; ++v) {
+    w.line("$Entities");
+    w.size(static_cast<std::uint64_t>(n_of[0])).size(static_cast<std::uint64_t>(n_of[1]))
+        .size(static_cast<std::uint64_t>(n_of[2])).size(0).end();
+    for (int v = 0; v < n_of[0]; ++v) {
         const auto& b = boxes[0][static_cast<size_t>(v)];
         const bool empty = b[0] > b[3];
-        out << v + 1 << " " << (empty ? 0 : b[0]) << " " << (empty ? 0 : b[1]) << " " << (empty ? 0 : b[2]) << " 0\n";
+        w.i32(v + 1).f64(empty ? 0 : b[0]).f64(empty ? 0 : b[1]).f64(empty ? 0 : b[2]).size(0).end();
     }
     for (int d = 1; d <= 2; ++d)
         for (int e = 0; e < n_of[d]; ++e) {
             auto b = boxes[static_cast<size_t>(d)][static_cast<size_t>(e)];
             if (b[0] > b[3]) b = {0, 0, 0, 0, 0, 0};
-            out << e + 1;
-            for (double x : b) out << " " << x;
-            out << " 0 0\n";  // no physical tags, no bounding entities listed
+            w.i32(e + 1);
+            for (double x : b) w.f64(x);
+            const bool physical = d == 2 && by_face.count(e + 1);
+            w.size(physical ? 1 : 0);
+            if (physical) w.i32(e + 1);
+            w.size(0).end();  // bounding entities are not listed
         }
-    out << "$EndEntities\n";
+    if (binary) text += '\n';
+    w.line("$EndEntities");
 
     // Nodes, one block per entity that holds any.
     std::map<std::pair<int, int>, std::vector<size_t>> blocks;
-    for (size_t i = 0; i < m.nodes.size(); ++i) {
-        const auto& n = m.nodes[i];
-        const int dim = n.dim == CAPMESH_VERTEX ? 0 : n.dim == CAPMESH_EDGE ? 1 : 2;
-        blocks[{dim, n.entity + 1}].push_back(i);
-    }
-    out << "$Nodes\n" << blocks.size() << " " << m.nodes.size() << " " << (m.nodes.empty() ? 0 : 1) << " " << m.nodes.size() << "\n";
+    for (size_t i = 0; i < m.nodes.size(); ++i) blocks[{dim_of(m.nodes[i].dim), m.nodes[i].entity + 1}].push_back(i);
+    w.line("$Nodes");
+    w.size(blocks.size()).size(m.nodes.size()).size(m.nodes.empty() ? 0 : 1).size(m.nodes.size()).end();
     for (const auto& [key, list] : blocks) {
-        const bool parametric = key.first > 0;
-        out << key.first << " " << key.second << " " << (parametric ? 1 : 0) << " " << list.size() << "\n";
-        for (size_t i : list) out << i + 1 << "\n";
+        w.i32(key.first).i32(key.second).i32(key.first > 0 ? 1 : 0).size(list.size()).end();
+        for (size_t i : list) w.size(i + 1).end();
         for (size_t i : list) {
             const auto& n = m.nodes[i];
-            out << n.p[0] << " " << n.p[1] << " " << n.p[2];
-            if (key.first == 1) out << " " << n.param[0];
-            if (key.first == 2) out << " " << n.param[0] << " " << n.param[1];
-            out << "\n";
+            w.f64(n.p[0]).f64(n.p[1]).f64(n.p[2]);
+            if (key.first >= 1) w.f64(n.param[0]);
+            if (key.first == 2) w.f64(n.param[1]);
+            w.end();
         }
     }
-    out << "$EndNodes\n";
+    if (binary) text += '\n';
+    w.line("$EndNodes");
 
     // Elements: segments by edge (type 1), triangles by face (type 2).
-    std::map<int, std::vector<size_t>> by_edge, by_face;
-    for (size_t i = 0; i < m.segments.size(); ++i) by_edge[m.segments[i].edge + 1].push_back(i);
-    for (size_t i = 0; i < m.triangles.size(); ++i) by_face[m.triangles[i].face + 1].push_back(i);
     const size_t total = m.segments.size() + m.triangles.size();
-    out << "$Elements\n" << by_edge.size() + by_face.size() << " " << total << " " << (total ? 1 : 0) << " " << total << "\n";
-    size_t tag = 1;
+    w.line("$Elements");
+    w.size(by_edge.size() + by_face.size()).size(total).size(total ? 1 : 0).size(total).end();
+    std::uint64_t tag = 1;
     for (const auto& [edge, list] : by_edge) {
-        out << "1 " << edge << " 1 " << list.size() << "\n";
-        for (size_t i : list) out << tag++ << " " << m.segments[i].nodes[0] + 1 << " " << m.segments[i].nodes[1] + 1 << "\n";
+        w.i32(1).i32(edge).i32(1).size(list.size()).end();
+        for (size_t i : list)
+            w.size(tag++).size(static_cast<std::uint64_t>(m.segments[i].nodes[0] + 1))
+                .size(static_cast<std::uint64_t>(m.segments[i].nodes[1] + 1)).end();
     }
     for (const auto& [face, list] : by_face) {
-        out << "2 " << face << " 2 " << list.size() << "\n";
+        w.i32(2).i32(face).i32(2).size(list.size()).end();
         for (size_t i : list) {
             const auto& t = m.triangles[i];
-            out << tag++ << " " << t.nodes[0] + 1 << " " << t.nodes[1] + 1 << " " << t.nodes[2] + 1 << "\n";
+            w.size(tag++);
+            for (int c = 0; c < 3; ++c) w.size(static_cast<std::uint64_t>(t.nodes[c] + 1));
+            w.end();
         }
     }
-    out << "$EndElements\n";
-    return out.str();
+    if (binary) text += '\n';
+    w.line("$EndElements");
+    return text;
 }
 
 }  // namespace capmesh::host

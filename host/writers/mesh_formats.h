@@ -1,0 +1,25 @@
+// The output formats, by name and by file extension, and one entry point
+// that renders a mesh in any of them.
+#pragma once
+
+#include "mesh_output.h"
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace capmesh::host {
+
+enum class MeshFormat { msh41, msh41_binary, msh22, vtu, stl, stl_ascii, obj };
+
+// "msh41", "msh41-binary", "msh22", "vtu", "stl", "stl-ascii", "obj".
+std::optional<MeshFormat> format_from_name(std::string_view name);
+// .msh -> msh41, .vtu -> vtu, .stl -> stl (binary), .obj -> obj.
+std::optional<MeshFormat> format_from_extension(const std::string& path);
+const char* format_name(MeshFormat format);
+// The names, for messages: "msh41, msh41-binary, ...".
+std::string format_names();
+
+std::string render_mesh(const MeshOutput& output, MeshFormat format);
+
+}  // namespace capmesh::host
