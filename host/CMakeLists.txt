@@ -15,6 +15,8 @@ add_library(capmesh_host STATIC
   mesh_data.cpp
   mesh_quality.cpp
   report.cpp
+  json_schema_check.cpp
+  run_job.cpp
   writers/msh41_writer.cpp
   writers/msh22_writer.cpp
   writers/vtu_writer.cpp

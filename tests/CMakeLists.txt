@@ -229,7 +229,8 @@ add_cli_test(mesh_front_order_shortest ARGS mesh "${_models}/torus.json" -o "${C
 add_cli_test(mesh_refined_delaunay ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/plane_rd.msh"
   --param algorithm=refined-delaunay STDOUT "plane_rd.msh: [0-9]+ triangles.* 0 inverted")
 add_cli_test(mesh_bad_front_order ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh"
-  --param front_order=sideways RC 2 STDERR "plane.json: parameter 'front_order' must be \"layers\" or \"shortest\"")
+  --param front_order=sideways RC 2
+  STDERR "capmesh: mesh: mesher parameter /front_order: must be one of \"layers\", \"shortest\", not \"sideways\"")
 add_cli_test(mesh_bad_param_syntax ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh"
   --param gradation RC 2 STDERR "--param gradation: expected KEY=VALUE")
 add_cli_test(mesh_unknown_mesher ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh" --mesher nope

@@ -1,0 +1,111 @@
+#include "run_job.h"
+
+#include "atomic_file.h"
+#include "exit_codes.h"
+#include "json_schema_check.h"
+#include "kernel_view.h"
+#include "mesh_data.h"
+#include "mesh_quality.h"
+#include "model_loader.h"
+#include "report.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+namespace capmesh::host {
+
+int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, const capmesh_host* host) {
+    namespace fs = std::filesystem;
+    const std::string where = "capmesh: " + r.source + ": ";
+    std::error_code ec;
+    for (const auto& out : r.outputs) {
+        if (fs::exists(out.path, ec) && fs::equivalent(out.path, r.model, ec)) {
+            std::cerr << where << "the output " << out.path << " is the input model\n";
+            return kExitBadInput;
+        }
+    }
+    const LoadedPlugin* mesher = registry.find(r.mesher, CAPMESH_PLUGIN_MESHER);
+    if (!mesher) {
+        std::cerr << where << "no mesher plugin '" << r.mesher << "' is loaded (see capmesh plugins)\n";
+        return kExitPluginError;
+    }
+    // The parameters must satisfy the plugin's own schema.
+    const auto schema = nlohmann::json::parse(mesher->mesher->parameter_schema(), nullptr, false);
+    if (!schema.is_discarded())
+        if (auto e = check_against_schema(r.parameters, schema)) {
+            std::cerr << where << "mesher parameter " << (e->pointer.empty() ? "/" : e->pointer) << ": " << e->message << "\n";
+            return kExitBadInput;
+        }
+    std::unique_ptr<LoadedModel> model;
+    try {
+        model = load_model(registry, r.model, r.kernel, r.kernel_options);
+    } catch (const LoadError& e) {
+        std::cerr << "capmesh: " << e.what() << "\n";
+        return e.exit_code;
+    }
+    const std::string params_text = r.parameters.dump();
+    MeshData data;
+    const capmesh_mesh_sink sink = make_sink(data);
+    capmesh_mesh_request request{};
+    request.struct_size = sizeof request;
+    request.kernel = &model->k();
+    request.model = model->model();
+    request.parameters_json = params_text.c_str();
+    request.host = host;
+    request.threads = std::max(1, r.threads);
+    char message[1024] = "";
+    const auto start = std::chrono::steady_clock::now();
+    const capmesh_status status = mesher->mesher->mesh(&request, &sink, message, sizeof message);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (status == CAPMESH_CANCELLED) {
+        std::cerr << where << "interrupted; nothing written\n";
+        return kExitInterrupted;
+    }
+    if (!CAPMESH_SUCCEEDED(status)) {
+        std::cerr << where << r.model << ": " << message << "\n";
+        return status == CAPMESH_BAD_INPUT ? kExitBadInput : kExitMeshingFailed;
+    }
+    const capmesh::KernelView view(model->k(), model->model());
+    MeshOutput output{data, {view.count(CAPMESH_VERTEX), view.count(CAPMESH_EDGE), view.count(CAPMESH_FACE)}, {}};
+    for (int f = 0; f < output.counts.faces; ++f) output.face_names.push_back(view.name(CAPMESH_FACE, f));
+    double h = r.parameters.contains("size") ? r.parameters["size"].get<double>() : 0;
+    if (!(h > 0)) {  // the mesher's documented default: 1/50 of the bounding-box diagonal
+        const auto info = view.info();
+        h = std::sqrt(std::pow(info.bbox[3] - info.bbox[0], 2) + std::pow(info.bbox[4] - info.bbox[1], 2) +
+                      std::pow(info.bbox[5] - info.bbox[2], 2)) / 50;
+    }
+    const MeshQuality q = measure(data, model->k(), model->model(), h);
+    RunInfo info;
+    info.model = r.model;
+    info.kernel = model->plugin().descriptor->id;
+    info.mesher = mesher->descriptor->id;
+    info.size = h;
+    info.seconds = seconds;
+    info.threads = std::max(1, r.threads);
+    info.status = status == CAPMESH_DEGRADED ? "degraded" : "ok";
+    info.message = message;
+    try {
+        for (const auto& out : r.outputs) write_file_atomically(out.path, render_mesh(output, out.format));
+        if (!r.report.empty()) write_file_atomically(r.report, make_report(info, q, data).dump(2) + "\n");
+    } catch (const std::exception& e) {
+        std::cerr << where << e.what() << "\n";
+        return kExitBadInput;
+    }
+    if (!r.quiet) {
+        for (const auto& out : r.outputs)
+            std::printf("%s: %zu triangles, %zu nodes in %.3f s; min angle %.2f deg, gamma mean %.4f min %.4f; %zu inverted, %zu open edges\n",
+                        out.path.c_str(), q.triangles, q.nodes, seconds, q.min_angle_deg, q.gamma_mean, q.gamma_min,
+                        q.inverted, q.open_edges);
+        std::printf("%s", summary_table(info, q).c_str());
+    }
+    if (status == CAPMESH_DEGRADED) {
+        std::cerr << where << "degraded: " << message << "\n";
+        return kExitDegraded;
+    }
+    return kExitOk;
+}
+
+}  // namespace capmesh::host
