@@ -3,6 +3,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 
 configure_file(build_info.h.in "${CMAKE_CURRENT_BINARY_DIR}/build_info.h" @ONLY)
+file(READ "${PROJECT_SOURCE_DIR}/schemas/job.schema.json" CAPMESH_JOB_SCHEMA)
+configure_file(job_schema.h.in "${CMAKE_CURRENT_BINARY_DIR}/job_schema.h" @ONLY)
 
 # The host library: plugin registry, search path and host services. The CLI
 # and the tests link it.
@@ -16,6 +18,7 @@ add_library(capmesh_host STATIC
   mesh_quality.cpp
   report.cpp
   json_schema_check.cpp
+  job.cpp
   run_job.cpp
   writers/msh41_writer.cpp
   writers/msh22_writer.cpp

@@ -81,9 +81,9 @@ public:
                 return SchemaError{at, "must have at least " + m->dump() + " characters"};
         if (v.is_array()) {
             if (auto m = s.find("minItems"); m != s.end() && v.size() < m->get<size_t>())
-                return SchemaError{at, "must have at least " + m->dump() + " items"};
+                return SchemaError{at, "must have at least " + m->dump() + (m->get<size_t>() == 1 ? " item" : " items")};
             if (auto m = s.find("maxItems"); m != s.end() && v.size() > m->get<size_t>())
-                return SchemaError{at, "must have at most " + m->dump() + " items"};
+                return SchemaError{at, "must have at most " + m->dump() + (m->get<size_t>() == 1 ? " item" : " items")};
             if (auto items = s.find("items"); items != s.end())
                 for (size_t i = 0; i < v.size(); ++i)
                     if (auto e = check(v[i], *items, at + "/" + std::to_string(i))) return e;

@@ -109,7 +109,7 @@ endfunction()
 add_cli_test(cli_version ARGS --version STDOUT "^capmesh ${PROJECT_VERSION} \\(plugin ABI 1\\.0\\)")
 add_cli_test(cli_help ARGS --help STDOUT "plugins.*mesh.*run")
 add_cli_test(cli_unknown_option ARGS --no-such-option RC 2 STDERR "capmesh: .*no-such-option")
-add_cli_test(cli_not_implemented ARGS run job.json RC 64 STDERR "capmesh: 'run' is not implemented yet")
+add_cli_test(cli_not_implemented ARGS picture-uv model.json RC 64 STDERR "capmesh: 'picture-uv' is not implemented yet")
 add_cli_test(cli_plugins_json JSON ARGS plugins --json)
 add_cli_test(cli_plugins_mixed_folder_json JSON
   ARGS --no-default-plugins plugins --json --plugin-dir "${_mixed}"
@@ -244,8 +244,55 @@ if(CAPMESH_WITH_OCC)
     STDOUT "box.msh: [0-9]+ triangles.* 0 inverted, 0 open edges")
 endif()
 
-# ---- every output format, read back by an independent reader -------------------
 find_program(GMSH_EXECUTABLE gmsh)
+
+# ---- jobs: the examples run and open in gmsh, every job matches the schema, bad jobs fail well ----
+# The examples run in a copy of the tree, so their outputs stay out of the sources.
+set(_tree "${CMAKE_BINARY_DIR}/tests/tree")
+file(COPY "${PROJECT_SOURCE_DIR}/examples" DESTINATION "${_tree}" PATTERN ".gitignore" EXCLUDE)
+file(COPY "${CMAKE_CURRENT_SOURCE_DIR}/data/box.step" DESTINATION "${_tree}/tests/data")
+file(GLOB _jobs "${PROJECT_SOURCE_DIR}/examples/jobs/*.job.json")
+foreach(job IN LISTS _jobs)
+  get_filename_component(name "${job}" NAME)
+  add_test(NAME job_example_${name}
+    COMMAND "${CMAKE_COMMAND}" -DCAPMESH=$<TARGET_FILE:capmesh> -DJOB=${_tree}/examples/jobs/${name}
+            -DGMSH=${GMSH_EXECUTABLE} -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_example_job.cmake")
+  set_tests_properties(job_example_${name} PROPERTIES LABELS "smoke;cli;jobs")
+  add_cli_test(job_validate_${name} ARGS validate "${job}" STDOUT "${name}: valid")
+endforeach()
+add_test(NAME job_examples_match_schema
+  COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_json.py"
+          "${PROJECT_SOURCE_DIR}/schemas/job.schema.json" ${_jobs})
+set_tests_properties(job_examples_match_schema PROPERTIES LABELS "smoke;jobs")
+# Jobs that break the schema itself are rejected by Python's jsonschema too.
+set(_bad_jobs "${CMAKE_CURRENT_SOURCE_DIR}/data/bad_jobs")
+foreach(name 01_unknown_key 02_wrong_type 05_bad_size 06_negative_threads 09_no_outputs 13_unknown_format 17_bad_box
+             18_wrong_version 22_missing_model_key)
+  add_test(NAME job_schema_rejects_${name}
+    COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_json.py"
+            "${PROJECT_SOURCE_DIR}/schemas/job.schema.json" "${_bad_jobs}/${name}.json")
+  set_tests_properties(job_schema_rejects_${name} PROPERTIES WILL_FAIL ON LABELS "jobs")
+endforeach()
+file(STRINGS "${_bad_jobs}/expected.tsv" _rows REGEX "^[^#]")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_bad_jobs}/expected.tsv")
+foreach(row IN LISTS _rows)
+  string(REPLACE "\t" ";" row "${row}")
+  list(GET row 0 file)
+  list(GET row 1 rc)
+  list(GET row 2 says)
+  add_cli_test(job_bad_${file} ARGS validate "${_bad_jobs}/${file}" RC ${rc}
+    STDERR "^capmesh: [^\n]*${file}: ${says}[^\n]*\n$")
+endforeach()
+# run refuses the same jobs the same way, and writes nothing.
+foreach(case "04_unknown_mesher.json;3" "07_missing_output_folder.json;2" "11_bad_mesher_parameter.json;2")
+  list(GET case 0 file)
+  list(GET case 1 rc)
+  add_cli_test(job_run_bad_${file} ARGS run "${_bad_jobs}/${file}" RC ${rc} STDERR "^capmesh: [^\n]*${file}: /")
+endforeach()
+add_test(NAME job_failures_write_nothing COMMAND sh -c "! ls '${_bad_jobs}'/*.msh 2>/dev/null | grep -q .")
+set_tests_properties(job_failures_write_nothing PROPERTIES LABELS "jobs" DEPENDS "job_run_bad_04_unknown_mesher.json")
+
+# ---- every output format, read back by an independent reader -------------------
 foreach(format msh41 msh41-binary msh22 vtu stl stl-ascii obj)
   add_test(NAME mesh_read_back_${format}
     COMMAND "${CMAKE_COMMAND}" -DCAPMESH=$<TARGET_FILE:capmesh> -DMODEL=${_models}/fighter.json

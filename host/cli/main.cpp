@@ -4,6 +4,7 @@
 #include "exit_codes.h"
 #include "check_kernel_command.h"
 #include "inspect_command.h"
+#include "job.h"
 #include "make_model_command.h"
 #include "mesh_command.h"
 #include "plugins_command.h"
@@ -89,9 +90,13 @@ int main(int argc, char** argv) {
     mesh->add_option("--report", mesh_options.report, "Write the quality report (JSON) to this file");
     mesh->add_option("--param", mesh_options.params, "One mesher parameter, KEY=VALUE (repeatable)");
 
+    std::string job_path;
+    auto* run = app.add_subcommand("run", "Run a JSON job file (schemas/job.schema.json)");
+    run->add_option("job", job_path, "The job file")->required();
+    auto* validate = app.add_subcommand("validate", "Check a job file without meshing");
+    validate->add_option("job", job_path, "The job file")->required();
+
     const char* later[][2] = {
-        {"run", "Run a JSON job file"},
-        {"validate", "Check a job file without meshing"},
         {"picture-uv", "Draw a face's parametric-plane mesh"},
     };
     std::vector<std::string> later_args;
@@ -143,6 +148,30 @@ int main(int argc, char** argv) {
         if (mesh->parsed()) {
             auto registry = load_plugins(global, services);
             return run_mesh(*registry, mesh_options, services.table());
+        }
+        if (run->parsed() || validate->parsed()) {
+            auto registry = load_plugins(global, services);
+            try {
+                Job job = load_job(job_path, *registry);
+                if (validate->parsed()) {
+                    // Loading is not meshing: it checks the model and the kernel options too.
+                    try {
+                        load_model(*registry, job.run.model, job.run.kernel, job.run.kernel_options);
+                    } catch (const LoadError& e) {
+                        std::cerr << "capmesh: " << job_path << ": /model: " << e.what() << "\n";
+                        return e.exit_code;
+                    }
+                    std::cout << job_path << ": valid (" << job.run.outputs.size() + !job.run.report.empty()
+                              << " outputs)\n";
+                    return kExitOk;
+                }
+                if (!job.log_level.empty() && global.verbosity == 0) spdlog::set_level(spdlog::level::from_str(job.log_level));
+                job.run.quiet = global.quiet;
+                return execute_mesh_run(*registry, job.run, services.table());
+            } catch (const JobError& e) {
+                std::cerr << "capmesh: " << e.what() << "\n";
+                return e.exit_code;
+            }
         }
         if (check->parsed()) {
             auto registry = load_plugins(global, services);

@@ -31,6 +31,11 @@ const char* const kSchema = R"({
     "max_angle_deg": {"type": "number", "minimum": 0, "maximum": 180},
     "gradation": {"type": "number", "minimum": 1, "default": 1.2, "description": "sizes grow by at most (ratio - 1) per unit length away from small features and refined places; 1 turns grading off"},
     "optimize_passes": {"type": "integer", "minimum": 0, "maximum": 50},
+    "size_boxes": {"type": "array", "description": "sizes inside axis-aligned boxes",
+                   "items": {"type": "object", "additionalProperties": false, "required": ["min", "max", "size"],
+                             "properties": {"min": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
+                                            "max": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
+                                            "size": {"type": "number", "exclusiveMinimum": 0}}}},
     "front_order": {"enum": ["layers", "shortest"], "default": "layers", "description": "layers from the boundary (paper section 3.2), or the shortest 3D front edge first"},
     "algorithm": {"enum": ["front", "refined-delaunay"], "default": "front", "description": "the advancing front with the refined initial mesh as per-face fallback, or the refined initial mesh alone"}
   }
@@ -71,7 +76,20 @@ MeshOptions parse(const char* text) {
                 throw std::invalid_argument("parameter '" + key + "' must be " +
                                             (key == "front_order" ? "\"layers\" or \"shortest\"" : "\"front\" or \"refined-delaunay\""));
         }
-        else if (key == "face_sizes" || key == "edge_sizes") {
+        else if (key == "size_boxes") {
+            if (!value.is_array()) throw std::invalid_argument("parameter 'size_boxes' must be an array of boxes");
+            for (const auto& b : value) {
+                MetricBox box{};
+                for (int c = 0; c < 3; ++c) {
+                    box.lo[c] = b.at("min").at(static_cast<size_t>(c)).get<double>();
+                    box.hi[c] = b.at("max").at(static_cast<size_t>(c)).get<double>();
+                }
+                const double h = b.at("size").get<double>();
+                if (!(h > 0)) throw std::invalid_argument("parameter 'size_boxes': a box size must be positive");
+                box.metric = isotropic(h);
+                o.sizes.boxes.push_back(box);
+            }
+        } else if (key == "face_sizes" || key == "edge_sizes") {
             if (!value.is_object()) throw std::invalid_argument("parameter '" + key + "' must map indices to sizes");
             for (const auto& [id, h] : value.items()) {
                 if (!h.is_number() || !(h.get<double>() > 0))

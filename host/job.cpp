@@ -1,0 +1,156 @@
+#include "job.h"
+
+#include "exit_codes.h"
+#include "job_schema.h"
+#include "json_schema_check.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace capmesh::host {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& job, const std::string& pointer, const std::string& what,
+                       int code = kExitBadInput) {
+    throw JobError(code, job + ": " + (pointer.empty() ? "" : pointer + ": ") + what);
+}
+
+json read_json(const std::string& path) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) fail(path, "", "no such job file");
+    if (fs::is_directory(path, ec)) fail(path, "", "is a directory, not a job file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fail(path, "", "cannot open the job file (permission denied?)");
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    const std::string text = buffer.str();
+    try {
+        return json::parse(text);
+    } catch (const json::parse_error& e) {
+        // Line and column of the byte where parsing stopped.
+        size_t line = 1, column = 1;
+        for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+            if (text[i] == '\n') ++line, column = 1;
+            else ++column;
+        }
+        std::string why = e.what();
+        if (const auto colon = why.rfind(": "); colon != std::string::npos) why = why.substr(colon + 2);
+        fail(path, "", "not valid JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + why);
+    }
+}
+
+std::string relative_to(const fs::path& job_dir, const std::string& p) {
+    const fs::path path(p);
+    return (path.is_absolute() ? path : job_dir / path).lexically_normal().string();
+}
+
+std::string lower_extension(const std::string& p) {
+    std::string ext = fs::path(p).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+// The job's sizes as the afront-style parameters they stand for.
+void merge_sizes(const std::string& job, const json& sizes, json& params) {
+    auto set = [&](const std::string& from, const std::string& key, const json& value) {
+        if (params.contains(key))
+            fail(job, "/sizes/" + from, "also given as /mesher/parameters/" + key + "; give it once");
+        params[key] = value;
+    };
+    static const std::pair<const char*, const char*> kDirect[] = {
+        {"global", "size"}, {"min", "min_size"}, {"max", "max_size"}, {"gradation", "gradation"},
+        {"faces", "face_sizes"}, {"edges", "edge_sizes"}};
+    for (const auto& [from, key] : kDirect)
+        if (sizes.contains(from)) set(from, key, sizes.at(from));
+    if (sizes.contains("curvature"))
+        for (const auto& [k, v] : sizes.at("curvature").items()) set("curvature/" + k, k, v);
+    if (sizes.contains("boxes")) set("boxes", "size_boxes", sizes.at("boxes"));
+    if (sizes.contains("min") && sizes.contains("max") && sizes["min"].get<double>() > sizes["max"].get<double>())
+        fail(job, "/sizes/min", "is larger than /sizes/max");
+    if (sizes.contains("boxes"))
+        for (size_t i = 0; i < sizes["boxes"].size(); ++i)
+            for (int c = 0; c < 3; ++c)
+                if (sizes["boxes"][i]["min"][c].get<double>() > sizes["boxes"][i]["max"][c].get<double>())
+                    fail(job, "/sizes/boxes/" + std::to_string(i) + "/min/" + std::to_string(c), "is larger than the box's max");
+}
+
+}  // namespace
+
+Job load_job(const std::string& path, const PluginRegistry& registry) {
+    const json j = read_json(path);
+    static const json schema = json::parse(kJobSchema);
+    if (auto e = check_against_schema(j, schema)) fail(path, e->pointer.empty() ? "/" : e->pointer, e->message);
+    const fs::path dir = fs::absolute(path).parent_path();
+    Job job;
+    MeshRun& r = job.run;
+    r.source = path;
+
+    // The model and its kernel.
+    const json& model = j.at("model");
+    r.model = relative_to(dir, model.at("path").get<std::string>());
+    std::error_code ec;
+    if (!fs::exists(r.model, ec)) fail(path, "/model/path", r.model + ": no such file");
+    if (model.contains("kernel")) {
+        r.kernel = model.at("kernel").get<std::string>();
+        if (!registry.find(r.kernel, CAPMESH_PLUGIN_KERNEL))
+            fail(path, "/model/kernel", "no kernel plugin '" + r.kernel + "' is loaded (see capmesh plugins)", kExitPluginError);
+    } else {
+        std::string ext = lower_extension(r.model);
+        if (!ext.empty()) ext.erase(0, 1);
+        if (!registry.kernel_for_extension(ext))
+            fail(path, "/model/path", "no loaded kernel reads '." + ext + "' files (name one in /model/kernel)", kExitPluginError);
+    }
+    if (model.contains("options")) r.kernel_options = model.at("options").dump();
+
+    // The mesher and its parameters, with the sizes merged in.
+    if (j.contains("mesher") && j["mesher"].contains("plugin")) r.mesher = j["mesher"]["plugin"].get<std::string>();
+    const LoadedPlugin* mesher = registry.find(r.mesher, CAPMESH_PLUGIN_MESHER);
+    if (!mesher)
+        fail(path, "/mesher/plugin", "no mesher plugin '" + r.mesher + "' is loaded (see capmesh plugins)", kExitPluginError);
+    if (j.contains("mesher") && j["mesher"].contains("parameters")) r.parameters = j["mesher"]["parameters"];
+    const json plugin_schema = json::parse(mesher->mesher->parameter_schema(), nullptr, false);
+    if (!plugin_schema.is_discarded())
+        if (auto e = check_against_schema(r.parameters, plugin_schema, "/mesher/parameters"))
+            fail(path, e->pointer, e->message + " (as " + mesher->descriptor->name + "'s parameter schema says)");
+    if (j.contains("sizes")) merge_sizes(path, j["sizes"], r.parameters);
+    if (!plugin_schema.is_discarded())
+        if (auto e = check_against_schema(r.parameters, plugin_schema, "/mesher/parameters"))
+            fail(path, "/sizes", "the mesher '" + std::string(mesher->descriptor->name) + "' does not take these sizes: " +
+                                     e->pointer + ": " + e->message);
+
+    // Outputs: format by name or extension, folder present, never the input, never twice.
+    std::set<std::string> seen;
+    const json& outputs = j.at("outputs");
+    for (size_t i = 0; i < outputs.size(); ++i) {
+        const std::string at = "/outputs/" + std::to_string(i);
+        const std::string out = relative_to(dir, outputs[i].at("path").get<std::string>());
+        std::string format = outputs[i].value("format", "");
+        if (format.empty()) format = lower_extension(out) == ".json" ? "report" : "";
+        if (!fs::is_directory(fs::path(out).parent_path(), ec))
+            fail(path, at + "/path", "the folder " + fs::path(out).parent_path().string() + " does not exist");
+        if (fs::exists(out, ec) && fs::equivalent(out, r.model, ec)) fail(path, at + "/path", "is the input model");
+        if (!seen.insert(out).second) fail(path, at + "/path", out + " is written twice");
+        if (format == "report") {
+            if (!r.report.empty()) fail(path, at, "a second report; one job writes one report");
+            r.report = out;
+            continue;
+        }
+        const auto f = format.empty() ? format_from_extension(out) : format_from_name(format);
+        if (!f)
+            fail(path, at + "/path", "cannot tell the format from the extension (.msh, .vtu, .stl, .obj, .json); give \"format\"");
+        r.outputs.push_back({out, *f});
+    }
+    r.threads = j.value("threads", 1);
+    job.log_level = j.value("log_level", "");
+    return job;
+}
+
+}  // namespace capmesh::host
