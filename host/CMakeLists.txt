@@ -41,6 +41,7 @@ add_executable(capmesh
   cli/make_model_command.cpp
   cli/inspect_command.cpp
   cli/check_kernel_command.cpp
-  cli/mesh_command.cpp)
+  cli/mesh_command.cpp
+  cli/progress_display.cpp)
 target_link_libraries(capmesh PRIVATE capmesh_host CLI11::CLI11 capmesh_warnings)
 install(TARGETS capmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -292,6 +292,21 @@ endforeach()
 add_test(NAME job_failures_write_nothing COMMAND sh -c "! ls '${_bad_jobs}'/*.msh 2>/dev/null | grep -q .")
 set_tests_properties(job_failures_write_nothing PROPERTIES LABELS "jobs" DEPENDS "job_run_bad_04_unknown_mesher.json")
 
+# ---- progress, quiet output, interruption ---------------------------------------
+add_test(NAME mesh_interrupted_cleanly COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/cmake/interrupt.sh"
+  $<TARGET_FILE:capmesh> "${_models}/sphere.json" "${CMAKE_BINARY_DIR}/tests/interrupted.msh")
+set_tests_properties(mesh_interrupted_cleanly PROPERTIES LABELS "cli")
+add_cli_test(mesh_quiet_when_not_a_terminal ARGS mesh "${_models}/sphere.json" -o "${CMAKE_BINARY_DIR}/tests/sphere_quiet.msh"
+  STDERR "^$")
+find_program(SCRIPT_EXECUTABLE script)
+if(SCRIPT_EXECUTABLE)
+  # The same run inside a pseudo-terminal draws the progress bar.
+  add_test(NAME mesh_progress_bar_on_a_terminal
+    COMMAND "${SCRIPT_EXECUTABLE}" -qec "$<TARGET_FILE:capmesh> mesh ${_models}/sphere.json -o ${CMAKE_BINARY_DIR}/tests/sphere_pty.msh" /dev/null)
+  set_tests_properties(mesh_progress_bar_on_a_terminal PROPERTIES LABELS "cli"
+    PASS_REGULAR_EXPRESSION "meshing faces +[0-9]+% \\[#")
+endif()
+
 # ---- every output format, read back by an independent reader -------------------
 foreach(format msh41 msh41-binary msh22 vtu stl stl-ascii obj)
   add_test(NAME mesh_read_back_${format}

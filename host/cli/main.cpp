@@ -8,6 +8,7 @@
 #include "make_model_command.h"
 #include "mesh_command.h"
 #include "plugins_command.h"
+#include "progress_display.h"
 
 #include <capmesh/common.h>
 
@@ -15,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -25,6 +27,14 @@ namespace {
 
 // Subcommands whose issue has not landed yet: they exist so scripts and
 // --help show the whole tool, and say plainly that they do nothing yet.
+// Ctrl-C asks the running job to stop (through the cancellation host
+// service); a second Ctrl-C kills the process the default way.
+HostServices* g_services = nullptr;
+extern "C" void on_interrupt(int) {
+    if (g_services) g_services->request_cancel();
+    std::signal(SIGINT, SIG_DFL);
+}
+
 int not_implemented(const std::string& name) {
     std::cerr << "capmesh: '" << name << "' is not implemented yet\n";
     return kExitNotImplemented;
@@ -121,6 +131,10 @@ int main(int argc, char** argv) {
     try {
         configure_logging(global);
         HostServices services;
+        g_services = &services;
+        std::signal(SIGINT, on_interrupt);
+        ProgressDisplay progress(!global.quiet && stderr_is_terminal());
+        services.set_progress([&progress](double f, const std::string& stage) { progress.update(f, stage); });
         if (plugins->parsed()) {
             auto registry = load_plugins(global, services);
             if (json) print_plugins_json(*registry, std::cout);

@@ -1,0 +1,15 @@
+#!/bin/sh
+# interrupt.sh CAPMESH MODEL OUT: Ctrl-C (SIGINT) during a run must stop it
+# cleanly: exit code 130, one line saying so, and no output file.
+capmesh=$1 model=$2 out=$3
+rm -f "$out"
+"$capmesh" mesh "$model" -o "$out" 2> "$out.stderr" &
+pid=$!
+sleep 1
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+cat "$out.stderr"
+[ "$rc" -eq 130 ] || { echo "exit code $rc, expected 130"; exit 1; }
+[ ! -e "$out" ] || { echo "$out was written"; exit 1; }
+grep -q "interrupted; nothing written" "$out.stderr" || { echo "no interruption message"; exit 1; }
