@@ -1,6 +1,7 @@
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2 REQUIRED)
+find_package(ZLIB REQUIRED)
 
 configure_file(build_info.h.in "${CMAKE_CURRENT_BINARY_DIR}/build_info.h" @ONLY)
 file(READ "${PROJECT_SOURCE_DIR}/schemas/job.schema.json" CAPMESH_JOB_SCHEMA)
@@ -17,6 +18,7 @@ add_library(capmesh_host STATIC
   mesh_data.cpp
   mesh_quality.cpp
   report.cpp
+  picture.cpp
   json_schema_check.cpp
   job.cpp
   run_job.cpp
@@ -32,6 +34,7 @@ target_compile_definitions(capmesh_host PRIVATE
   CAPMESH_PLUGIN_DIR_FROM_BIN="${CAPMESH_PLUGIN_DIR_FROM_BIN}")
 target_link_libraries(capmesh_host
   PUBLIC capmesh_api capmesh_mesher spdlog::spdlog nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+  PRIVATE ZLIB::ZLIB
   PRIVATE capmesh_warnings)
 
 add_executable(capmesh
@@ -42,6 +45,7 @@ add_executable(capmesh
   cli/inspect_command.cpp
   cli/check_kernel_command.cpp
   cli/mesh_command.cpp
-  cli/progress_display.cpp)
+  cli/progress_display.cpp
+  cli/picture_uv_command.cpp)
 target_link_libraries(capmesh PRIVATE capmesh_host CLI11::CLI11 capmesh_warnings)
 install(TARGETS capmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -134,10 +134,17 @@ Job load_job(const std::string& path, const PluginRegistry& registry) {
         const std::string out = relative_to(dir, outputs[i].at("path").get<std::string>());
         std::string format = outputs[i].value("format", "");
         if (format.empty()) format = lower_extension(out) == ".json" ? "report" : "";
+        if (format.empty() && (lower_extension(out) == ".svg" || lower_extension(out) == ".png")) format = "picture";
         if (!fs::is_directory(fs::path(out).parent_path(), ec))
             fail(path, at + "/path", "the folder " + fs::path(out).parent_path().string() + " does not exist");
         if (fs::exists(out, ec) && fs::equivalent(out, r.model, ec)) fail(path, at + "/path", "is the input model");
         if (!seen.insert(out).second) fail(path, at + "/path", out + " is written twice");
+        if (format == "picture") {
+            if (lower_extension(out) != ".svg" && lower_extension(out) != ".png")
+                fail(path, at + "/path", "a picture is .svg or .png");
+            r.pictures.push_back(out);
+            continue;
+        }
         if (format == "report") {
             if (!r.report.empty()) fail(path, at, "a second report; one job writes one report");
             r.report = out;
@@ -145,7 +152,7 @@ Job load_job(const std::string& path, const PluginRegistry& registry) {
         }
         const auto f = format.empty() ? format_from_extension(out) : format_from_name(format);
         if (!f)
-            fail(path, at + "/path", "cannot tell the format from the extension (.msh, .vtu, .stl, .obj, .json); give \"format\"");
+            fail(path, at + "/path", "cannot tell the format from the extension (.msh, .vtu, .stl, .obj, .json, .svg, .png); give \"format\"");
         r.outputs.push_back({out, *f});
     }
     r.threads = j.value("threads", 1);

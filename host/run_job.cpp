@@ -7,6 +7,7 @@
 #include "mesh_data.h"
 #include "mesh_quality.h"
 #include "model_loader.h"
+#include "picture.h"
 #include "report.h"
 
 #include <chrono>
@@ -21,6 +22,17 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, const cap
     namespace fs = std::filesystem;
     const std::string where = "capmesh: " + r.source + ": ";
     std::error_code ec;
+    for (const auto& p : r.pictures) {
+        const std::string ext = fs::path(p).extension().string();
+        if (ext != ".svg" && ext != ".png") {
+            std::cerr << where << p << ": a picture is .svg or .png\n";
+            return kExitBadInput;
+        }
+        if (!fs::is_directory(fs::absolute(p).parent_path(), ec)) {
+            std::cerr << where << p << ": the output folder does not exist\n";
+            return kExitBadInput;
+        }
+    }
     for (const auto& out : r.outputs) {
         if (fs::exists(out.path, ec) && fs::equivalent(out.path, r.model, ec)) {
             std::cerr << where << "the output " << out.path << " is the input model\n";
@@ -90,6 +102,7 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, const cap
     try {
         for (const auto& out : r.outputs) write_file_atomically(out.path, render_mesh(output, out.format));
         if (!r.report.empty()) write_file_atomically(r.report, make_report(info, q, data).dump(2) + "\n");
+        for (const auto& p : r.pictures) write_file_atomically(p, render_picture(data, p));
     } catch (const std::exception& e) {
         std::cerr << where << e.what() << "\n";
         return kExitBadInput;

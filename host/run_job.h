@@ -28,6 +28,7 @@ struct MeshRun {
     int threads = 1;
     std::vector<MeshOutputSpec> outputs;
     std::string report;            // report.json path, or empty
+    std::vector<std::string> pictures;  // .svg or .png pictures of the mesh
     bool quiet = false;
 };
 

@@ -3,6 +3,8 @@ include(Catch)
 
 set(TEST_PLUGIN_ROOT "${CMAKE_BINARY_DIR}/tests/plugins")
 set(RUN_AND_MATCH "${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_and_match.cmake")
+# The schema checks use Debian's python3 (which has python3-jsonschema).
+find_program(DEBIAN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 
 # ---- the public headers compile as C11, C++17 and C++20, pedantically ------
 set(_abi_flags -pedantic -Werror -Wall -Wextra -fsyntax-only "-I${PROJECT_SOURCE_DIR}/api")
@@ -109,7 +111,17 @@ endfunction()
 add_cli_test(cli_version ARGS --version STDOUT "^capmesh ${PROJECT_VERSION} \\(plugin ABI 1\\.0\\)")
 add_cli_test(cli_help ARGS --help STDOUT "plugins.*mesh.*run")
 add_cli_test(cli_unknown_option ARGS --no-such-option RC 2 STDERR "capmesh: .*no-such-option")
-add_cli_test(cli_not_implemented ARGS picture-uv model.json RC 64 STDERR "capmesh: 'picture-uv' is not implemented yet")
+add_cli_test(picture_uv_cone ARGS picture-uv "${PROJECT_SOURCE_DIR}/examples/models/cone.json" --face 0
+  -o "${CMAKE_BINARY_DIR}/tests/cone_uv.svg" STDOUT "cone_uv.svg: face 0, [0-9]+ triangles")
+add_cli_test(picture_uv_bad_face ARGS picture-uv "${PROJECT_SOURCE_DIR}/examples/models/cone.json" --face 9
+  -o "${CMAKE_BINARY_DIR}/tests/never.svg" RC 2 STDERR "cone.json: --face 9: the model has faces 0 to 0")
+add_cli_test(picture_uv_not_svg ARGS picture-uv "${PROJECT_SOURCE_DIR}/examples/models/cone.json" --face 0
+  -o "${CMAKE_BINARY_DIR}/tests/never.png" RC 2 STDERR "never.png: the parametric picture is written as .svg")
+add_test(NAME mesh_pictures_png_and_svg COMMAND sh -c
+  "$<TARGET_FILE:capmesh> mesh '${PROJECT_SOURCE_DIR}/examples/models/torus.json' -o '${CMAKE_BINARY_DIR}/tests/pic.msh' --picture '${CMAKE_BINARY_DIR}/tests/pic.png' --picture '${CMAKE_BINARY_DIR}/tests/pic.svg' && head -c 8 '${CMAKE_BINARY_DIR}/tests/pic.png' | grep -q PNG && grep -q '<polygon' '${CMAKE_BINARY_DIR}/tests/pic.svg' && ${DEBIAN_PYTHON3} -c 'import sys, xml.dom.minidom as m; m.parse(sys.argv[1])' '${CMAKE_BINARY_DIR}/tests/pic.svg'")
+set_tests_properties(mesh_pictures_png_and_svg PROPERTIES LABELS "cli")
+add_cli_test(mesh_picture_bad_extension ARGS mesh "${PROJECT_SOURCE_DIR}/examples/models/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh"
+  --picture "${CMAKE_BINARY_DIR}/tests/never.gif" RC 2 STDERR "never.gif: a picture is .svg or .png")
 add_cli_test(cli_plugins_json JSON ARGS plugins --json)
 add_cli_test(cli_plugins_mixed_folder_json JSON
   ARGS --no-default-plugins plugins --json --plugin-dir "${_mixed}"
@@ -130,7 +142,6 @@ add_bad_plugin_test(init_fails "init failed with status 2: license server unreac
 add_bad_plugin_test(duplicate "duplicate id 'org\\.capmesh\\.test\\.duplicate', already provided by [^\n]*a_first\\.so")
 
 # ---- NURBS primitives: made by the CLI, valid against the schema ----------------
-find_program(DEBIAN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME nurbs_primitives_match_schema
   COMMAND "${CMAKE_COMMAND}" -DCAPMESH=$<TARGET_FILE:capmesh> -DPYTHON=${DEBIAN_PYTHON3}
           -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/tests/primitives

@@ -7,6 +7,7 @@
 #include "job.h"
 #include "make_model_command.h"
 #include "mesh_command.h"
+#include "picture_uv_command.h"
 #include "plugins_command.h"
 #include "progress_display.h"
 
@@ -25,19 +26,12 @@ using namespace capmesh::host;
 
 namespace {
 
-// Subcommands whose issue has not landed yet: they exist so scripts and
-// --help show the whole tool, and say plainly that they do nothing yet.
 // Ctrl-C asks the running job to stop (through the cancellation host
 // service); a second Ctrl-C kills the process the default way.
 HostServices* g_services = nullptr;
 extern "C" void on_interrupt(int) {
     if (g_services) g_services->request_cancel();
     std::signal(SIGINT, SIG_DFL);
-}
-
-int not_implemented(const std::string& name) {
-    std::cerr << "capmesh: '" << name << "' is not implemented yet\n";
-    return kExitNotImplemented;
 }
 
 }  // namespace
@@ -98,6 +92,7 @@ int main(int argc, char** argv) {
     mesh->add_option("--mesher", mesh_options.mesher, "Mesher id or name")->capture_default_str();
     mesh->add_option("--mesher-options", mesh_options.mesher_options, "Mesher parameters as a JSON object");
     mesh->add_option("--report", mesh_options.report, "Write the quality report (JSON) to this file");
+    mesh->add_option("--picture", mesh_options.pictures, "Draw the mesh, coloured by quality, to FILE.svg or FILE.png (repeatable)");
     mesh->add_option("--param", mesh_options.params, "One mesher parameter, KEY=VALUE (repeatable)");
 
     std::string job_path;
@@ -106,14 +101,16 @@ int main(int argc, char** argv) {
     auto* validate = app.add_subcommand("validate", "Check a job file without meshing");
     validate->add_option("job", job_path, "The job file")->required();
 
-    const char* later[][2] = {
-        {"picture-uv", "Draw a face's parametric-plane mesh"},
-    };
-    std::vector<std::string> later_args;
-    for (const auto& [name, help] : later) {
-        auto* sub = app.add_subcommand(name, std::string(help) + " (not implemented yet)");
-        sub->add_option("args", later_args, "Arguments");
-    }
+    PictureUvOptions uv_options;
+    auto* uv = app.add_subcommand("picture-uv", "Draw one face's mesh in its parametric plane (SVG)");
+    uv->add_option("model", uv_options.model, "The model file")->required();
+    uv->add_option("--face", uv_options.face, "The face index")->required();
+    uv->add_option("-o,--output", uv_options.output, "The picture to write (.svg)")->required();
+    uv->add_option("--size", uv_options.size, "Target element size (default: bounding-box diagonal / 50)");
+    uv->add_option("--kernel", uv_options.kernel, "Kernel id or name (default: by the file's extension)");
+    uv->add_option("--kernel-options", uv_options.kernel_options, "Kernel options as a JSON object");
+    uv->add_option("--mesher", uv_options.mesher, "Mesher id or name")->capture_default_str();
+    uv->add_option("--param", uv_options.params, "One mesher parameter, KEY=VALUE (repeatable)");
 
     try {
         app.parse(argc, argv);
@@ -198,8 +195,10 @@ int main(int argc, char** argv) {
                 return e.exit_code;
             }
         }
-        for (const auto& [name, help] : later)
-            if (app.got_subcommand(name)) return not_implemented(name);
+        if (uv->parsed()) {
+            auto registry = load_plugins(global, services);
+            return run_picture_uv(*registry, uv_options, services.table());
+        }
         std::cerr << "capmesh: a subcommand is required (see capmesh --help)\n";
         return kExitBadInput;
     } catch (const std::exception& e) {

@@ -41,6 +41,7 @@ int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& o, const 
     run.threads = o.threads;
     run.outputs.push_back({o.output, *format});
     run.report = o.report;
+    run.pictures = o.pictures;
     run.quiet = o.quiet;
     if (!o.mesher_options.empty()) {
         run.parameters = nlohmann::json::parse(o.mesher_options, nullptr, false);

@@ -12,6 +12,7 @@ struct MeshCommandOptions {
     std::string model, output, kernel, kernel_options, mesher = "afront";
     std::string format;                  // empty: from the output's extension
     std::string report;                  // report.json path, or empty
+    std::vector<std::string> pictures;   // --picture FILE.svg|png
     std::string mesher_options;          // a JSON object of mesher parameters
     std::vector<std::string> params;     // KEY=VALUE, VALUE read as JSON when it parses
     double size = 0;
