@@ -19,6 +19,7 @@ add_library(capmesh_host STATIC
   mesh_quality.cpp
   report.cpp
   picture.cpp
+  singularity_list.cpp
   json_schema_check.cpp
   job.cpp
   run_job.cpp

@@ -13,9 +13,18 @@ nlohmann::json stats_json(const QualityStats& s) {
             {"inverted", s.inverted}};
 }
 
+// The afront mesher does not build singularity layers yet (paper section
+// 4.2): each singularity reports 0 until it does.
+nlohmann::json with_layers(nlohmann::json singularities) {
+    if (singularities.is_array())
+        for (auto& s : singularities) s["layers"] = 0;
+    return singularities;
+}
+
 }  // namespace
 
-nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshData& mesh) {
+nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshData& mesh,
+                           const nlohmann::json& singularities) {
     nlohmann::json overall = stats_json(q);
     overall["nodes"] = q.nodes;
     overall["edges"] = q.edges;
@@ -60,7 +69,8 @@ nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshD
             {"status", run.status},
             {"message", run.message},
             {"overall", overall},
-            {"faces", faces}};
+            {"faces", faces},
+            {"singularities", with_layers(singularities)}};
 }
 
 std::string summary_table(const RunInfo& run, const MeshQuality& q) {

@@ -20,7 +20,10 @@ struct RunInfo {
     std::string message;    // the mesher's summary
 };
 
-nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshData& mesh);
+// `singularities`: what the kernel reports (null when it reports none); each
+// entry gets the number of semi-structured layers the mesher built there.
+nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshData& mesh,
+                           const nlohmann::json& singularities = nullptr);
 
 // The short table the CLI prints at the end of a run.
 std::string summary_table(const RunInfo& run, const MeshQuality& q);

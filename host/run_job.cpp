@@ -9,6 +9,7 @@
 #include "model_loader.h"
 #include "picture.h"
 #include "report.h"
+#include "singularity_list.h"
 
 #include <chrono>
 #include <cmath>
@@ -101,7 +102,7 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, const cap
     info.message = message;
     try {
         for (const auto& out : r.outputs) write_file_atomically(out.path, render_mesh(output, out.format));
-        if (!r.report.empty()) write_file_atomically(r.report, make_report(info, q, data).dump(2) + "\n");
+        if (!r.report.empty()) write_file_atomically(r.report, make_report(info, q, data, singularities_json(view)).dump(2) + "\n");
         for (const auto& p : r.pictures) write_file_atomically(p, render_picture(data, p));
     } catch (const std::exception& e) {
         std::cerr << where << e.what() << "\n";

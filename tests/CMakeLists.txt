@@ -275,6 +275,14 @@ add_test(NAME job_examples_match_schema
   COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_json.py"
           "${PROJECT_SOURCE_DIR}/schemas/job.schema.json" ${_jobs})
 set_tests_properties(job_examples_match_schema PROPERTIES LABELS "smoke;jobs")
+# The reports the example jobs write match schemas/report.schema.json.
+add_test(NAME job_reports_match_schema
+  COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_json.py"
+          "${PROJECT_SOURCE_DIR}/schemas/report.schema.json"
+          "${_tree}/examples/jobs/fighter.report.json" "${_tree}/examples/jobs/torus.report.json"
+          "${_tree}/examples/jobs/box.report.json")
+set_tests_properties(job_reports_match_schema PROPERTIES LABELS "smoke;jobs"
+  DEPENDS "job_example_fighter.job.json;job_example_torus_sizes.job.json;job_example_box_step.job.json")
 # Jobs that break the schema itself are rejected by Python's jsonschema too.
 set(_bad_jobs "${CMAKE_CURRENT_SOURCE_DIR}/data/bad_jobs")
 foreach(name 01_unknown_key 02_wrong_type 05_bad_size 06_negative_threads 09_no_outputs 13_unknown_format 17_bad_box
@@ -303,7 +311,10 @@ endforeach()
 add_test(NAME job_failures_write_nothing COMMAND sh -c "! ls '${_bad_jobs}'/*.msh 2>/dev/null | grep -q .")
 set_tests_properties(job_failures_write_nothing PROPERTIES LABELS "jobs" DEPENDS "job_run_bad_04_unknown_mesher.json")
 
-# ---- progress, quiet output, interruption ---------------------------------------
+# ---- progress, quiet output, logs, interruption ---------------------------------
+add_test(NAME cli_log_file COMMAND sh -c
+  "rm -f '${CMAKE_BINARY_DIR}/tests/capmesh.log' && $<TARGET_FILE:capmesh> -v --log-file '${CMAKE_BINARY_DIR}/tests/capmesh.log' plugins > /dev/null && grep -q 'scanning plugin folder' '${CMAKE_BINARY_DIR}/tests/capmesh.log'")
+set_tests_properties(cli_log_file PROPERTIES LABELS "smoke;cli")
 add_test(NAME mesh_interrupted_cleanly COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/cmake/interrupt.sh"
   $<TARGET_FILE:capmesh> "${_models}/sphere.json" "${CMAKE_BINARY_DIR}/tests/interrupted.msh")
 set_tests_properties(mesh_interrupted_cleanly PROPERTIES LABELS "cli")

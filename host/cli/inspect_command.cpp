@@ -1,5 +1,7 @@
 #include "inspect_command.h"
 
+#include "singularity_list.h"
+
 #include "kernel_view.h"
 
 #include <nlohmann/json.hpp>
@@ -71,23 +73,7 @@ json inspect_model(const LoadedModel& loaded, const std::string& path) {
     r["faces"] = faces;
     r["surface_kinds"] = surface_kinds;
 
-    if (k.singularities()) {
-        json list = json::array();
-        for (int f = 0; f < nfaces; ++f)
-            for (const auto& s : k.face_singularities(f)) {
-                json item = {{"face", f},
-                             {"kind", singularity_kind_name(s.kind)},
-                             {"uv", {s.uv[0], s.uv[1]}},
-                             {"uv_end", {s.uv_end[0], s.uv_end[1]}},
-                             {"point", {s.p[0], s.p[1], s.p[2]}}};
-                if (s.edge >= 0) item["edge"] = s.edge;
-                if (s.side >= 0) item["side"] = side_name(s.side);
-                list.push_back(item);
-            }
-        r["singularities"] = list;
-    } else {
-        r["singularities"] = nullptr;  // the kernel does not report them
-    }
+    r["singularities"] = singularities_json(k);  // null: the kernel does not report them
     return r;
 }
 
