@@ -156,6 +156,10 @@ Job load_job(const std::string& path, const PluginRegistry& registry) {
         r.outputs.push_back({out, *f});
     }
     r.threads = j.value("threads", 1);
+    if (j.contains("limits")) {
+        r.max_triangles = j["limits"].value("max_triangles", r.max_triangles);
+        r.time_limit_s = j["limits"].value("time_seconds", 0.0);
+    }
     job.log_level = j.value("log_level", "");
     return job;
 }

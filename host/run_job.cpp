@@ -10,8 +10,13 @@
 #include "picture.h"
 #include "report.h"
 #include "singularity_list.h"
+#include "triangle_estimate.h"
 
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -19,7 +24,27 @@
 
 namespace capmesh::host {
 
-int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, const capmesh_host* host) {
+double global_size(const capmesh::KernelView& view, const MeshRun& r) {
+    const double h = r.parameters.contains("size") ? r.parameters["size"].get<double>() : 0;
+    if (h > 0) return h;
+    // The mesher's documented default: 1/50 of the bounding-box diagonal.
+    const auto info = view.info();
+    return std::sqrt(std::pow(info.bbox[3] - info.bbox[0], 2) + std::pow(info.bbox[4] - info.bbox[1], 2) +
+                     std::pow(info.bbox[5] - info.bbox[2], 2)) / 50;
+}
+
+std::optional<std::string> over_triangle_limit(const capmesh::KernelView& view, const MeshRun& r) {
+    const double h = global_size(view, r);
+    const double estimate = estimate_triangles(view, h, r.parameters);
+    if (!(estimate > r.max_triangles)) return std::nullopt;
+    char text[512];
+    std::snprintf(text, sizeof text, "%s: about %.3g triangles at size %g, more than the limit of %.3g (raise the limit, or mesh coarser)",
+                  r.model.c_str(), estimate, h, r.max_triangles);
+    return std::string(text);
+}
+
+int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServices& services) {
+    const capmesh_host* host = services.table();
     namespace fs = std::filesystem;
     const std::string where = "capmesh: " + r.source + ": ";
     std::error_code ec;
@@ -59,6 +84,34 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, const cap
         std::cerr << "capmesh: " << e.what() << "\n";
         return e.exit_code;
     }
+    const capmesh::KernelView view(model->k(), model->model());
+    const double h = global_size(view, r);
+    // The triangle limit, before any work.
+    if (const auto problem = over_triangle_limit(view, r)) {
+        std::cerr << where << *problem << "\n";
+        return kExitBadInput;
+    }
+    // The time limit: a watchdog asks the mesher to stop.
+    std::atomic<bool> timed_out{false}, finished{false};
+    std::mutex watch_mutex;
+    std::condition_variable watch_wake;
+    std::thread watchdog;
+    if (r.time_limit_s > 0)
+        watchdog = std::thread([&] {
+            std::unique_lock<std::mutex> lock(watch_mutex);
+            if (!watch_wake.wait_for(lock, std::chrono::duration<double>(r.time_limit_s), [&] { return finished.load(); })) {
+                timed_out = true;
+                services.request_cancel();
+            }
+        });
+    auto stop_watchdog = [&] {
+        {
+            std::lock_guard<std::mutex> lock(watch_mutex);
+            finished = true;
+        }
+        watch_wake.notify_all();
+        if (watchdog.joinable()) watchdog.join();
+    };
     const std::string params_text = r.parameters.dump();
     MeshData data;
     const capmesh_mesh_sink sink = make_sink(data);
@@ -73,6 +126,11 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, const cap
     const auto start = std::chrono::steady_clock::now();
     const capmesh_status status = mesher->mesher->mesh(&request, &sink, message, sizeof message);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stop_watchdog();
+    if (status == CAPMESH_CANCELLED && timed_out) {
+        std::cerr << where << "the time limit of " << r.time_limit_s << " s was reached; nothing written\n";
+        return kExitMeshingFailed;
+    }
     if (status == CAPMESH_CANCELLED) {
         std::cerr << where << "interrupted; nothing written\n";
         return kExitInterrupted;
@@ -81,15 +139,8 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, const cap
         std::cerr << where << r.model << ": " << message << "\n";
         return status == CAPMESH_BAD_INPUT ? kExitBadInput : kExitMeshingFailed;
     }
-    const capmesh::KernelView view(model->k(), model->model());
     MeshOutput output{data, {view.count(CAPMESH_VERTEX), view.count(CAPMESH_EDGE), view.count(CAPMESH_FACE)}, {}};
     for (int f = 0; f < output.counts.faces; ++f) output.face_names.push_back(view.name(CAPMESH_FACE, f));
-    double h = r.parameters.contains("size") ? r.parameters["size"].get<double>() : 0;
-    if (!(h > 0)) {  // the mesher's documented default: 1/50 of the bounding-box diagonal
-        const auto info = view.info();
-        h = std::sqrt(std::pow(info.bbox[3] - info.bbox[0], 2) + std::pow(info.bbox[4] - info.bbox[1], 2) +
-                      std::pow(info.bbox[5] - info.bbox[2], 2)) / 50;
-    }
     const MeshQuality q = measure(data, model->k(), model->model(), h);
     RunInfo info;
     info.model = r.model;

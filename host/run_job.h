@@ -4,11 +4,14 @@
 // here, so they behave the same.
 #pragma once
 
+#include "host_services.h"
+#include "kernel_view.h"
 #include "plugin_registry.h"
 #include "writers/mesh_formats.h"
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,10 +33,17 @@ struct MeshRun {
     std::string report;            // report.json path, or empty
     std::vector<std::string> pictures;  // .svg or .png pictures of the mesh
     bool quiet = false;
+    double max_triangles = 50e6;   // refused before meshing when the estimate is above
+    double time_limit_s = 0;       // > 0: stop (nothing written, exit 4) after this long
 };
+
+// The global size the run asks for (the mesher's default when none).
+double global_size(const capmesh::KernelView& view, const MeshRun& run);
+// Why the run would make more triangles than its limit, or nothing.
+std::optional<std::string> over_triangle_limit(const capmesh::KernelView& view, const MeshRun& run);
 
 // Returns the process exit code (host/exit_codes.h) and prints one line per
 // problem on stderr.
-int execute_mesh_run(const PluginRegistry& registry, const MeshRun& run, const capmesh_host* host);
+int execute_mesh_run(const PluginRegistry& registry, const MeshRun& run, HostServices& services);
 
 }  // namespace capmesh::host

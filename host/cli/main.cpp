@@ -92,6 +92,10 @@ int main(int argc, char** argv) {
     mesh->add_option("--mesher", mesh_options.mesher, "Mesher id or name")->capture_default_str();
     mesh->add_option("--mesher-options", mesh_options.mesher_options, "Mesher parameters as a JSON object");
     mesh->add_option("--report", mesh_options.report, "Write the quality report (JSON) to this file");
+    mesh->add_option("--max-triangles", mesh_options.max_triangles,
+                     "Refuse before meshing when about more triangles would be made")->capture_default_str()->check(CLI::PositiveNumber);
+    mesh->add_option("--time-limit", mesh_options.time_limit_s, "Stop after this many seconds (nothing written, exit 4)")
+        ->check(CLI::PositiveNumber);
     mesh->add_option("--picture", mesh_options.pictures, "Draw the mesh, coloured by quality, to FILE.svg or FILE.png (repeatable)");
     mesh->add_option("--param", mesh_options.params, "One mesher parameter, KEY=VALUE (repeatable)");
 
@@ -158,7 +162,7 @@ int main(int argc, char** argv) {
         }
         if (mesh->parsed()) {
             auto registry = load_plugins(global, services);
-            return run_mesh(*registry, mesh_options, services.table());
+            return run_mesh(*registry, mesh_options, services);
         }
         if (run->parsed() || validate->parsed()) {
             auto registry = load_plugins(global, services);
@@ -167,7 +171,11 @@ int main(int argc, char** argv) {
                 if (validate->parsed()) {
                     // Loading is not meshing: it checks the model and the kernel options too.
                     try {
-                        load_model(*registry, job.run.model, job.run.kernel, job.run.kernel_options);
+                        auto model = load_model(*registry, job.run.model, job.run.kernel, job.run.kernel_options);
+                        if (const auto problem = over_triangle_limit(capmesh::KernelView(model->k(), model->model()), job.run)) {
+                            std::cerr << "capmesh: " << job_path << ": /model/path: " << *problem << "\n";
+                            return kExitBadInput;
+                        }
                     } catch (const LoadError& e) {
                         std::cerr << "capmesh: " << job_path << ": /model: " << e.what() << "\n";
                         return e.exit_code;
@@ -178,7 +186,7 @@ int main(int argc, char** argv) {
                 }
                 if (!job.log_level.empty() && global.verbosity == 0) spdlog::set_level(spdlog::level::from_str(job.log_level));
                 job.run.quiet = global.quiet;
-                return execute_mesh_run(*registry, job.run, services.table());
+                return execute_mesh_run(*registry, job.run, services);
             } catch (const JobError& e) {
                 std::cerr << "capmesh: " << e.what() << "\n";
                 return e.exit_code;

@@ -12,7 +12,7 @@
 
 namespace capmesh::host {
 
-int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& o, const capmesh_host* host) {
+int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& o, HostServices& services) {
     namespace fs = std::filesystem;
     if (o.output.empty()) {
         std::cerr << "capmesh: mesh: give the output file with -o FILE\n";
@@ -61,7 +61,9 @@ int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& o, const 
         run.parameters[kv.substr(0, eq)] = v.is_discarded() ? nlohmann::json(value) : v;
     }
     if (o.size > 0) run.parameters["size"] = o.size;
-    return execute_mesh_run(registry, run, host);
+    run.max_triangles = o.max_triangles;
+    run.time_limit_s = o.time_limit_s;
+    return execute_mesh_run(registry, run, services);
 }
 
 }  // namespace capmesh::host

@@ -1,6 +1,7 @@
 // `capmesh mesh MODEL --size H -o out.msh [--threads N] [--kernel ID] [--mesher ID]`
 #pragma once
 
+#include "host_services.h"
 #include "plugin_registry.h"
 
 #include <string>
@@ -13,6 +14,8 @@ struct MeshCommandOptions {
     std::string format;                  // empty: from the output's extension
     std::string report;                  // report.json path, or empty
     std::vector<std::string> pictures;   // --picture FILE.svg|png
+    double max_triangles = 50e6;
+    double time_limit_s = 0;
     std::string mesher_options;          // a JSON object of mesher parameters
     std::vector<std::string> params;     // KEY=VALUE, VALUE read as JSON when it parses
     double size = 0;
@@ -20,6 +23,6 @@ struct MeshCommandOptions {
     bool quiet = false;
 };
 
-int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& options, const capmesh_host* host);
+int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& options, HostServices& services);
 
 }  // namespace capmesh::host

@@ -1,0 +1,16 @@
+// How many triangles a run will make, estimated before meshing from each
+// face's area (a midpoint rule on its parametric box, so trimmed faces count
+// in full: an upper estimate) and the size asked for on it. The limit on
+// triangles per job is checked against this before any work starts.
+#pragma once
+
+#include "kernel_view.h"
+
+#include <nlohmann/json.hpp>
+
+namespace capmesh::host {
+
+// `h` is the global size; `parameters` may hold "face_sizes".
+double estimate_triangles(const capmesh::KernelView& k, double h, const nlohmann::json& parameters);
+
+}  // namespace capmesh::host
