@@ -73,7 +73,10 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
     }
     struct EdgeUse {
         int forward = 0, backward = 0;
+        int face = -1;  // a face using it (for per-face band shares)
+        int second_face = -1;
     };
+    std::map<int, std::set<int64_t>> face_nodes;
     std::map<std::pair<int64_t, int64_t>, EdgeUse> uses;
     std::vector<double> all;
     std::map<int, std::vector<double>> per_face;
@@ -112,6 +115,9 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
             const int64_t x = t.nodes[e], y = t.nodes[(e + 1) % 3];
             EdgeUse& u = uses[{std::min(x, y), std::max(x, y)}];
             (x < y ? u.forward : u.backward)++;
+            if (u.face < 0) u.face = t.face;
+            else if (u.face != t.face) u.second_face = t.face;
+            face_nodes[t.face].insert(x);
         }
     }
     finish(q, all);
@@ -125,6 +131,7 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
             free_segments.insert({std::min(s.nodes[0], s.nodes[1]), std::max(s.nodes[0], s.nodes[1])});
     q.band_from_size_field = m.node_size.size() == m.nodes.size() && !m.nodes.empty();
     size_t in_band = 0, in_band_global = 0;
+    std::map<int, std::pair<size_t, size_t>> face_band;  // in band, edges
     const double lo = 1 / std::sqrt(2.0), hi = std::sqrt(2.0);
     for (const auto& [edge, u] : uses) {
         const int n = u.forward + u.backward;
@@ -136,10 +143,21 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
         const double target = q.band_from_size_field
                                   ? 0.5 * (m.node_size[static_cast<size_t>(edge.first)] + m.node_size[static_cast<size_t>(edge.second)])
                                   : h;
-        in_band += length >= lo * target && length <= hi * target;
+        const bool ok = length >= lo * target && length <= hi * target;
+        in_band += ok;
+        for (int f : {u.face, u.second_face})
+            if (f >= 0) {
+                face_band[f].first += ok;
+                ++face_band[f].second;
+            }
         in_band_global += length >= lo * h && length <= hi * h;
     }
     q.edges = uses.size();
+    for (auto& [f, s] : q.faces) {
+        s.nodes = face_nodes[f].size();
+        const auto& b = face_band[f];
+        s.band_share = b.second ? static_cast<double>(b.first) / static_cast<double>(b.second) : 0;
+    }
     if (q.edges) {
         q.band_share = static_cast<double>(in_band) / static_cast<double>(q.edges);
         q.band_share_global = static_cast<double>(in_band_global) / static_cast<double>(q.edges);

@@ -20,16 +20,16 @@ struct QualityStats {
     double min_angle_deg = 180, max_angle_deg = 0;
     double gamma_mean = 0, gamma_min = 1, gamma_p1 = 1;  // p1: the 1st percentile
     size_t inverted = 0;  // normal against the surface's outward normal
+    size_t nodes = 0;
+    double band_share = 0;  // edges within [h/sqrt2, h sqrt2] of their target size
 };
 
 struct MeshQuality : QualityStats {
-    size_t nodes = 0;
     size_t open_edges = 0;               // edges used by one triangle only
     size_t cracks = 0;                   // of which not on a free edge of the model (0: watertight where the model is closed)
     size_t nonmanifold_edges = 0;        // edges used by more than two triangles
     size_t orientation_conflicts = 0;    // edges two triangles run the same way
     size_t edges = 0;                    // distinct mesh edges
-    double band_share = 0;               // edges within [h/sqrt2, h sqrt2] of their target size
     double band_share_global = 0;        // the same against the global size h
     bool band_from_size_field = false;   // the mesher reported node target sizes
     size_t small_angle_triangles = 0;    // with an angle under kSmallAngleDeg

@@ -10,7 +10,9 @@ nlohmann::json stats_json(const QualityStats& s) {
     return {{"triangles", s.triangles},
             {"gamma", {{"min", s.gamma_min}, {"mean", s.gamma_mean}, {"p1", s.gamma_p1}}},
             {"angle_deg", {{"min", s.min_angle_deg}, {"max", s.max_angle_deg}}},
-            {"inverted", s.inverted}};
+            {"inverted", s.inverted},
+            {"nodes", s.nodes},
+            {"band_share", s.band_share}};
 }
 
 // The afront mesher does not build singularity layers yet (paper section
@@ -26,9 +28,7 @@ nlohmann::json with_layers(nlohmann::json singularities) {
 nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshData& mesh,
                            const nlohmann::json& singularities) {
     nlohmann::json overall = stats_json(q);
-    overall["nodes"] = q.nodes;
     overall["edges"] = q.edges;
-    overall["band_share"] = q.band_share;
     overall["band_share_global"] = q.band_share_global;
     overall["band_reference"] = q.band_from_size_field ? "size-field" : "global-size";
     overall["open_edges"] = q.open_edges;
