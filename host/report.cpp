@@ -18,7 +18,7 @@ nlohmann::json stats_json(const QualityStats& s) {
 // The afront mesher does not build singularity layers yet (paper section
 // 4.2): each singularity reports 0 until it does.
 nlohmann::json with_layers(nlohmann::json singularities) {
-    if (singularities.is_array())
+    if (singularities.is_array())  // (null: none given)
         for (auto& s : singularities) s["layers"] = 0;
     return singularities;
 }

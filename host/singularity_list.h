@@ -1,6 +1,6 @@
-// The singularities a kernel reports, as JSON (for inspect and reports):
-// kind, face, edge or side, parametric location and 3D point. Null when the
-// kernel does not report singularities.
+// The singularities of a model, as JSON (for inspect and reports): kind,
+// face, edge or side, parametric location, 3D point, and their source: the
+// kernel's report when it has the extension, numerical detection otherwise.
 #pragma once
 
 #include "kernel_view.h"

@@ -12,6 +12,7 @@ add_library(capmesh_mesher STATIC
   gradation.cpp
   feature_size.cpp
   corner_angles.cpp
+  singularity_detection.cpp
   edge_discretization.cpp
   face_boundary.cpp
   initial_mesh.cpp

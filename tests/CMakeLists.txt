@@ -61,6 +61,7 @@ add_executable(capmesh_tests
   unit/mesher/test_predicates.cpp
   unit/mesher/test_tri_mesh.cpp
   unit/mesher/test_initial_meshes.cpp
+  unit/mesher/test_singularity_detection.cpp
   unit/mesher/test_size_field.cpp
   unit/mesher/test_surface_mesher.cpp)
 target_link_libraries(capmesh_tests PRIVATE capmesh_host capmesh_nurbs_core capmesh_mesher Catch2::Catch2 capmesh_warnings)

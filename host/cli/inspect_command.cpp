@@ -73,7 +73,7 @@ json inspect_model(const LoadedModel& loaded, const std::string& path) {
     r["faces"] = faces;
     r["surface_kinds"] = surface_kinds;
 
-    r["singularities"] = singularities_json(k);  // null: the kernel does not report them
+    r["singularities"] = singularities_json(k);
     return r;
 }
 
@@ -98,10 +98,11 @@ void print_inspection(const json& r, std::ostream& out) {
         if (f["periodic_v"].get<bool>()) out << " v (period " << f["period_v"] << ")";
         out << "\n";
     }
-    if (r["singularities"].is_null()) {
-        out << "  singularities: not reported by this kernel\n";
-    } else {
-        out << "  singularities: " << r["singularities"].size() << "\n";
+    {
+        const auto& list = r["singularities"];
+        out << "  singularities: " << list.size();
+        if (!list.empty()) out << " (" << (list[0]["source"] == "kernel" ? "reported by the kernel" : "detected numerically") << ")";
+        out << "\n";
         for (const auto& s : r["singularities"]) {
             out << "    face " << s["face"] << ": " << s["kind"].get<std::string>();
             if (s.contains("side")) out << " " << s["side"].get<std::string>();
