@@ -24,6 +24,8 @@ add_library(capmesh_host STATIC
   json_schema_check.cpp
   job.cpp
   run_job.cpp
+  run_outcome.cpp
+  isolated_run.cpp
   writers/msh41_writer.cpp
   writers/msh22_writer.cpp
   writers/vtu_writer.cpp

@@ -159,6 +159,7 @@ Job load_job(const std::string& path, const PluginRegistry& registry) {
     if (j.contains("limits")) {
         r.max_triangles = j["limits"].value("max_triangles", r.max_triangles);
         r.time_limit_s = j["limits"].value("time_seconds", 0.0);
+        r.isolate = j["limits"].value("isolate", false);
     }
     job.log_level = j.value("log_level", "");
     return job;

@@ -125,10 +125,18 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
     // Segments of the model's free edges (one face, not degenerate): the
     // mesh is open there by design.
     const capmesh::KernelView view(K, model);
-    std::set<std::pair<int64_t, int64_t>> free_segments;
-    for (const auto& s : m.segments)
-        if (view.adjacent(CAPMESH_EDGE, s.edge, CAPMESH_COEDGE).size() == 1)
-            free_segments.insert({std::min(s.nodes[0], s.nodes[1]), std::max(s.nodes[0], s.nodes[1])});
+    std::set<std::pair<int64_t, int64_t>> free_segments, missing_face_segments;
+    std::set<int> missing;
+    for (const auto& r : m.faces)
+        if (!CAPMESH_SUCCEEDED(r.status)) missing.insert(r.face);
+    q.missing_faces.assign(missing.begin(), missing.end());
+    for (const auto& s : m.segments) {
+        const std::pair<int64_t, int64_t> key{std::min(s.nodes[0], s.nodes[1]), std::max(s.nodes[0], s.nodes[1])};
+        if (view.adjacent(CAPMESH_EDGE, s.edge, CAPMESH_COEDGE).size() == 1) free_segments.insert(key);
+        if (!missing.empty())
+            for (int f : view.adjacent(CAPMESH_EDGE, s.edge, CAPMESH_FACE))
+                if (missing.count(f)) missing_face_segments.insert(key);
+    }
     q.band_from_size_field = m.node_size.size() == m.nodes.size() && !m.nodes.empty();
     size_t in_band = 0, in_band_global = 0;
     std::map<int, std::pair<size_t, size_t>> face_band;  // in band, edges
@@ -136,7 +144,9 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
     for (const auto& [edge, u] : uses) {
         const int n = u.forward + u.backward;
         q.open_edges += n == 1;
-        q.cracks += n == 1 && !free_segments.count(edge);
+        const bool beside_missing_face = n == 1 && missing_face_segments.count(edge);
+        q.open_at_missing_faces += beside_missing_face;
+        q.cracks += n == 1 && !free_segments.count(edge) && !beside_missing_face;
         q.nonmanifold_edges += n > 2;
         q.orientation_conflicts += n == 2 && (u.forward == 2 || u.backward == 2);
         const double length = mesher::norm(mesher::sub(point(m, edge.first), point(m, edge.second)));

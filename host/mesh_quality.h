@@ -9,6 +9,7 @@
 #include <capmesh/kernel.h>
 
 #include <map>
+#include <vector>
 
 namespace capmesh::host {
 
@@ -27,6 +28,8 @@ struct QualityStats {
 struct MeshQuality : QualityStats {
     size_t open_edges = 0;               // edges used by one triangle only
     size_t cracks = 0;                   // of which not on a free edge of the model (0: watertight where the model is closed)
+    size_t open_at_missing_faces = 0;    // open edges beside a face the mesher could not mesh
+    std::vector<int> missing_faces;      // faces the mesher reported as failed
     size_t nonmanifold_edges = 0;        // edges used by more than two triangles
     size_t orientation_conflicts = 0;    // edges two triangles run the same way
     size_t edges = 0;                    // distinct mesh edges

@@ -33,6 +33,8 @@ nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshD
     overall["band_reference"] = q.band_from_size_field ? "size-field" : "global-size";
     overall["open_edges"] = q.open_edges;
     overall["cracks"] = q.cracks;
+    overall["missing_faces"] = q.missing_faces;
+    overall["open_edges_at_missing_faces"] = q.open_at_missing_faces;
     overall["nonmanifold_edges"] = q.nonmanifold_edges;
     overall["orientation_conflicts"] = q.orientation_conflicts;
     overall["small_angle_deg"] = kSmallAngleDeg;

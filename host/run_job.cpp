@@ -2,6 +2,7 @@
 
 #include "atomic_file.h"
 #include "exit_codes.h"
+#include "isolated_run.h"
 #include "json_schema_check.h"
 #include "kernel_view.h"
 #include "mesh_data.h"
@@ -9,6 +10,7 @@
 #include "model_loader.h"
 #include "picture.h"
 #include "report.h"
+#include "run_outcome.h"
 #include "singularity_list.h"
 #include "triangle_estimate.h"
 
@@ -43,53 +45,43 @@ std::optional<std::string> over_triangle_limit(const capmesh::KernelView& view, 
     return std::string(text);
 }
 
-int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServices& services) {
+namespace {
+
+RunOutcome failed(int code) {
+    RunOutcome o;
+    o.exit_code = code;
+    return o;
+}
+
+// Everything that calls plugin code: load, estimate, mesh, measure, report.
+RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServices& services) {
     const capmesh_host* host = services.table();
-    namespace fs = std::filesystem;
     const std::string where = "capmesh: " + r.source + ": ";
-    std::error_code ec;
-    for (const auto& p : r.pictures) {
-        const std::string ext = fs::path(p).extension().string();
-        if (ext != ".svg" && ext != ".png") {
-            std::cerr << where << p << ": a picture is .svg or .png\n";
-            return kExitBadInput;
-        }
-        if (!fs::is_directory(fs::absolute(p).parent_path(), ec)) {
-            std::cerr << where << p << ": the output folder does not exist\n";
-            return kExitBadInput;
-        }
-    }
-    for (const auto& out : r.outputs) {
-        if (fs::exists(out.path, ec) && fs::equivalent(out.path, r.model, ec)) {
-            std::cerr << where << "the output " << out.path << " is the input model\n";
-            return kExitBadInput;
-        }
-    }
     const LoadedPlugin* mesher = registry.find(r.mesher, CAPMESH_PLUGIN_MESHER);
     if (!mesher) {
         std::cerr << where << "no mesher plugin '" << r.mesher << "' is loaded (see capmesh plugins)\n";
-        return kExitPluginError;
+        return failed(kExitPluginError);
     }
     // The parameters must satisfy the plugin's own schema.
     const auto schema = nlohmann::json::parse(mesher->mesher->parameter_schema(), nullptr, false);
     if (!schema.is_discarded())
         if (auto e = check_against_schema(r.parameters, schema)) {
             std::cerr << where << "mesher parameter " << (e->pointer.empty() ? "/" : e->pointer) << ": " << e->message << "\n";
-            return kExitBadInput;
+            return failed(kExitBadInput);
         }
     std::unique_ptr<LoadedModel> model;
     try {
         model = load_model(registry, r.model, r.kernel, r.kernel_options);
     } catch (const LoadError& e) {
         std::cerr << "capmesh: " << e.what() << "\n";
-        return e.exit_code;
+        return failed(e.exit_code);
     }
     const capmesh::KernelView view(model->k(), model->model());
     const double h = global_size(view, r);
     // The triangle limit, before any work.
     if (const auto problem = over_triangle_limit(view, r)) {
         std::cerr << where << *problem << "\n";
-        return kExitBadInput;
+        return failed(kExitBadInput);
     }
     // The time limit: a watchdog asks the mesher to stop.
     std::atomic<bool> timed_out{false}, finished{false};
@@ -113,7 +105,8 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServi
         if (watchdog.joinable()) watchdog.join();
     };
     const std::string params_text = r.parameters.dump();
-    MeshData data;
+    RunOutcome out;
+    MeshData& data = out.mesh;
     const capmesh_mesh_sink sink = make_sink(data);
     capmesh_mesh_request request{};
     request.struct_size = sizeof request;
@@ -129,18 +122,18 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServi
     stop_watchdog();
     if (status == CAPMESH_CANCELLED && timed_out) {
         std::cerr << where << "the time limit of " << r.time_limit_s << " s was reached; nothing written\n";
-        return kExitMeshingFailed;
+        return failed(kExitMeshingFailed);
     }
     if (status == CAPMESH_CANCELLED) {
         std::cerr << where << "interrupted; nothing written\n";
-        return kExitInterrupted;
+        return failed(kExitInterrupted);
     }
     if (!CAPMESH_SUCCEEDED(status)) {
         std::cerr << where << r.model << ": " << message << "\n";
-        return status == CAPMESH_BAD_INPUT ? kExitBadInput : kExitMeshingFailed;
+        return failed(status == CAPMESH_BAD_INPUT ? kExitBadInput : kExitMeshingFailed);
     }
-    MeshOutput output{data, {view.count(CAPMESH_VERTEX), view.count(CAPMESH_EDGE), view.count(CAPMESH_FACE)}, {}};
-    for (int f = 0; f < output.counts.faces; ++f) output.face_names.push_back(view.name(CAPMESH_FACE, f));
+    out.counts = {view.count(CAPMESH_VERTEX), view.count(CAPMESH_EDGE), view.count(CAPMESH_FACE)};
+    for (int f = 0; f < out.counts.faces; ++f) out.face_names.push_back(view.name(CAPMESH_FACE, f));
     const MeshQuality q = measure(data, model->k(), model->model(), h);
     RunInfo info;
     info.model = r.model;
@@ -151,26 +144,78 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServi
     info.threads = std::max(1, r.threads);
     info.status = status == CAPMESH_DEGRADED ? "degraded" : "ok";
     info.message = message;
+    if (!r.report.empty()) out.report_text = make_report(info, q, data, singularities_json(view)).dump(2) + "\n";
+    std::string text;
+    char line[1024];
+    for (const auto& o : r.outputs) {
+        std::snprintf(line, sizeof line,
+                      "%s: %zu triangles, %zu nodes in %.3f s; min angle %.2f deg, gamma mean %.4f min %.4f; %zu inverted, %zu open edges\n",
+                      o.path.c_str(), q.triangles, q.nodes, seconds, q.min_angle_deg, q.gamma_mean, q.gamma_min,
+                      q.inverted, q.open_edges);
+        text += line;
+    }
+    out.stdout_text = text + summary_table(info, q);
+    // One line per face the mesher could not mesh, then the overall verdict.
+    std::string missing;
+    for (const auto& f : data.faces)
+        if (!CAPMESH_SUCCEEDED(f.status)) {
+            const std::string name = f.face >= 0 && f.face < out.counts.faces ? out.face_names[static_cast<size_t>(f.face)] : "";
+            out.stderr_text += where + r.model + ": face " + std::to_string(f.face) + (name.empty() ? "" : " (" + name + ")") +
+                               " is missing from the mesh: " + f.message + "\n";
+            missing += (missing.empty() ? "" : ", ") + std::to_string(f.face);
+        }
+    if (status == CAPMESH_DEGRADED) {
+        out.exit_code = kExitDegraded;
+        out.stderr_text += where + (missing.empty() ? "degraded: " + std::string(message)
+                                                    : "the mesh is written without face(s) " + missing + " (exit 1)") + "\n";
+    }
+    return out;
+}
+
+}  // namespace
+
+int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServices& services) {
+    namespace fs = std::filesystem;
+    const std::string where = "capmesh: " + r.source + ": ";
+    std::error_code ec;
+    for (const auto& p : r.pictures) {
+        const std::string ext = fs::path(p).extension().string();
+        if (ext != ".svg" && ext != ".png") {
+            std::cerr << where << p << ": a picture is .svg or .png\n";
+            return kExitBadInput;
+        }
+        if (!fs::is_directory(fs::absolute(p).parent_path(), ec)) {
+            std::cerr << where << p << ": the output folder does not exist\n";
+            return kExitBadInput;
+        }
+    }
+    for (const auto& out : r.outputs) {
+        if (fs::exists(out.path, ec) && fs::equivalent(out.path, r.model, ec)) {
+            std::cerr << where << "the output " << out.path << " is the input model\n";
+            return kExitBadInput;
+        }
+    }
+    // Isolated, the child gets the time limit plus a grace period to stop by
+    // itself before it is killed (a plugin that never polls cancellation).
+    constexpr double kGraceSeconds = 10;
+    const RunOutcome outcome =
+        r.isolate ? run_isolated([&] { return compute_mesh_run(registry, r, services); }, where,
+                                 r.time_limit_s > 0 ? r.time_limit_s + kGraceSeconds : 0)
+                  : compute_mesh_run(registry, r, services);
+    if (outcome.exit_code != kExitOk && outcome.exit_code != kExitDegraded) return outcome.exit_code;
+    MeshOutput output{outcome.mesh, outcome.counts, outcome.face_names};
     try {
         for (const auto& out : r.outputs) write_file_atomically(out.path, render_mesh(output, out.format));
-        if (!r.report.empty()) write_file_atomically(r.report, make_report(info, q, data, singularities_json(view)).dump(2) + "\n");
-        for (const auto& p : r.pictures) write_file_atomically(p, render_picture(data, p));
+        if (!r.report.empty()) write_file_atomically(r.report, outcome.report_text);
+        for (const auto& p : r.pictures) write_file_atomically(p, render_picture(outcome.mesh, p));
     } catch (const std::exception& e) {
         std::cerr << where << e.what() << "\n";
         return kExitBadInput;
     }
-    if (!r.quiet) {
-        for (const auto& out : r.outputs)
-            std::printf("%s: %zu triangles, %zu nodes in %.3f s; min angle %.2f deg, gamma mean %.4f min %.4f; %zu inverted, %zu open edges\n",
-                        out.path.c_str(), q.triangles, q.nodes, seconds, q.min_angle_deg, q.gamma_mean, q.gamma_min,
-                        q.inverted, q.open_edges);
-        std::printf("%s", summary_table(info, q).c_str());
-    }
-    if (status == CAPMESH_DEGRADED) {
-        std::cerr << where << "degraded: " << message << "\n";
-        return kExitDegraded;
-    }
-    return kExitOk;
+    if (!r.quiet) std::fputs(outcome.stdout_text.c_str(), stdout);
+    std::fflush(stdout);
+    std::cerr << outcome.stderr_text;
+    return outcome.exit_code;
 }
 
 }  // namespace capmesh::host

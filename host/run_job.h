@@ -35,6 +35,7 @@ struct MeshRun {
     bool quiet = false;
     double max_triangles = 50e6;   // refused before meshing when the estimate is above
     double time_limit_s = 0;       // > 0: stop (nothing written, exit 4) after this long
+    bool isolate = false;          // plugin work in a child process (a crash: exit 3, host alive)
 };
 
 // The global size the run asks for (the mesher's default when none).

@@ -1,4 +1,5 @@
 #include "advancing_front.h"
+#include "surface_eval.h"
 
 #include "constrained_triangulation.h"
 #include "optimize_3d.h"
@@ -132,8 +133,7 @@ struct Front {
         const double* ua = fm.uv.uv(a);
         const double* ub = fm.uv.uv(b);
         const double mid[2] = {0.5 * (ua[0] + ub[0]), 0.5 * (ua[1] + ub[1])};
-        capmesh_surface_eval s{};
-        k.kernel().eval_face(k.model(), fm.face, mid, 1, &s);
+        const capmesh_surface_eval s = eval_surface(k, fm.face, mid, 1);
         const double h = face_point_size(k, sizes, gradation, fm.face, mid);
         const P3 pa = p(a), pb = p(b);
         const P3 m{0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])};

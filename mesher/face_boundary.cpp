@@ -1,4 +1,5 @@
 #include "face_boundary.h"
+#include "surface_eval.h"
 
 #include <algorithm>
 #include <array>
@@ -53,8 +54,7 @@ std::vector<BoundaryNode> cut_and_join(const KernelView& k, int face, std::vecto
         for (int i = 0; i <= probes; ++i) {
             const double f = double(i) / probes;
             const double uv[2] = {from.uv[0] + f * (to.uv[0] - from.uv[0]), from.uv[1] + f * (to.uv[1] - from.uv[1])};
-            capmesh_surface_eval s{};
-            k.kernel().eval_face(k.model(), face, uv, 0, &s);
+            const capmesh_surface_eval s = eval_surface(k, face, uv, 0);
             if (i > 0) length += std::sqrt(std::pow(s.p[0] - prev[0], 2) + std::pow(s.p[1] - prev[1], 2) + std::pow(s.p[2] - prev[2], 2));
             prev = {s.p[0], s.p[1], s.p[2]};
         }
@@ -66,8 +66,7 @@ std::vector<BoundaryNode> cut_and_join(const KernelView& k, int face, std::vecto
     for (int q = 1; q < pieces; ++q) {
         const double f = double(q) / pieces;
         BoundaryNode n{-1, {A2.uv[0] + f * (b.front().uv[0] - A2.uv[0]), A2.uv[1] + f * (b.front().uv[1] - A2.uv[1])}, -1, 0};
-        capmesh_surface_eval s{};
-        k.kernel().eval_face(k.model(), face, n.uv, 0, &s);
+        const capmesh_surface_eval s = eval_surface(k, face, n.uv, 0);
         n.node = nodes.add({s.p[0], s.p[1], s.p[2]}, CAPMESH_FACE, face, 0);
         cut.push_back(n);
     }

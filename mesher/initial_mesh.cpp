@@ -1,4 +1,5 @@
 #include "initial_mesh.h"
+#include "surface_eval.h"
 
 #include "constrained_triangulation.h"
 #include "parametric_refinement.h"
@@ -10,8 +11,7 @@ namespace capmesh::mesher {
 double face_point_size(const KernelView& k, const SizeField& sizes, const Gradation& gradation, int face,
                        const double uv[2]) {
     const capmesh_kernel& K = k.kernel();
-    capmesh_surface_eval s{};
-    K.eval_face(k.model(), face, uv, 1, &s);
+    const capmesh_surface_eval s = eval_surface(k, face, uv, 1);
     capmesh_curvature kc{};
     const bool has_k = K.face_curvature && K.face_curvature(k.model(), face, uv, &kc) == CAPMESH_OK;
     const double h = sizes.tangent_size(face, -1, s.p, has_k ? &kc : nullptr, s.du, s.dv);
@@ -20,7 +20,6 @@ double face_point_size(const KernelView& k, const SizeField& sizes, const Gradat
 
 FaceMesh initial_face_mesh(const KernelView& k, int face, const FaceBoundary& boundary, const NodeTable& nodes,
                            const SizeField& sizes, const Gradation& gradation, bool refine) {
-    const capmesh_kernel& K = k.kernel();
     FaceMesh fm;
     fm.face = face;
     std::vector<std::vector<int>> loops;
@@ -43,8 +42,7 @@ FaceMesh initial_face_mesh(const KernelView& k, int face, const FaceBoundary& bo
     // Length in units of the local size: |J d| / h at the uv midpoint.
     auto length = [&](const double* a, const double* b) {
         const double mid[2] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
-        capmesh_surface_eval s{};
-        K.eval_face(k.model(), face, mid, 1, &s);
+        const capmesh_surface_eval s = eval_surface(k, face, mid, 1);
         const double du = b[0] - a[0], dv = b[1] - a[1];
         double d3 = 0;
         for (int c = 0; c < 3; ++c) d3 += std::pow(s.du[c] * du + s.dv[c] * dv, 2);
@@ -56,8 +54,7 @@ FaceMesh initial_face_mesh(const KernelView& k, int face, const FaceBoundary& bo
     fm.node.resize(static_cast<size_t>(fm.uv.vertex_count()), -1);
     fm.xyz.resize(static_cast<size_t>(fm.uv.vertex_count()), {0, 0, 0});
     for (int v = fm.boundary_vertices + 4; v < fm.uv.vertex_count(); ++v) {
-        capmesh_surface_eval s{};
-        K.eval_face(k.model(), face, fm.uv.uv(v), 0, &s);
+        const capmesh_surface_eval s = eval_surface(k, face, fm.uv.uv(v), 0);
         fm.xyz[static_cast<size_t>(v)] = {s.p[0], s.p[1], s.p[2]};
     }
     return fm;

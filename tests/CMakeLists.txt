@@ -47,6 +47,13 @@ target_link_libraries(mixed_sphere PRIVATE m)
 add_bad_plugin(mixed 1_future_abi DEFECT_FUTURE_ABI)
 add_bad_plugin(mixed 2_no_entry DEFECT_NO_ENTRY)
 
+# The NURBS kernel with one face broken on purpose (partial failure, --isolate).
+capmesh_add_plugin(faulty_kernel fault_plugins/faulty_kernel.cpp OUTPUT_DIRECTORY "${TEST_PLUGIN_ROOT}/faulty")
+set_target_properties(faulty_kernel PROPERTIES OUTPUT_NAME faulty)
+target_compile_definitions(faulty_kernel PRIVATE "NURBS_PLUGIN_PATH=\"$<TARGET_FILE:capmesh_nurbs>\"")
+target_link_libraries(faulty_kernel PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} capmesh_warnings)
+add_dependencies(faulty_kernel capmesh_nurbs)
+
 # ---- Catch2 unit tests -------------------------------------------------------
 add_executable(capmesh_tests
   catch_main.cpp
@@ -318,6 +325,15 @@ add_cli_test(mesh_triangle_limit ARGS mesh "${_models}/torus.json" -o "${CMAKE_B
 add_test(NAME mesh_time_limit COMMAND sh -c
   "rm -f '${CMAKE_BINARY_DIR}/tests/timed.msh'; $<TARGET_FILE:capmesh> mesh '${_models}/sphere.json' -o '${CMAKE_BINARY_DIR}/tests/timed.msh' --time-limit 0.3 2>&1 | grep -q 'the time limit of 0.3 s was reached; nothing written'; rc=$?; test $rc -eq 0 && test ! -e '${CMAKE_BINARY_DIR}/tests/timed.msh'")
 set_tests_properties(mesh_time_limit PROPERTIES LABELS "cli")
+
+# ---- partial failure and fault isolation ----------------------------------------
+configure_file("${PROJECT_SOURCE_DIR}/examples/models/fighter.json" "${CMAKE_BINARY_DIR}/tests/fighter.faulty" COPYONLY)
+add_test(NAME mesh_partial_failure COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/cmake/partial_failure.sh"
+  $<TARGET_FILE:capmesh> "${TEST_PLUGIN_ROOT}/faulty" "${CMAKE_BINARY_DIR}/tests/fighter.faulty" "${CMAKE_BINARY_DIR}/tests/partial")
+add_test(NAME mesh_isolate_crash COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/cmake/isolate.sh"
+  $<TARGET_FILE:capmesh> "${TEST_PLUGIN_ROOT}/faulty" "${CMAKE_BINARY_DIR}/tests/fighter.faulty" "${_models}/sphere.json"
+  "${CMAKE_BINARY_DIR}/tests/isolate")
+set_tests_properties(mesh_partial_failure mesh_isolate_crash PROPERTIES LABELS "smoke;cli;reliability")
 
 # ---- progress, quiet output, logs, interruption ---------------------------------
 add_test(NAME cli_log_file COMMAND sh -c

@@ -17,6 +17,7 @@ struct GlobalOptions {
     int verbosity = 0;                     // -v count
     bool quiet = false;                    // -q
     std::string log_file;                  // --log-file
+    bool isolate = false;                  // --isolate: plugin work of mesh/run in a child process
 };
 
 // Configures spdlog from the options: warnings and errors to stderr by

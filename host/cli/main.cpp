@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
     app.add_flag("-v,--verbose", global.verbosity, "More log output (repeatable)");
     app.add_flag("-q,--quiet", global.quiet, "Only errors; no progress display");
     app.add_option("--log-file", global.log_file, "Also write the full log to this file");
+    app.add_flag("--isolate", global.isolate,
+                 "mesh and run: do the plugin work in a child process, so a crashing plugin ends the run with exit 3, not the host");
 
     bool json = false;
     auto* plugins = app.add_subcommand("plugins", "List the loaded plugins and the ones rejected, with reasons");
@@ -162,6 +164,7 @@ int main(int argc, char** argv) {
         }
         if (mesh->parsed()) {
             auto registry = load_plugins(global, services);
+            mesh_options.isolate = global.isolate;
             return run_mesh(*registry, mesh_options, services);
         }
         if (run->parsed() || validate->parsed()) {
@@ -186,6 +189,7 @@ int main(int argc, char** argv) {
                 }
                 if (!job.log_level.empty() && global.verbosity == 0) spdlog::set_level(spdlog::level::from_str(job.log_level));
                 job.run.quiet = global.quiet;
+                job.run.isolate = job.run.isolate || global.isolate;
                 return execute_mesh_run(*registry, job.run, services);
             } catch (const JobError& e) {
                 std::cerr << "capmesh: " << e.what() << "\n";

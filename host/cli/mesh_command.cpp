@@ -43,6 +43,7 @@ int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& o, HostSe
     run.report = o.report;
     run.pictures = o.pictures;
     run.quiet = o.quiet;
+    run.isolate = o.isolate;
     if (!o.mesher_options.empty()) {
         run.parameters = nlohmann::json::parse(o.mesher_options, nullptr, false);
         if (!run.parameters.is_object()) {

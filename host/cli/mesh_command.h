@@ -21,6 +21,7 @@ struct MeshCommandOptions {
     double size = 0;
     int threads = 1;
     bool quiet = false;
+    bool isolate = false;
 };
 
 int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& options, HostServices& services);
