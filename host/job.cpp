@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -18,12 +19,28 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-[[noreturn]] void fail(const std::string& job, const std::string& pointer, const std::string& what,
-                       int code = kExitBadInput) {
-    throw JobError(code, job + ": " + (pointer.empty() ? "" : pointer + ": ") + what);
+// Control characters (a path with a newline in it) written as escapes, so
+// every message stays one line.
+std::string one_line(const std::string& text) {
+    std::string out;
+    for (const unsigned char c : text) {
+        if (c >= 0x20 && c != 0x7f) {
+            out += static_cast<char>(c);
+            continue;
+        }
+        char escape[8];
+        std::snprintf(escape, sizeof escape, c == '\n' ? "\\n" : c == '\t' ? "\\t" : "\\x%02x", c);
+        out += escape;
+    }
+    return out;
 }
 
-json read_json(const std::string& path) {
+[[noreturn]] void fail(const std::string& job, const std::string& pointer, const std::string& what,
+                       int code = kExitBadInput) {
+    throw JobError(code, one_line(job + ": " + (pointer.empty() ? "" : pointer + ": ") + what));
+}
+
+std::string read_text(const std::string& path) {
     std::error_code ec;
     if (!fs::exists(path, ec)) fail(path, "", "no such job file");
     if (fs::is_directory(path, ec)) fail(path, "", "is a directory, not a job file");
@@ -31,19 +48,36 @@ json read_json(const std::string& path) {
     if (!in) fail(path, "", "cannot open the job file (permission denied?)");
     std::stringstream buffer;
     buffer << in.rdbuf();
-    const std::string text = buffer.str();
+    return buffer.str();
+}
+
+// "line L, column C" of the byte at `offset` (0-based).
+std::string line_column(const std::string& text, size_t offset) {
+    size_t line = 1, column = 1;
+    for (size_t i = 0; i < offset && i < text.size(); ++i) {
+        if (text[i] == '\n') ++line, column = 1;
+        else ++column;
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+json parse_json(const std::string& text, const std::string& path) {
     try {
         return json::parse(text);
     } catch (const json::parse_error& e) {
-        // Line and column of the byte where parsing stopped.
-        size_t line = 1, column = 1;
-        for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-            if (text[i] == '\n') ++line, column = 1;
-            else ++column;
-        }
+        // Where parsing stopped.
         std::string why = e.what();
         if (const auto colon = why.rfind(": "); colon != std::string::npos) why = why.substr(colon + 2);
-        fail(path, "", "not valid JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + why);
+        fail(path, "", "not valid JSON at " + line_column(text, e.byte == 0 ? 0 : e.byte - 1) + ": " + why);
+    } catch (const json::out_of_range& e) {
+        // A number too large for a double (1e999): nlohmann names the token.
+        const std::string what = e.what();
+        const auto a = what.find('\''), b = what.rfind('\'');
+        if (a == std::string::npos || b <= a) fail(path, "", "not valid JSON: a number is out of range");
+        const std::string token = what.substr(a + 1, b - a - 1);
+        const auto at = text.find(token);
+        fail(path, "", "not valid JSON at " + line_column(text, at == std::string::npos ? 0 : at) + ": the number " +
+                           token + " is too large");
     }
 }
 
@@ -85,7 +119,11 @@ void merge_sizes(const std::string& job, const json& sizes, json& params) {
 }  // namespace
 
 Job load_job(const std::string& path, const PluginRegistry& registry) {
-    const json j = read_json(path);
+    return load_job_text(read_text(path), path, registry);
+}
+
+Job load_job_text(const std::string& text, const std::string& path, const PluginRegistry& registry) {
+    const json j = parse_json(text, path);
     static const json schema = json::parse(kJobSchema);
     if (auto e = check_against_schema(j, schema)) fail(path, e->pointer.empty() ? "/" : e->pointer, e->message);
     const fs::path dir = fs::absolute(path).parent_path();

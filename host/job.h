@@ -25,5 +25,7 @@ struct Job {
 
 // Throws JobError ("<job>: <pointer>: <what>").
 Job load_job(const std::string& path, const PluginRegistry& registry);
+// The same for a job's text; `path` names it and anchors its relative paths.
+Job load_job_text(const std::string& text, const std::string& path, const PluginRegistry& registry);
 
 }  // namespace capmesh::host
