@@ -131,6 +131,14 @@ SurfaceProjection project_to_surface(const NurbsSurface& s, const Vec3& q, const
             const Candidate c = descend(s, q, local.u, local.v, keeper, scale);
             if (c.f < best.f) best = c;
         }
+        // The box corners themselves: the samples stay inside, and a descent
+        // towards a corner where a side collapses (the tip of a three-sided
+        // patch) slows down as the derivatives vanish and stops short of it.
+        for (double u : {box.u0, box.u1})
+            for (double v : {box.v0, box.v1}) {
+                const double f = half_sq(s.point(u, v), q);
+                if (f < best.f) best = {u, v, f};
+            }
         // Prefer the seeded branch when it is as close as the global answer.
         if (seed && seeded.f <= best.f * (1 + 1e-9) + on_surface) best = seeded;
     }
