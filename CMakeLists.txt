@@ -4,6 +4,7 @@ project(capmesh VERSION 0.1.0 LANGUAGES C CXX
 
 option(CAPMESH_WITH_OCC "Build the OpenCASCADE kernel plugin" ON)
 option(CAPMESH_BUILD_TESTS "Build the test suite" ON)
+option(CAPMESH_FUZZ "Build the fuzz targets with libFuzzer (clang; preset \"fuzz\")" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -45,6 +46,13 @@ if(CAPMESH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(CAPMESH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CAPMESH_FUZZ needs clang (libFuzzer): use the \"fuzz\" preset")
+  endif()
+  # Coverage instrumentation everywhere, libFuzzer's main only in the targets.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(cmake/capmeshPlugin.cmake)
 
@@ -59,9 +67,13 @@ add_subdirectory(mesher)
 add_subdirectory(plugins/afront)
 add_subdirectory(host)
 
-if(CAPMESH_BUILD_TESTS)
+if(CAPMESH_BUILD_TESTS OR CAPMESH_FUZZ)
   enable_testing()
+endif()
+if(CAPMESH_BUILD_TESTS)
   add_subdirectory(tests)
+elseif(CAPMESH_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # ---- package config, so third parties can find_package(capmesh) ----------

@@ -2,6 +2,8 @@
 # Builds capmesh and runs the whole test suite through CTest.
 #   scripts/test.sh            the full suite, default build (build/)
 #   scripts/test.sh asan       the [smoke]-labelled tests, ASan+UBSan build (build-asan/)
+#   scripts/test.sh fuzz       the fuzz targets (clang, libFuzzer, build-fuzz/): each replays
+#                              its corpus, then fuzzes for CAPMESH_FUZZ_SECONDS (default 60)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-default}"

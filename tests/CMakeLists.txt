@@ -425,3 +425,6 @@ add_test(NAME third_party_plugin_out_of_tree
           -DWORK_DIR=${CMAKE_BINARY_DIR}/tests/out_of_tree
           -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/out_of_tree_plugin.cmake")
 set_tests_properties(third_party_plugin_out_of_tree PROPERTIES TIMEOUT 600 LABELS "slow")
+
+# ---- fuzz targets, replayed over their corpus ----------------------------------
+add_subdirectory(fuzz)
