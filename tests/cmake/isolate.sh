@@ -11,8 +11,8 @@ rm -f crash.msh plain.msh isolated.msh crash.err job.msh
 rc=$?
 cat crash.err
 [ "$rc" -eq 3 ] || { echo "expected exit 3, got $rc"; exit 1; }
-# Under AddressSanitizer the child reports the SEGV and exits instead of dying by the signal.
-grep -Eq 'capmesh: mesh: (a plugin crashed in the isolated process \(signal 11|the isolated plugin process ended \(exit status [0-9]+\) without a result)' crash.err ||
+# Under AddressSanitizer the child reports the SEGV, then exits or aborts (abort_on_error).
+grep -Eq 'capmesh: mesh: (a plugin crashed in the isolated process \(signal [0-9]+|the isolated plugin process ended \(exit status [0-9]+\) without a result)' crash.err ||
     { echo "no crash line"; exit 1; }
 [ ! -e crash.msh ] || { echo "crash.msh written"; exit 1; }
 "$capmesh" -q mesh "$sphere" -o plain.msh || exit 1
