@@ -1,243 +1,18 @@
 #include "advancing_front.h"
-#include "surface_eval.h"
 
-#include "constrained_triangulation.h"
-#include "optimize_3d.h"
-#include "predicates.h"
-#include "quality.h"
-
-#include <algorithm>
-#include <cmath>
-#include <map>
-#include <queue>
-#include <set>
-#include <unordered_map>
+#include "front_state.h"
+#include "singular_layer_builder.h"
 
 namespace capmesh::mesher {
 
-namespace {
-
-// An existing vertex replaces the ideal point when its triangle is at least
-// this good relative to the ideal triangle (reusing more eagerly leaves
-// poorer elements that smoothing cannot repair).
-constexpr double kReuseRatio = 0.5;
-// A vertex closer than this (in units of the ideal side) to the ideal point
-// must be used: a new point there would make a short edge.
-constexpr double kTooClose = 0.6;
-
-struct FrontEdge {
-    int layer;
-    double length;
-    int a, b;
-    int tries;
-    int rank;  // the layer, or 0 when ordering by length alone
-    bool operator>(const FrontEdge& o) const { return rank != o.rank ? rank > o.rank : length > o.length; }
-};
-
-// A 3D grid of the mesh's vertices, for the "close points" queries.
-class VertexGrid {
-public:
-    explicit VertexGrid(double cell) : cell_(cell > 0 ? cell : 1) {}
-    void add(int v, const P3& p) { cells_[key(p)].push_back(v); }
-    template <class F>
-    void near(const P3& p, double radius, F&& f) const {
-        const auto r = static_cast<long>(std::ceil(radius / cell_));
-        const long ci = cell_of(p[0]), cj = cell_of(p[1]), ck = cell_of(p[2]);
-        for (long i = ci - r; i <= ci + r; ++i)
-            for (long j = cj - r; j <= cj + r; ++j)
-                for (long k = ck - r; k <= ck + r; ++k) {
-                    auto it = cells_.find(pack(i, j, k));
-                    if (it == cells_.end()) continue;
-                    for (int v : it->second) f(v);
-                }
-    }
-
-private:
-    long cell_of(double x) const { return static_cast<long>(std::floor(x / cell_)); }
-    static long long pack(long i, long j, long k) { return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL); }
-    long long key(const P3& p) const { return pack(cell_of(p[0]), cell_of(p[1]), cell_of(p[2])); }
-    double cell_;
-    std::unordered_map<long long, std::vector<int>> cells_;
-};
-
-struct Front {
-    const KernelView& k;
-    FaceMesh& fm;
-    const SizeField& sizes;
-    const Gradation& gradation;
-    std::set<std::pair<int, int>> edges;  // directed front edges, unmeshed region on the left
-    std::set<std::array<int, 3>> frozen;  // built triangles, by sorted vertices
-    std::set<std::pair<int, int>> boundary;
-    VertexGrid grid;
-    std::priority_queue<FrontEdge, std::vector<FrontEdge>, std::greater<>> queue;
-    FrontStats stats;
-    FrontOrder order = FrontOrder::layers;
-
-    Front(const KernelView& kv, FaceMesh& m, const SizeField& s, const Gradation& g)
-        : k(kv), fm(m), sizes(s), gradation(g), grid(s.h()) {}
-
-    P3 p(int v) const { return fm.xyz[static_cast<size_t>(v)]; }
-    double dist(int a, int b) const { return norm(sub(p(a), p(b))); }
-
-    void push(int a, int b, int layer) {
-        edges.insert({a, b});
-        fm.uv.set_constrained(a, b);
-        queue.push({layer, dist(a, b), a, b, 0, order == FrontOrder::layers ? layer : 0});
-    }
-
-    static std::array<int, 3> sorted(int a, int b, int c) {
-        std::array<int, 3> t{a, b, c};
-        std::sort(t.begin(), t.end());
-        return t;
-    }
-
-    bool is_frozen(int t) const {
-        const auto& x = fm.uv.tri(t);
-        return frozen.count(sorted(x.v[0], x.v[1], x.v[2])) != 0;
-    }
-
-    int add_point(const double uv[2], const double xyz[3]) {
-        const int v = fm.uv.add_vertex(uv[0], uv[1]);
-        fm.node.push_back(-1);
-        fm.xyz.push_back({xyz[0], xyz[1], xyz[2]});
-        return v;
-    }
-
-    // Tries to build the triangle (a, b, c) on the left of front edge a -> b.
-    bool build(int a, int b, int c, int layer) {
-        if (orient2d(fm.uv.uv(a), fm.uv.uv(b), fm.uv.uv(c)) <= 0) return false;
-        for (auto [x, y] : {std::pair{a, c}, std::pair{c, b}}) {
-            if (fm.uv.constrained(x, y)) continue;
-            if (!fm.uv.recover_edge(x, y)) return false;
-        }
-        int i;
-        const int t = fm.uv.find_edge(a, b, &i);
-        if (t == TriMesh::kNone || fm.uv.tri(t).v[static_cast<size_t>(i)] != c || is_frozen(t)) return false;
-        if (!agrees_with_surface(k, fm, a, b, c)) return false;
-        frozen.insert(sorted(a, b, c));
-        edges.erase({a, b});
-        // The new triangle's other edges: close the front where it already
-        // runs the other way, otherwise advance it.
-        if (edges.count({b, c})) edges.erase({b, c});
-        else push(c, b, layer + 1);
-        if (edges.count({c, a})) edges.erase({c, a});
-        else push(a, c, layer + 1);
-        fm.uv.set_constrained(a, c);
-        fm.uv.set_constrained(c, b);
-        ++stats.triangles;
-        return true;
-    }
-
-    // The ideal point for front edge a -> b, projected onto the surface.
-    bool ideal_point(int a, int b, double uv_out[2], P3& p_out, double& side) const {
-        const double* ua = fm.uv.uv(a);
-        const double* ub = fm.uv.uv(b);
-        const double mid[2] = {0.5 * (ua[0] + ub[0]), 0.5 * (ua[1] + ub[1])};
-        const capmesh_surface_eval s = eval_surface(k, fm.face, mid, 1);
-        const double h = face_point_size(k, sizes, gradation, fm.face, mid);
-        const P3 pa = p(a), pb = p(b);
-        const P3 m{0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])};
-        const double ab = norm(sub(pb, pa));
-        if (!(ab > 0)) return false;
-        // The left of a -> b in uv, mapped to 3D through the Jacobian, then
-        // made orthogonal to a -> b.
-        const double left_uv[2] = {-(ub[1] - ua[1]), ub[0] - ua[0]};
-        P3 left{s.du[0] * left_uv[0] + s.dv[0] * left_uv[1], s.du[1] * left_uv[0] + s.dv[1] * left_uv[1],
-                s.du[2] * left_uv[0] + s.dv[2] * left_uv[1]};
-        const P3 e = sub(pb, pa);
-        const double proj = dot(left, e) / (ab * ab);
-        for (int c = 0; c < 3; ++c) left[static_cast<size_t>(c)] -= proj * e[static_cast<size_t>(c)];
-        const double ln = norm(left);
-        if (!(ln > 0)) return false;
-        side = std::clamp(h, 0.6 * ab, 1.6 * ab);
-        const double height = std::sqrt(std::max(side * side - 0.25 * ab * ab, 0.1 * ab * ab));
-        const P3 target{m[0] + left[0] / ln * height, m[1] + left[1] / ln * height, m[2] + left[2] / ln * height};
-        // Seed: the uv midpoint moved to the left by the height, to the first order.
-        const double jl = std::sqrt(std::pow(s.du[0] * left_uv[0] + s.dv[0] * left_uv[1], 2) +
-                                    std::pow(s.du[1] * left_uv[0] + s.dv[1] * left_uv[1], 2) +
-                                    std::pow(s.du[2] * left_uv[0] + s.dv[2] * left_uv[1], 2));
-        const double step = jl > 0 ? height / jl : 0;
-        const double seed[2] = {mid[0] + left_uv[0] * step, mid[1] + left_uv[1] * step};
-        capmesh_face_projection pr{};
-        if (!CAPMESH_SUCCEEDED(k.kernel().project_face(k.model(), fm.face, target.data(), seed, &pr))) return false;
-        uv_out[0] = pr.uv[0];
-        uv_out[1] = pr.uv[1];
-        p_out = {pr.p[0], pr.p[1], pr.p[2]};
-        return true;
-    }
-
-    void step(FrontEdge fe) {
-        const int a = fe.a, b = fe.b;
-        double uv[2];
-        P3 ideal;
-        double side = 0;
-        if (!ideal_point(a, b, uv, ideal, side)) {
-            postpone(fe);
-            return;
-        }
-        // Candidates: vertices near the ideal point, ranked by the quality of
-        // the triangle they make with a -> b.
-        std::vector<std::pair<double, int>> candidates;
-        bool too_close = false;
-        grid.near(ideal, side, [&](int v) {
-            if (v == a || v == b || fm.uv.vertex_triangle(v) == TriMesh::kNone) return;
-            const double d = norm(sub(p(v), ideal));
-            if (d > 0.9 * side) return;
-            if (orient2d(fm.uv.uv(a), fm.uv.uv(b), fm.uv.uv(v)) <= 0) return;
-            if (d < kTooClose * side) too_close = true;
-            candidates.push_back({gamma_quality(p(a), p(b), p(v)), v});
-        });
-        std::sort(candidates.rbegin(), candidates.rend());
-        // Without a point too close to the ideal one, an existing vertex is
-        // only worth it when its triangle is nearly as good as the ideal one.
-        const double ideal_quality = gamma_quality(p(a), p(b), ideal);
-        for (const auto& [q, v] : candidates) {
-            if (!too_close && q < kReuseRatio * ideal_quality) break;
-            if (build(a, b, v, fe.layer)) {
-                ++stats.reused;
-                return;
-            }
-        }
-        if (!too_close) {
-            // A new point: it must fall in the unmeshed part of the mesh.
-            int where = -1;
-            const int t = fm.uv.locate(uv, fm.uv.vertex_triangle(a), &where);
-            if (t != TriMesh::kNone && where < 3 && !is_frozen(t)) {
-                const bool on_edge = where >= 0;
-                const auto& x = fm.uv.tri(t);
-                const bool edge_ok = !on_edge || !fm.uv.constrained(x.v[static_cast<size_t>((where + 1) % 3)],
-                                                                    x.v[static_cast<size_t>((where + 2) % 3)]);
-                if (edge_ok) {
-                    const int v = add_point(uv, ideal.data());
-                    const bool inserted = on_edge ? fm.uv.insert_on_edge(t, where, v) : fm.uv.insert_in_face(t, v);
-                    if (inserted) {
-                        grid.add(v, ideal);
-                        ++stats.new_points;
-                        delaunay_swaps_around(fm.uv, v);
-                        if (build(a, b, v, fe.layer)) return;
-                    }
-                }
-            }
-        }
-        postpone(fe);
-    }
-
-    void postpone(FrontEdge fe) {
-        ++stats.postponed;
-        if (++fe.tries > 3) return;  // left to the background mesh
-        fe.layer += 2;
-        if (order == FrontOrder::layers) fe.rank = fe.layer;
-        else fe.length *= 2;  // shortest first: a postponed edge waits behind its peers
-        queue.push(fe);
-    }
-};
-
-}  // namespace
+using front_detail::Front;
+using front_detail::FrontEdge;
 
 FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& sizes, const Gradation& gradation,
-                         FrontOrder order) {
+                         FrontOrder order, const LayerOptions& layers) {
     Front f(k, fm, sizes, gradation);
     f.order = order;
+    std::vector<std::pair<int, int>> boundary_edges;  // directed, interior on the left, collapsed ones too
     // The initial front: the face boundary, interior on the left of each edge.
     for (int t = 0; t < fm.uv.triangle_slots(); ++t) {
         if (!fm.uv.alive(t)) continue;
@@ -246,6 +21,7 @@ FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& siz
             const int a = x.v[static_cast<size_t>((i + 1) % 3)], b = x.v[static_cast<size_t>((i + 2) % 3)];
             if (!fm.uv.constrained(a, b) || x.nb[static_cast<size_t>(i)] != TriMesh::kNone) continue;
             f.boundary.insert({std::min(a, b), std::max(a, b)});
+            boundary_edges.push_back({a, b});
             // A degenerate boundary edge (one 3D point) needs no triangle of its own.
             if (f.dist(a, b) <= 0) continue;
             f.push(a, b, 0);
@@ -253,6 +29,7 @@ FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& siz
     }
     for (int v = 0; v < fm.uv.vertex_count(); ++v)
         if (fm.uv.vertex_triangle(v) != TriMesh::kNone) f.grid.add(v, f.p(v));
+    if (layers.enabled) f.stats.singular = build_singular_layers(f, boundary_edges, layers.max_layers);
     const int limit = 20 * fm.uv.vertex_count() + 100000;
     for (int iteration = 0; !f.queue.empty() && iteration < limit; ++iteration) {
         const FrontEdge fe = f.queue.top();

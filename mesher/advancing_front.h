@@ -12,7 +12,22 @@
 
 #include "initial_mesh.h"
 
+#include <array>
+#include <vector>
+
 namespace capmesh::mesher {
+
+// The layers built at one collapsed side of the face (paper §4.2).
+struct SingularLayers {
+    std::array<double, 3> apex{};   // the singular point
+    double uv[2] = {0, 0};          // the middle of the collapsed side
+    int layers = 0;                 // complete layers built there
+};
+
+struct LayerOptions {
+    bool enabled = true;  // off: the front alone meshes up to the singular points
+    int max_layers = 20;  // at most this many at each collapsed side
+};
 
 struct FrontStats {
     int triangles = 0;     // built by the front
@@ -20,6 +35,7 @@ struct FrontStats {
     int reused = 0;        // existing vertices it used instead
     int postponed = 0;     // edges that had to wait
     int leftovers = 0;     // background triangles kept where the front gave up
+    std::vector<SingularLayers> singular;  // one per collapsed side, when layering is on
 };
 
 // Which front edge goes next: the paper advises layers from the boundary
@@ -30,7 +46,9 @@ enum class FrontOrder { layers, shortest };
 // `fm` holds the constrained triangulation of the face's boundary (no
 // interior vertices needed). On return it holds the front's mesh, with only
 // the face boundary constrained.
+// With layering on, the layers of §4.2 are built at each collapsed side of
+// the boundary first, and the front starts from their outer stripes.
 FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& sizes, const Gradation& gradation,
-                         FrontOrder order = FrontOrder::layers);
+                         FrontOrder order = FrontOrder::layers, const LayerOptions& layers = {});
 
 }  // namespace capmesh::mesher

@@ -24,7 +24,8 @@ struct FaceScore {
     double worst = 1;
 };
 
-FaceScore score(const KernelView& k, const FaceMesh& m) {
+// `strict`: also the closest-point check, as the finished mesh is judged.
+FaceScore score(const KernelView& k, const FaceMesh& m, bool strict = false) {
     FaceScore s;
     for (int t = 0; t < m.uv.triangle_slots(); ++t) {
         if (!m.uv.alive(t)) continue;
@@ -35,7 +36,8 @@ FaceScore score(const KernelView& k, const FaceMesh& m) {
         if (m.node[static_cast<size_t>(x.v[1])] >= 0 && m.node[static_cast<size_t>(x.v[1])] == m.node[static_cast<size_t>(x.v[2])]) continue;
         if (m.node[static_cast<size_t>(x.v[0])] >= 0 && m.node[static_cast<size_t>(x.v[0])] == m.node[static_cast<size_t>(x.v[2])]) continue;
         s.worst = std::min(s.worst, gamma_quality(a, b, c));
-        s.against += !agrees_with_surface(k, m, x.v[0], x.v[1], x.v[2]);
+        s.against += !agrees_with_surface(k, m, x.v[0], x.v[1], x.v[2]) ||
+                     (strict && !agrees_at_closest_point(k, m, x.v[0], x.v[1], x.v[2]));
     }
     return s;
 }
@@ -49,7 +51,8 @@ struct FaceOutput {
 };
 
 FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>& edges, const NodeTable& shared,
-                     const SizeField& sizes, const Gradation& gradation, int passes, bool front, FrontOrder order) {
+                     const SizeField& sizes, const Gradation& gradation, int passes, bool front, FrontOrder order,
+                     const LayerOptions& layers) {
     FaceOutput out;
     out.result.face = face;
     const auto start = std::chrono::steady_clock::now();
@@ -62,21 +65,48 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
         // The advancing front, and the refined initial mesh as the fallback:
         // the face keeps whichever has fewer triangles against the surface
         // normal, then the better worst element.
-        auto build = [&](bool use_front) {
+        std::vector<SingularLayers> singular;
+        auto build_with = [&](bool use_front, const LayerOptions& layering) {
             FaceMesh m = initial_face_mesh(k, face, boundary, local, sizes, gradation, !use_front);
-            if (use_front) advance_front(k, m, sizes, gradation, order);
+            if (use_front) singular = advance_front(k, m, sizes, gradation, order, layering).singular;
             optimize_face_mesh(k, m, passes);
             return m;
         };
+        auto build = [&](bool use_front) { return build_with(use_front, layers); };
         FaceMesh fm = build(front);
+        // A face with collapsed sides is meshed with and without the layers,
+        // and keeps the better: fewer triangles against the surface (by the
+        // strict check), then the better worst element; layers on a tie.
+        if (front && layers.enabled && !singular.empty()) {
+            const auto layered_singular = singular;
+            const FaceScore with = score(k, fm, true);
+            LayerOptions off = layers;
+            off.enabled = false;
+            FaceMesh plain = build_with(true, off);
+            const FaceScore without = score(k, plain, true);
+            if (without.against < with.against || (without.against == with.against && without.worst > with.worst)) {
+                fm = std::move(plain);
+                singular = layered_singular;
+                for (auto& s : singular) s.layers = 0;
+            } else {
+                singular = layered_singular;
+            }
+        }
         if (front) {
             const FaceScore a = score(k, fm);
             if (a.against > 0 || a.worst < 0.2) {
+                const auto front_singular = singular;
                 FaceMesh alt = build(false);
                 const FaceScore b = score(k, alt);
-                if (b.against < a.against || (b.against == a.against && b.worst > a.worst)) fm = std::move(alt);
+                if (b.against < a.against || (b.against == a.against && b.worst > a.worst)) {
+                    fm = std::move(alt);
+                    for (auto& s : singular) s.layers = 0;  // the fallback has none
+                } else {
+                    singular = front_singular;
+                }
             }
         }
+        out.result.singular = singular;
         const auto problems = check_mesh(fm.uv);
         if (!problems.empty()) throw std::runtime_error("invalid parametric mesh: " + problems.front());
         // Interior vertices and cut nodes become face nodes, numbered locally;
@@ -156,7 +186,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
         for (size_t i = next++; i < faces.size(); i = next++) {
             if (cb.cancelled && cb.cancelled()) return;
             results[i] = mesh_face(k, faces[i], edges, out.nodes, sizes, gradation, o.optimize_passes, o.advancing_front,
-                                   o.front_order);
+                                   o.front_order, o.layers);
             const size_t finished = ++done;
             if (cb.progress) {
                 std::lock_guard<std::mutex> lock(progress_mutex);

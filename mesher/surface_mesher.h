@@ -22,6 +22,7 @@ struct MeshOptions {
     int optimize_passes = 4;
     bool advancing_front = true;  // false: the refined initial mesh, optimized
     FrontOrder front_order = FrontOrder::layers;
+    LayerOptions layers;             // the layers of §4.2 at collapsed sides
     std::vector<int> faces;  // empty: all
 };
 
@@ -31,6 +32,7 @@ struct FaceResult {
     std::string error;  // why the face failed
     int triangles = 0;
     double seconds = 0;
+    std::vector<SingularLayers> singular;  // layers built at each collapsed side
 };
 
 struct SurfaceMesh {
