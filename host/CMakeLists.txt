@@ -20,6 +20,7 @@ add_library(capmesh_host STATIC
   report.cpp
   picture.cpp
   singularity_list.cpp
+  singular_quality.cpp
   triangle_estimate.cpp
   json_schema_check.cpp
   job.cpp

@@ -159,9 +159,16 @@ Job load_job_text(const std::string& text, const std::string& path, const Plugin
         if (auto e = check_against_schema(r.parameters, plugin_schema, "/mesher/parameters"))
             fail(path, e->pointer, e->message + " (as " + mesher->descriptor->name + "'s parameter schema says)");
     if (j.contains("sizes")) merge_sizes(path, j["sizes"], r.parameters);
+    if (j.contains("singularities"))
+        for (const auto& [from, key] : {std::pair{"layers", "singular_layers"}, std::pair{"max_layers", "max_singular_layers"}})
+            if (j["singularities"].contains(from)) {
+                if (r.parameters.contains(key))
+                    fail(path, std::string("/singularities/") + from, std::string("also given as /mesher/parameters/") + key + "; give it once");
+                r.parameters[key] = j["singularities"][from];
+            }
     if (!plugin_schema.is_discarded())
         if (auto e = check_against_schema(r.parameters, plugin_schema, "/mesher/parameters"))
-            fail(path, "/sizes", "the mesher '" + std::string(mesher->descriptor->name) + "' does not take these sizes: " +
+            fail(path, "/sizes", "the mesher '" + std::string(mesher->descriptor->name) + "' does not take these sizes or singularity options: " +
                                      e->pointer + ": " + e->message);
 
     // Outputs: format by name or extension, folder present, never the input, never twice.

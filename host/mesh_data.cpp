@@ -73,6 +73,16 @@ capmesh_status add_face_results(void* data, const capmesh_face_result* results, 
     }
 }
 
+capmesh_status add_layer_results(void* data, const capmesh_layer_result* results, size_t count) {
+    auto& d = *static_cast<MeshData*>(data);
+    try {
+        d.layers.insert(d.layers.end(), results, results + count);
+        return CAPMESH_OK;
+    } catch (...) {
+        return CAPMESH_FAILURE;
+    }
+}
+
 }  // namespace
 
 capmesh_mesh_sink make_sink(MeshData& data) {
@@ -84,6 +94,7 @@ capmesh_mesh_sink make_sink(MeshData& data) {
     sink.add_segments = add_segments;
     sink.add_node_sizes = add_node_sizes;
     sink.add_face_results = add_face_results;
+    sink.add_layer_results = add_layer_results;
     return sink;
 }
 

@@ -14,6 +14,7 @@ struct MeshData {
     std::vector<capmesh_segment> segments;
     std::vector<double> node_size;            // target size per node, when the mesher reports it (else empty)
     std::vector<capmesh_face_result> faces;   // per-face outcome, when the mesher reports it
+    std::vector<capmesh_layer_result> layers; // layers built at singular places, when the mesher reports them
 };
 
 // A sink writing into `data` (which must outlive the mesh call).

@@ -27,23 +27,6 @@ double angle_at(const P3& o, const P3& x, const P3& y) {
     return std::acos(std::clamp(mesher::dot(u, v) / (nu * nv), -1.0, 1.0)) * 180 / M_PI;
 }
 
-bool inverted(const MeshData& m, const capmesh_kernel& K, const capmesh_model* model, const capmesh_triangle& t,
-              const P3& a, const P3& b, const P3& c) {
-    // Project the centroid, seeded by a face node's uv, and compare normals.
-    const double centre[3] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
-    const double* seed = nullptr;
-    for (int k = 0; k < 3; ++k) {
-        const auto& n = m.nodes[static_cast<size_t>(t.nodes[k])];
-        if (n.dim == CAPMESH_FACE && n.entity == t.face) seed = n.param;
-    }
-    capmesh_face_projection pr{};
-    double normal[3];
-    if (!CAPMESH_SUCCEEDED(K.project_face(model, t.face, centre, seed, &pr)) ||
-        !CAPMESH_SUCCEEDED(K.face_normal(model, t.face, pr.uv, normal)))
-        return false;
-    const P3 n = mesher::cross(mesher::sub(b, a), mesher::sub(c, a));
-    return n[0] * normal[0] + n[1] * normal[1] + n[2] * normal[2] <= 0;
-}
 
 void finish(QualityStats& s, std::vector<double>& gammas) {
     if (gammas.empty()) {
@@ -59,6 +42,24 @@ void finish(QualityStats& s, std::vector<double>& gammas) {
 }
 
 }  // namespace
+
+bool triangle_inverted(const MeshData& m, const capmesh_kernel& K, const capmesh_model* model, const capmesh_triangle& t,
+                       const P3& a, const P3& b, const P3& c) {
+    // Project the centroid, seeded by a face node's uv, and compare normals.
+    const double centre[3] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
+    const double* seed = nullptr;
+    for (int k = 0; k < 3; ++k) {
+        const auto& n = m.nodes[static_cast<size_t>(t.nodes[k])];
+        if (n.dim == CAPMESH_FACE && n.entity == t.face) seed = n.param;
+    }
+    capmesh_face_projection pr{};
+    double normal[3];
+    if (!CAPMESH_SUCCEEDED(K.project_face(model, t.face, centre, seed, &pr)) ||
+        !CAPMESH_SUCCEEDED(K.face_normal(model, t.face, pr.uv, normal)))
+        return false;
+    const P3 n = mesher::cross(mesher::sub(b, a), mesher::sub(c, a));
+    return n[0] * normal[0] + n[1] * normal[1] + n[2] * normal[2] <= 0;
+}
 
 MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_model* model, double h) {
     MeshQuality q;
@@ -86,7 +87,7 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
         const double g = mesher::gamma_quality(p[0], p[1], p[2]);
         QualityStats& f = q.faces[t.face];
         ++f.triangles;
-        const bool inv = inverted(m, K, model, t, p[0], p[1], p[2]);
+        const bool inv = triangle_inverted(m, K, model, t, p[0], p[1], p[2]);
         bool small = false, forced = true;
         for (int c = 0; c < 3; ++c) {
             const double a = angle_at(p[c], p[(c + 1) % 3], p[(c + 2) % 3]);

@@ -8,6 +8,7 @@
 
 #include <capmesh/kernel.h>
 
+#include <array>
 #include <map>
 #include <vector>
 
@@ -44,5 +45,11 @@ struct MeshQuality : QualityStats {
 // `h` is the global target size (for band_share_global, and band_share when
 // the mesh carries no node sizes).
 MeshQuality measure(const MeshData& mesh, const capmesh_kernel& kernel, const capmesh_model* model, double h);
+
+// Whether triangle t (corners a, b, c) faces against the surface normal at
+// the surface point closest to its centroid.
+bool triangle_inverted(const MeshData& mesh, const capmesh_kernel& kernel, const capmesh_model* model,
+                       const capmesh_triangle& t, const std::array<double, 3>& a, const std::array<double, 3>& b,
+                       const std::array<double, 3>& c);
 
 }  // namespace capmesh::host

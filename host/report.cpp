@@ -1,5 +1,6 @@
 #include "report.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace capmesh::host {
@@ -17,9 +18,23 @@ nlohmann::json stats_json(const QualityStats& s) {
 
 // The afront mesher does not build singularity layers yet (paper section
 // 4.2): each singularity reports 0 until it does.
-nlohmann::json with_layers(nlohmann::json singularities) {
-    if (singularities.is_array())  // (null: none given)
-        for (auto& s : singularities) s["layers"] = 0;
+// Each singularity with the layers the mesher built there: the record of the
+// same face nearest to it in 3D (within a twentieth of the size: a collapsed
+// side and its point coincide), or 0.
+nlohmann::json with_layers(nlohmann::json singularities, const MeshData& mesh, double size) {
+    if (!singularities.is_array()) return singularities;  // (null: none given)
+    for (auto& s : singularities) {
+        int layers = 0;
+        double best = 0.05 * size;
+        const auto& p = s.value("point", nlohmann::json::array());
+        for (const auto& r : mesh.layers) {
+            if (r.face != s.value("face", -1) || p.size() != 3) continue;
+            const double d = std::sqrt(std::pow(r.p[0] - p[0].get<double>(), 2) + std::pow(r.p[1] - p[1].get<double>(), 2) +
+                                       std::pow(r.p[2] - p[2].get<double>(), 2));
+            if (d <= best) best = d, layers = r.layers;
+        }
+        s["layers"] = layers;
+    }
     return singularities;
 }
 
@@ -72,7 +87,7 @@ nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshD
             {"message", run.message},
             {"overall", overall},
             {"faces", faces},
-            {"singularities", with_layers(singularities)}};
+            {"singularities", with_layers(singularities, mesh, run.size)}};
 }
 
 std::string summary_table(const RunInfo& run, const MeshQuality& q) {

@@ -11,6 +11,7 @@
 #include "picture.h"
 #include "report.h"
 #include "run_outcome.h"
+#include "singular_quality.h"
 #include "singularity_list.h"
 #include "triangle_estimate.h"
 
@@ -144,7 +145,9 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
     info.threads = std::max(1, r.threads);
     info.status = status == CAPMESH_DEGRADED ? "degraded" : "ok";
     info.message = message;
-    if (!r.report.empty()) out.report_text = make_report(info, q, data, singularities_json(view)).dump(2) + "\n";
+    nlohmann::json singular = singularities_json(view);
+    const NearSingularity near = add_near_quality(singular, data, model->k(), model->model(), h);
+    if (!r.report.empty()) out.report_text = make_report(info, q, data, singular).dump(2) + "\n";
     std::string text;
     char line[1024];
     for (const auto& o : r.outputs) {
@@ -155,6 +158,16 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
         text += line;
     }
     out.stdout_text = text + summary_table(info, q);
+    if (singular.is_array() && !singular.empty()) {
+        std::string layers;
+        for (const auto& l : data.layers) layers += (layers.empty() ? "" : " ") + std::to_string(l.layers);
+        std::snprintf(line, sizeof line,
+                      "  %zu singular places (layers built: %s); within 3h of them: %zu triangles, min angle %.2f deg, "
+                      "gamma mean >= %.4f, %zu inverted, closest nodes %.2f h\n",
+                      singular.size(), layers.empty() ? "none" : layers.c_str(), near.triangles, near.min_angle_deg,
+                      near.gamma_mean, near.inverted, near.closest_nodes);
+        out.stdout_text += line;
+    }
     // One line per face the mesher could not mesh, then the overall verdict.
     std::string missing;
     for (const auto& f : data.faces)

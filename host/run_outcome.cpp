@@ -6,7 +6,7 @@
 namespace capmesh::host {
 namespace {
 
-constexpr char kMagic[8] = {'c', 'm', 'o', 'u', 't', 'c', '0', '1'};
+constexpr char kMagic[8] = {'c', 'm', 'o', 'u', 't', 'c', '0', '2'};
 
 struct Writer {
     std::string bytes;
@@ -67,6 +67,7 @@ std::string encode_outcome(const RunOutcome& o) {
     w.array(o.mesh.segments);
     w.array(o.mesh.node_size);
     w.array(o.mesh.faces);
+    w.array(o.mesh.layers);
     w.pod(o.counts);
     w.pod(static_cast<uint64_t>(o.face_names.size()));
     for (const auto& name : o.face_names) w.text(name);
@@ -90,6 +91,7 @@ std::optional<RunOutcome> decode_outcome(const std::string& bytes) {
     r.array(o.mesh.segments);
     r.array(o.mesh.node_size);
     r.array(o.mesh.faces);
+    r.array(o.mesh.layers);
     r.pod(o.counts);
     r.pod(names);
     for (uint64_t i = 0; r.ok && i < names; ++i) r.text(o.face_names.emplace_back());

@@ -50,6 +50,15 @@ typedef struct capmesh_face_result {
     char message[256];       /* NUL-terminated; the reason when status is not OK        */
 } capmesh_face_result;
 
+/* The semi-structured layers a mesher built at one singular place of a face
+ * (a collapsed side or point), for reports. */
+typedef struct capmesh_layer_result {
+    int32_t face;       /* face index                                          */
+    double uv[2];       /* the middle of the collapsed side, in the face's uv  */
+    double p[3];        /* the singular point                                  */
+    int32_t layers;     /* complete layers built there (0: none)               */
+} capmesh_layer_result;
+
 /* Where the mesher writes its result. Host-owned; valid for the duration of
  * the mesh() call. [serialized]: the mesher never calls the sink's slots from
  * two threads at once (it serializes them itself when meshing in parallel).
@@ -69,6 +78,9 @@ typedef struct capmesh_mesh_sink {
     capmesh_status (*add_node_sizes)(void* sink_data, const int64_t* ids, const double* sizes, size_t count);
     /* Optional, as above: one record per face of the request, emitted last. */
     capmesh_status (*add_face_results)(void* sink_data, const capmesh_face_result* results, size_t count);
+    /* Optional, as above: one record per singular place where the mesher
+     * could build layers (with 0 where it built none), emitted last. */
+    capmesh_status (*add_layer_results)(void* sink_data, const capmesh_layer_result* results, size_t count);
 } capmesh_mesh_sink;
 
 /* Everything a mesher needs for one job. Host-owned, borrowed for the call. */

@@ -37,7 +37,9 @@ const char* const kSchema = R"({
                                             "max": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
                                             "size": {"type": "number", "exclusiveMinimum": 0}}}},
     "front_order": {"enum": ["layers", "shortest"], "default": "layers", "description": "layers from the boundary (paper section 3.2), or the shortest 3D front edge first"},
-    "algorithm": {"enum": ["front", "refined-delaunay"], "default": "front", "description": "the advancing front with the refined initial mesh as per-face fallback, or the refined initial mesh alone"}
+    "algorithm": {"enum": ["front", "refined-delaunay"], "default": "front", "description": "the advancing front with the refined initial mesh as per-face fallback, or the refined initial mesh alone"},
+    "singular_layers": {"type": "boolean", "default": true, "description": "build semi-structured layers at collapsed sides (paper section 4.2) before the front"},
+    "max_singular_layers": {"type": "integer", "minimum": 1, "maximum": 200, "default": 20, "description": "at most this many layers at each collapsed side"}
   }
 })";
 
@@ -66,6 +68,14 @@ MeshOptions parse(const char* text) {
         else if (key == "max_angle_deg") o.sizes.max_angle_deg = value.get<double>();
         else if (key == "gradation") o.sizes.gradation = value.get<double>();
         else if (key == "optimize_passes") o.optimize_passes = value.get<int>();
+        else if (key == "singular_layers") {
+            if (!value.is_boolean()) throw std::invalid_argument("parameter 'singular_layers' must be true or false");
+            o.layers.enabled = value.get<bool>();
+        } else if (key == "max_singular_layers") {
+            if (!value.is_number_integer() || value.get<int>() < 1)
+                throw std::invalid_argument("parameter 'max_singular_layers' must be a positive integer");
+            o.layers.max_layers = value.get<int>();
+        }
         else if (key == "front_order" || key == "algorithm") {
             const std::string v = value.is_string() ? value.get<std::string>() : "";
             if (key == "front_order" && (v == "layers" || v == "shortest"))
@@ -164,6 +174,20 @@ capmesh_status mesh(const capmesh_mesh_request* request, const capmesh_mesh_sink
                 std::snprintf(results[i].message, sizeof results[i].message, "%s", f.error.c_str());
             }
             if ((s = sink->add_face_results(sink->sink_data, results.data(), results.size())) != CAPMESH_OK) return s;
+        }
+        if (CAPMESH_HAS_SLOT(sink, capmesh_mesh_sink, add_layer_results) && sink->add_layer_results) {
+            std::vector<capmesh_layer_result> layers;
+            for (const auto& f : m.faces)
+                for (const auto& l : f.singular) {
+                    capmesh_layer_result r{};
+                    r.face = f.face;
+                    r.uv[0] = l.uv[0];
+                    r.uv[1] = l.uv[1];
+                    std::copy(l.apex.begin(), l.apex.end(), r.p);
+                    r.layers = l.layers;
+                    layers.push_back(r);
+                }
+            if ((s = sink->add_layer_results(sink->sink_data, layers.data(), layers.size())) != CAPMESH_OK) return s;
         }
         int failed = 0;
         std::string first_failure;

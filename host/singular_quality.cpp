@@ -1,0 +1,102 @@
+#include "singular_quality.h"
+
+#include "mesh_quality.h"
+#include "quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <vector>
+
+namespace capmesh::host {
+
+using mesher::P3;
+
+NearSingularity measure_near(const MeshData& m, const capmesh_kernel& K, const capmesh_model* model, const P3& point,
+                             double h, double radius) {
+    NearSingularity out;
+    auto at = [&](int64_t n) {
+        const auto& p = m.nodes[static_cast<size_t>(n)].p;
+        return P3{p[0], p[1], p[2]};
+    };
+    // The radius is in units of the target size at the point: the size at
+    // the node nearest to it when the mesher reports sizes.
+    if (m.node_size.size() == m.nodes.size() && !m.nodes.empty()) {
+        double nearest = std::numeric_limits<double>::infinity();
+        double local = h;
+        for (size_t n = 0; n < m.nodes.size(); ++n) {
+            const double d = mesher::norm(mesher::sub(at(static_cast<int64_t>(n)), point));
+            if (d < nearest) nearest = d, local = m.node_size[n];
+        }
+        if (local > 0) radius *= local / h;
+    }
+    std::set<int64_t> nodes;
+    double gamma_sum = 0;
+    out.min_angle_deg = 180;
+    out.gamma_min = 1;
+    for (const auto& t : m.triangles) {
+        const P3 p[3] = {at(t.nodes[0]), at(t.nodes[1]), at(t.nodes[2])};
+        if (std::none_of(p, p + 3, [&](const P3& q) { return mesher::norm(mesher::sub(q, point)) <= radius; })) continue;
+        ++out.triangles;
+        const double g = mesher::gamma_quality(p[0], p[1], p[2]);
+        gamma_sum += g;
+        out.gamma_min = std::min(out.gamma_min, g);
+        out.min_angle_deg = std::min(out.min_angle_deg, mesher::min_angle_deg(p[0], p[1], p[2]));
+        out.inverted += triangle_inverted(m, K, model, t, p[0], p[1], p[2]);
+        nodes.insert(t.nodes, t.nodes + 3);
+    }
+    if (out.triangles == 0) {
+        out.min_angle_deg = out.gamma_min = 0;
+        return out;
+    }
+    out.gamma_mean = gamma_sum / static_cast<double>(out.triangles);
+    // All pairs (a few hundred nodes around one point), each measured against
+    // the target size there: the mean of the two nodes' sizes when the
+    // mesher reports them (a refined tip), else h.
+    const bool sized = m.node_size.size() == m.nodes.size();
+    const std::vector<int64_t> list(nodes.begin(), nodes.end());
+    double closest = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < list.size(); ++i)
+        for (size_t j = i + 1; j < list.size(); ++j) {
+            const double d = mesher::norm(mesher::sub(at(list[i]), at(list[j])));
+            const double local = sized ? 0.5 * (m.node_size[static_cast<size_t>(list[i])] + m.node_size[static_cast<size_t>(list[j])]) : h;
+            closest = std::min(closest, d / local);
+            out.close_pairs += d < 0.25 * local;
+        }
+    out.closest_nodes = std::isfinite(closest) ? closest : 0;
+    return out;
+}
+
+nlohmann::json near_json(const NearSingularity& n) {
+    return {{"triangles", n.triangles},       {"inverted", n.inverted},         {"min_angle_deg", n.min_angle_deg},
+            {"gamma_mean", n.gamma_mean},     {"gamma_min", n.gamma_min},       {"closest_nodes_over_h", n.closest_nodes},
+            {"close_pairs", n.close_pairs}};
+}
+
+NearSingularity add_near_quality(nlohmann::json& singularities, const MeshData& mesh, const capmesh_kernel& kernel,
+                                 const capmesh_model* model, double h) {
+    NearSingularity worst;
+    worst.min_angle_deg = 180;
+    worst.gamma_mean = worst.gamma_min = 1;
+    worst.closest_nodes = std::numeric_limits<double>::infinity();
+    if (!singularities.is_array() || singularities.empty()) return {};
+    for (auto& s : singularities) {
+        const auto& p = s.value("point", nlohmann::json::array());
+        if (p.size() != 3) continue;
+        const NearSingularity n = measure_near(mesh, kernel, model, {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()}, h, 3 * h);
+        s["near"] = near_json(n);
+        worst.triangles += n.triangles;
+        worst.inverted += n.inverted;
+        worst.close_pairs += n.close_pairs;
+        if (n.triangles == 0) continue;
+        worst.min_angle_deg = std::min(worst.min_angle_deg, n.min_angle_deg);
+        worst.gamma_mean = std::min(worst.gamma_mean, n.gamma_mean);
+        worst.gamma_min = std::min(worst.gamma_min, n.gamma_min);
+        worst.closest_nodes = std::min(worst.closest_nodes, n.closest_nodes);
+    }
+    if (!std::isfinite(worst.closest_nodes)) worst.closest_nodes = 0;
+    return worst;
+}
+
+}  // namespace capmesh::host

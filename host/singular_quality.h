@@ -1,0 +1,36 @@
+// The mesh around one singular point: the triangles with a node within a
+// radius of it (3 h: in units of the local target size when the mesher
+// reports sizes, so a refined tip is judged at its own scale).
+#pragma once
+
+#include "mesh_data.h"
+
+#include <capmesh/kernel.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstddef>
+
+namespace capmesh::host {
+
+struct NearSingularity {
+    size_t triangles = 0;
+    size_t inverted = 0;
+    double min_angle_deg = 0;
+    double gamma_mean = 0, gamma_min = 0;
+    double closest_nodes = 0;  // the smallest distance between two of their nodes, in units of the local size
+    size_t close_pairs = 0;    // pairs of their nodes closer than a quarter of the local size
+};
+
+NearSingularity measure_near(const MeshData& mesh, const capmesh_kernel& kernel, const capmesh_model* model,
+                             const std::array<double, 3>& point, double h, double radius);
+
+nlohmann::json near_json(const NearSingularity& n);
+
+// Adds "near" (measure_near within 3 h) to every entry of a singularity list
+// (singularity_list.h) and returns the worst over all of them, or nothing
+// measured when the list is empty.
+NearSingularity add_near_quality(nlohmann::json& singularities, const MeshData& mesh, const capmesh_kernel& kernel,
+                                 const capmesh_model* model, double h);
+
+}  // namespace capmesh::host
