@@ -271,6 +271,7 @@ set(_tree "${CMAKE_BINARY_DIR}/tests/tree")
 file(COPY "${PROJECT_SOURCE_DIR}/examples" DESTINATION "${_tree}" PATTERN ".gitignore" EXCLUDE)
 file(COPY "${CMAKE_CURRENT_SOURCE_DIR}/data/box.step" DESTINATION "${_tree}/tests/data")
 file(GLOB _jobs "${PROJECT_SOURCE_DIR}/examples/jobs/*.job.json")
+file(GLOB _singular_jobs "${PROJECT_SOURCE_DIR}/examples/singularities/*.job.json")
 foreach(job IN LISTS _jobs)
   get_filename_component(name "${job}" NAME)
   add_test(NAME job_example_${name}
@@ -291,6 +292,36 @@ add_test(NAME job_reports_match_schema
           "${_tree}/examples/jobs/box.report.json")
 set_tests_properties(job_reports_match_schema PROPERTIES LABELS "smoke;jobs"
   DEPENDS "job_example_fighter.job.json;job_example_torus_sizes.job.json;job_example_box_step.job.json")
+# The singularity cases of the paper (examples/singularities/), each run with
+# and without layers and held, around every singular point, to the row of
+# tests/data/singular_thresholds.tsv. The OpenCASCADE cases read
+# ../shared/geometry through a link beside the copied tree.
+file(COPY "${PROJECT_SOURCE_DIR}/examples/singularities" DESTINATION "${_tree}/examples" PATTERN ".gitignore" EXCLUDE)
+if(EXISTS "${PROJECT_SOURCE_DIR}/../shared")
+  file(CREATE_LINK "${PROJECT_SOURCE_DIR}/../shared" "${CMAKE_BINARY_DIR}/tests/shared" SYMBOLIC)
+endif()
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/data/singular_thresholds.tsv" _singular_rows REGEX "^[^#]")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/singular_thresholds.tsv")
+foreach(row IN LISTS _singular_rows)
+  string(REPLACE "\t" ";" fields "${row}")
+  list(GET fields 0 job)
+  list(GET fields 1 angle)
+  list(GET fields 2 gamma)
+  list(GET fields 3 close)
+  list(GET fields 4 inverted)
+  add_test(NAME singular_${job}
+    COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/cmake/singular_case.py" $<TARGET_FILE:capmesh>
+            "${_tree}/examples/singularities/${job}" ${angle} ${gamma} ${close} ${inverted})
+  set_tests_properties(singular_${job} PROPERTIES LABELS "singular" TIMEOUT 1800)
+  if(job MATCHES "^occ_" AND NOT EXISTS "${GEOMETRY_CORPUS}")
+    set_tests_properties(singular_${job} PROPERTIES ENVIRONMENT "CAPMESH_MISSING=${GEOMETRY_CORPUS}")
+  endif()
+endforeach()
+add_test(NAME singular_jobs_match_schema
+  COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_json.py"
+          "${PROJECT_SOURCE_DIR}/schemas/job.schema.json" ${_singular_jobs})
+set_tests_properties(singular_jobs_match_schema PROPERTIES LABELS "smoke;jobs")
+
 # Jobs that break the schema itself are rejected by Python's jsonschema too.
 set(_bad_jobs "${CMAKE_CURRENT_SOURCE_DIR}/data/bad_jobs")
 foreach(name 01_unknown_key 02_wrong_type 05_bad_size 06_negative_threads 09_no_outputs 13_unknown_format 17_bad_box
