@@ -27,13 +27,7 @@ foreach(name nurbs_model job projection mesher)
     file(MAKE_DIRECTORY "${_new}")
     add_test(NAME fuzz_run_${name} COMMAND fuzz_${name} -seed=1 -max_total_time=${CAPMESH_FUZZ_SECONDS} -timeout=30
       -rss_limit_mb=4096 -print_final_stats=1 "${_new}" "${_corpus}/${name}")
-    # The mesher target still finds reversed triangles (known_failures/): it
-    # is replayed everywhere but fuzzed only on request (label fuzz-open).
-    if(name STREQUAL "mesher")
-      set_tests_properties(fuzz_run_${name} PROPERTIES LABELS "fuzz-open" TIMEOUT 900)
-    else()
-      set_tests_properties(fuzz_run_${name} PROPERTIES LABELS "fuzz" TIMEOUT 900)
-    endif()
+    set_tests_properties(fuzz_run_${name} PROPERTIES LABELS "fuzz" TIMEOUT 900)
     set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS "fuzz;smoke")
   else()
     add_test(NAME fuzz_replay_${name} COMMAND fuzz_${name} "${_corpus}/${name}")

@@ -73,11 +73,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     capmesh::fuzz::FuzzInput in(data, size);
     std::string text;
     if (!random_patch(in, text)) return 0;
-    // From 6 to 24 sizes across the patch. Coarser (diag / 4) on the
-    // wavier patches leaves triangles larger than the surface's radius of
-    // curvature, whose normal the closest-point check finds reversed: a
-    // known limit, see the README.
-    const int divisions = in.in_range(6, 24);
+    // From 4 to 24 sizes across the patch: coarse ones leave triangles
+    // large against the surface's curvature next to the collapsed row.
+    const int divisions = in.in_range(4, 24);
     auto& reg = capmesh::fuzz::registry();
     const auto* nurbs = reg.find("nurbs", CAPMESH_PLUGIN_KERNEL);
     const auto* afront = reg.find("afront", CAPMESH_PLUGIN_MESHER);
