@@ -66,6 +66,7 @@ endif()
 add_subdirectory(mesher)
 add_subdirectory(plugins/afront)
 add_subdirectory(host)
+add_subdirectory(bench)
 
 if(CAPMESH_BUILD_TESTS OR CAPMESH_FUZZ)
   enable_testing()
