@@ -51,6 +51,10 @@ DescentResult descend(const Eval& eval, const P3& q, double u, double v, const U
     for (int it = 0; it < 200 && f > ftol; ++it) {
         const P3 r = sub3(d.p, q);
         const double g0 = dot3(r, d.du), g1 = dot3(r, d.dv);
+        // Converged: r is orthogonal to both tangents as far as the values
+        // of f can tell (further tries would only grow the damping).
+        const double rr = dot3(r, r);
+        if (g0 * g0 <= 1e-20 * rr * dot3(d.du, d.du) && g1 * g1 <= 1e-20 * rr * dot3(d.dv, d.dv)) break;
         const double h00 = dot3(d.du, d.du) + dot3(r, d.duu);
         const double h01 = dot3(d.du, d.dv) + dot3(r, d.duv);
         const double h11 = dot3(d.dv, d.dv) + dot3(r, d.dvv);
@@ -77,6 +81,8 @@ DescentResult descend(const Eval& eval, const P3& q, double u, double v, const U
             const double shrink = std::max({1.0, std::abs(du) / limit_u, std::abs(dv) / limit_v});
             const double nu = std::clamp(u + du / shrink, box.u0, box.u1);
             const double nv = std::clamp(v + dv / shrink, box.v0, box.v1);
+            // A step below the parameters' resolution cannot lower f.
+            if (std::abs(nu - u) + std::abs(nv - v) <= 1e-15 * (1 + std::abs(u) + std::abs(v))) break;
             const SurfacePoint2 nd = eval(nu, nv);
             const double nf = half_sq3(nd.p, q);
             if (nf < f) {
@@ -107,8 +113,13 @@ bool interior_critical(const Eval& eval, const P3& q, double u, double v, const 
     const SurfacePoint2 d = eval(u, v);
     const P3 r = sub3(d.p, q);
     const double rn = std::sqrt(dot3(r, r));
-    return std::abs(dot3(r, d.du)) <= 1e-8 * rn * std::sqrt(dot3(d.du, d.du)) &&
-           std::abs(dot3(r, d.dv)) <= 1e-8 * rn * std::sqrt(dot3(d.dv, d.dv));
+    // The descent minimizes f by its values, which pins the minimum only to
+    // about sqrt(machine epsilon) in the parameters: the cosines between r
+    // and the tangents end near 1e-7. 1e-6 still places the foot point within
+    // 1e-6 |r| of the true one along the surface.
+    constexpr double kCos = 1e-6;
+    return std::abs(dot3(r, d.du)) <= kCos * rn * std::sqrt(dot3(d.du, d.du)) &&
+           std::abs(dot3(r, d.dv)) <= kCos * rn * std::sqrt(dot3(d.dv, d.dv));
 }
 
 // Of the parameters u - T, u, u + T, the one inside [a, b] nearest to `seed`:
