@@ -169,7 +169,7 @@ struct Front {
         const double step = jl > 0 ? height / jl : 0;
         const double seed[2] = {mid[0] + left_uv[0] * step, mid[1] + left_uv[1] * step};
         capmesh_face_projection pr{};
-        if (!CAPMESH_SUCCEEDED(k.kernel().project_face(k.model(), fm.face, target.data(), seed, &pr))) return false;
+        if (!CAPMESH_SUCCEEDED(k.project_near(fm.face, target.data(), seed, &pr))) return false;
         uv_out[0] = pr.uv[0];
         uv_out[1] = pr.uv[1];
         p_out = {pr.p[0], pr.p[1], pr.p[2]};

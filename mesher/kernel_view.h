@@ -20,7 +20,12 @@ T sized() {
 
 class KernelView {
 public:
-    KernelView(const capmesh_kernel& k, const capmesh_model* m) : k_(k), m_(m) {}
+    KernelView(const capmesh_kernel& k, const capmesh_model* m) : k_(k), m_(m) {
+        const auto* ext = k.get_extension ? static_cast<const capmesh_kernel_local_projection*>(
+                                                k.get_extension(CAPMESH_EXT_LOCAL_PROJECTION))
+                                          : nullptr;
+        if (ext && ext->struct_size >= sizeof(capmesh_kernel_local_projection) && ext->project_face_near) local_ = ext;
+    }
 
     const capmesh_kernel& kernel() const { return k_; }
     const capmesh_model* model() const { return m_; }
@@ -62,6 +67,13 @@ public:
         char buffer[256] = "";
         return k_.entity_name(m_, {kind, index}, buffer, sizeof buffer) == CAPMESH_OK ? buffer : "";
     }
+    // The foot point of p near `seed` (a point the mesher just placed beside
+    // a known surface point): the kernel's local projection when it has one,
+    // else its global project_face.
+    capmesh_status project_near(int32_t face, const double p[3], const double seed[2], capmesh_face_projection* out) const {
+        return local_ ? local_->project_face_near(m_, face, p, seed, out) : k_.project_face(m_, face, p, seed, out);
+    }
+
     // Null when the kernel does not report singularities.
     const capmesh_kernel_singularities* singularities() const {
         return static_cast<const capmesh_kernel_singularities*>(k_.get_extension(CAPMESH_EXT_SINGULARITIES));
@@ -78,6 +90,7 @@ public:
 
 private:
     const capmesh_kernel& k_;
+    const capmesh_kernel_local_projection* local_ = nullptr;
     const capmesh_model* m_;
 };
 

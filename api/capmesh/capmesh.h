@@ -9,5 +9,6 @@
 #include "capmesh/mesher.h"
 #include "capmesh/ext/singularities.h"
 #include "capmesh/ext/model_factory.h"
+#include "capmesh/ext/local_projection.h"
 
 #endif /* CAPMESH_CAPMESH_H */

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <exception>
 #include <set>
@@ -358,6 +359,29 @@ capmesh_status nurbs_project_face(const capmesh_model* model, int32_t face, cons
     });
 }
 
+capmesh_status nurbs_project_face_near(const capmesh_model* model, int32_t face, const double p[3],
+                                       const double seed[2], capmesh_face_projection* out) {
+    return guarded([&]() -> capmesh_status {
+        CHECK_INDEX(model, CAPMESH_FACE, face, "face");
+        const Vec3 q{{p[0], p[1], p[2]}};
+        if (!is_finite(q) || !seed || !std::isfinite(seed[0]) || !std::isfinite(seed[1]))
+            return fail(CAPMESH_BAD_INPUT, "project_face_near: the point or the seed is not finite");
+        const Face& f = model->m.faces[static_cast<size_t>(face)];
+        ParamBox box = f.box;
+        box.closed_u = f.closed_u;
+        box.closed_v = f.closed_v;
+        const SurfaceProjection r = project_near_seed(f.surface, q, seed, box);
+        out->uv[0] = r.u;
+        out->uv[1] = r.v;
+        copy3(r.p, out->p);
+        out->distance = r.distance;
+        return CAPMESH_OK;
+    });
+}
+
+const capmesh_kernel_local_projection k_local_projection = {sizeof(capmesh_kernel_local_projection),
+                                                            nurbs_project_face_near};
+
 capmesh_status nurbs_project_edge(const capmesh_model* model, int32_t edge, const double p[3], const double* seed,
                                   double* t, double closest[3], double* dist) {
     return guarded([&]() -> capmesh_status {
@@ -521,6 +545,7 @@ const void* nurbs_get_extension(const char* id) {
     if (!id) return nullptr;
     if (std::strcmp(id, CAPMESH_EXT_SINGULARITIES) == 0) return &k_singularities;
     if (std::strcmp(id, CAPMESH_EXT_MODEL_FACTORY) == 0) return &k_factory;
+    if (std::strcmp(id, CAPMESH_EXT_LOCAL_PROJECTION) == 0) return &k_local_projection;
     return nullptr;
 }
 

@@ -153,6 +153,22 @@ SurfaceProjection project_to_surface(const NurbsSurface& s, const Vec3& q, const
     return out;
 }
 
+SurfaceProjection project_near_seed(const NurbsSurface& s, const Vec3& q, const double seed[2], const ParamBox& box) {
+    BoxKeeper keeper{s, box};
+    double cbox[6];
+    s.control_box(cbox);
+    const double scale = std::max({cbox[3] - cbox[0], cbox[4] - cbox[1], cbox[5] - cbox[2], 1e-300});
+    const Candidate c = descend(s, q, seed[0], seed[1], keeper, scale);
+    if (!kernel_support::interior_critical(Evaluator{s}, q.v, c.u, c.v, {box.u0, box.u1, box.v0, box.v1}))
+        return project_to_surface(s, q, seed, box);
+    SurfaceProjection out;
+    out.u = c.u;
+    out.v = c.v;
+    out.p = s.point(c.u, c.v);
+    out.distance = distance(out.p, q);
+    return out;
+}
+
 CurveProjection project_to_curve(const Curve3& c, const Vec3& q, const double* seed, double t0, double t1) {
     auto f_at = [&](double t) { return half_sq(c.point(t), q); };
     auto descend1 = [&](double t) {

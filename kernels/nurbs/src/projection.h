@@ -31,6 +31,11 @@ struct SurfaceProjection {
 // chooses the side of the seam when the answer lies on it.
 SurfaceProjection project_to_surface(const NurbsSurface& s, const Vec3& q, const double* seed, const ParamBox& box);
 
+// The foot point of q reached by descent from `seed` (not null): a local
+// closest point inside the box, on the seed's part of the surface. Where the
+// descent ends on a side of the box instead, project_to_surface's answer.
+SurfaceProjection project_near_seed(const NurbsSurface& s, const Vec3& q, const double seed[2], const ParamBox& box);
+
 struct CurveProjection {
     double t = 0;
     Vec3 p;

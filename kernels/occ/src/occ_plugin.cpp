@@ -403,6 +403,39 @@ capmesh_status occ_project_face(const capmesh_model* model, int32_t face, const 
     });
 }
 
+capmesh_status occ_project_face_near(const capmesh_model* model, int32_t face, const double p[3], const double seed[2],
+                                     capmesh_face_projection* out) {
+    CHECK_INDEX(model, CAPMESH_FACE, face, "face");
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]) || !seed || !std::isfinite(seed[0]) ||
+        !std::isfinite(seed[1]))
+        return fail(CAPMESH_BAD_INPUT, "project_face_near: the point or the seed is not finite");
+    return guarded([&]() -> capmesh_status {
+        const FaceRec& f = model->m.faces[static_cast<size_t>(face)];
+        BRepAdaptor_Surface& s = model->m.cache().surface(face);
+        const ks::UvBox box{f.u0, f.u1, f.v0, f.v1};
+        const ks::P3 q{p[0], p[1], p[2]};
+        const double* b = model->m.bbox;
+        const double scale = std::max({b[3] - b[0], b[4] - b[1], b[5] - b[2], 1e-300});
+        auto eval = [&](double u, double v) { return d2_at(s, u, v); };
+        double u = seed[0], v = seed[1];
+        to_domain(f, u, v);
+        const ks::DescentResult r = ks::descend(eval, q, u, v, box, scale);
+        // A descent stopped on a side of the box (seam, pole, border) is not
+        // a foot point: the global search decides.
+        if (!ks::interior_critical(eval, q, r.u, r.v, box)) return occ_project_face(model, face, p, seed, out);
+        gp_Pnt x;
+        s.D0(r.u, r.v, x);
+        out->uv[0] = r.u;
+        out->uv[1] = r.v;
+        put(x, out->p);
+        out->distance = x.Distance(gp_Pnt(p[0], p[1], p[2]));
+        return CAPMESH_OK;
+    });
+}
+
+const capmesh_kernel_local_projection k_local_projection = {sizeof(capmesh_kernel_local_projection),
+                                                            occ_project_face_near};
+
 capmesh_status occ_project_edge(const capmesh_model* model, int32_t edge, const double p[3], const double* seed,
                                 double* t, double closest[3], double* dist) {
     CHECK_INDEX(model, CAPMESH_EDGE, edge, "edge");
@@ -485,7 +518,10 @@ capmesh_status occ_tolerance(const capmesh_model* model, capmesh_entity e, doubl
     return CAPMESH_OK;
 }
 
-const void* occ_get_extension(const char*) { return nullptr; }
+const void* occ_get_extension(const char* id) {
+    if (id && std::strcmp(id, CAPMESH_EXT_LOCAL_PROJECTION) == 0) return &k_local_projection;
+    return nullptr;
+}
 
 const char* const k_extensions[] = {"step", "stp", "iges", "igs", "brep", "brp", nullptr};
 

@@ -74,6 +74,32 @@ TEST_CASE("a seeded projection on the seam returns the seed's side", "[smoke][nu
     CHECK(project_to_surface(f.surface, on_seam, near_start, box).u == Approx(0.0).margin(1e-12));
 }
 
+TEST_CASE("a projection near the seed keeps the seed's sheet; the global one takes the closest", "[smoke][nurbs]") {
+    // A hairpin: one sheet at z = 0.1, one at z = -0.1 over x in [0, 1],
+    // joined by a bend at x = -1; extruded along y.
+    const KnotVector ku(2, {0, 0, 0, 0.25, 0.5, 0.75, 1, 1, 1}, 6, false), kv(1, {0, 0, 1, 1}, 2, false);
+    std::vector<Vec3> poles;
+    for (const Vec3& p : {Vec3{{1, 0, 0.1}}, Vec3{{0, 0, 0.1}}, Vec3{{-1, 0, 0.1}}, Vec3{{-1, 0, -0.1}},
+                          Vec3{{0, 0, -0.1}}, Vec3{{1, 0, -0.1}}})
+        for (double y : {0.0, 1.0}) poles.push_back(Vec3{{p[0], y, p[2]}});
+    const NurbsSurface s(ku, kv, poles);
+    const ParamBox box{0, 1, 0, 1};
+    const Vec3 q{{0.5, 0.5, 0.03}};  // 0.07 below the upper sheet, 0.13 above the lower one
+    const double on_lower[2] = {0.95, 0.5};
+    const SurfaceProjection local = project_near_seed(s, q, on_lower, box);
+    CHECK(local.p[2] == Approx(-0.1).margin(1e-9));
+    CHECK(local.distance == Approx(0.13).margin(1e-9));
+    const SurfaceProjection global = project_to_surface(s, q, on_lower, box);
+    CHECK(global.p[2] == Approx(0.1).margin(1e-9));
+    CHECK(global.distance == Approx(0.07).margin(1e-9));
+    // Where the descent from the seed ends on the box's side, the answer is
+    // the global one: past the free end x = 1 of the lower sheet.
+    const Vec3 beyond{{1.5, 0.5, 0.09}};
+    const SurfaceProjection edge = project_near_seed(s, beyond, on_lower, box);
+    CHECK(edge.distance == Approx(project_to_surface(s, beyond, nullptr, box).distance).epsilon(1e-12));
+    CHECK(edge.p[2] == Approx(0.1).margin(1e-9));
+}
+
 TEST_CASE("edge projection stays in the edge range", "[smoke][nurbs]") {
     const Model m = primitive("octant");
     for (const Edge& e : m.edges) {

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <thread>
 
@@ -93,4 +94,38 @@ TEST_CASE("occ: concurrent queries on one model give the serial answers", "[occ]
     for (auto& r : results) threads.emplace_back(work, std::ref(r));
     for (auto& t : threads) t.join();
     for (const auto& r : results) CHECK(r == serial);
+}
+
+TEST_CASE("occ: the local projection extension finds the foot point next to the seed", "[smoke][occ]") {
+    OccFixture f;
+    const fs::path file = corpus("gmsh__sphere_Rhino3D_default.igs");
+    if (!fs::exists(file)) FAIL("the geometry corpus is missing: " << file.string());
+    auto m = f.load(file);
+    const auto* ext = static_cast<const capmesh_kernel_local_projection*>(m->k().get_extension(CAPMESH_EXT_LOCAL_PROJECTION));
+    REQUIRE(ext != nullptr);
+    REQUIRE(ext->struct_size >= sizeof(capmesh_kernel_local_projection));
+    const auto fi = KernelView(m->k(), m->model()).face(0);
+    int checked = 0;
+    for (int i = 1; i < 16; ++i)
+        for (int j = 1; j < 16; ++j) {
+            const double uv[2] = {fi.u_range[0] + (fi.u_range[1] - fi.u_range[0]) * i / 16.0,
+                                  fi.v_range[0] + (fi.v_range[1] - fi.v_range[0]) * j / 16.0};
+            capmesh_surface_eval e{};
+            REQUIRE(m->k().eval_face(m->model(), 0, uv, 0, &e) == CAPMESH_OK);
+            // Off the sphere by 2 % along the radius: the foot point is the
+            // evaluated one, whichever projection answers.
+            const double q[3] = {e.p[0] * 1.02, e.p[1] * 1.02, e.p[2] * 1.02};
+            const double seed[2] = {uv[0] + 0.01 * (fi.u_range[1] - fi.u_range[0]), uv[1]};
+            capmesh_face_projection near{}, global{};
+            REQUIRE(ext->project_face_near(m->model(), 0, q, seed, &near) == CAPMESH_OK);
+            REQUIRE(m->k().project_face(m->model(), 0, q, seed, &global) == CAPMESH_OK);
+            INFO("uv " << uv[0] << " " << uv[1]);
+            CHECK(near.distance == Approx(global.distance).epsilon(1e-9));
+            for (int c = 0; c < 3; ++c) CHECK(near.p[c] == Approx(e.p[c]).margin(1e-7 * 100));
+            ++checked;
+        }
+    CHECK(checked == 225);
+    const double bad[3] = {NAN, 0, 0}, seed[2] = {0, 0};
+    capmesh_face_projection out{};
+    CHECK(ext->project_face_near(m->model(), 0, bad, seed, &out) == CAPMESH_BAD_INPUT);
 }
