@@ -4,6 +4,7 @@
 #include "quality.h"
 
 #include <algorithm>
+#include <vector>
 
 namespace capmesh::mesher {
 
@@ -18,31 +19,63 @@ double tri_quality(const FaceMesh& m, int a, int b, int c) { return gamma_qualit
 
 }  // namespace
 
-bool agrees_with_surface(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
+namespace {
+
+// du x dv at each vertex where the surface is regular, evaluated once per
+// position: the swap and smoothing loops test the same corners many times.
+class CornerNormals {
+public:
+    explicit CornerNormals(size_t vertices) : n_(vertices), state_(vertices, kUnknown) {}
+    // Null where the surface is singular or cannot be evaluated.
+    const P3* get(const KernelView& k, const FaceMesh& m, int v) {
+        const auto i = static_cast<size_t>(v);
+        if (i >= state_.size()) return nullptr;
+        if (state_[i] == kUnknown) {
+            capmesh_surface_eval s{};
+            state_[i] = kSingular;
+            if (CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, m.uv.uv(v), 1, &s))) {
+                const P3 du{s.du[0], s.du[1], s.du[2]}, dv{s.dv[0], s.dv[1], s.dv[2]};
+                const double scale = norm(du) + norm(dv);
+                n_[i] = cross(du, dv);
+                if (norm(n_[i]) > 1e-6 * scale * scale) state_[i] = kRegular;
+            }
+        }
+        return state_[i] == kRegular ? &n_[i] : nullptr;
+    }
+    void forget(int v) {
+        if (static_cast<size_t>(v) < state_.size()) state_[static_cast<size_t>(v)] = kUnknown;
+    }
+
+private:
+    enum : char { kUnknown, kRegular, kSingular };
+    std::vector<P3> n_;
+    std::vector<char> state_;
+};
+
+bool agrees(const KernelView& k, const FaceMesh& m, int a, int b, int c, CornerNormals& corners) {
     const P3 t = cross(sub(at(m, b), at(m, a)), sub(at(m, c), at(m, a)));
     // uv counter-clockwise is du x dv; the outward normal carries the sense.
     const double sense = k.face(m.face).sense;
-    auto agrees_at = [&](const double uv[2]) {
-        double n[3];
-        if (!CAPMESH_SUCCEEDED(k.kernel().face_normal(k.model(), m.face, uv, n))) return true;  // no normal to compare with
-        return sense * (t[0] * n[0] + t[1] * n[1] + t[2] * n[2]) > 0;
-    };
+    const double centre[2] = {(m.uv.uv(a)[0] + m.uv.uv(b)[0] + m.uv.uv(c)[0]) / 3,
+                              (m.uv.uv(a)[1] + m.uv.uv(b)[1] + m.uv.uv(c)[1]) / 3};
+    double n[3];
+    if (CAPMESH_SUCCEEDED(k.kernel().face_normal(k.model(), m.face, centre, n)) &&
+        !(sense * (t[0] * n[0] + t[1] * n[1] + t[2] * n[2]) > 0))
+        return false;
     // At the corners where the surface is regular (at a singular point the
     // normal is only a regularized average): near a pole or an apex a
     // triangle can span most of the period in uv while being small in 3D,
     // and its uv centroid then lies on the other side of the surface.
-    auto agrees_at_corner = [&](const double uv[2]) {
-        capmesh_surface_eval s{};
-        if (!CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, uv, 1, &s))) return true;
-        const P3 du{s.du[0], s.du[1], s.du[2]}, dv{s.dv[0], s.dv[1], s.dv[2]};
-        const double scale = norm(du) + norm(dv);
-        if (!(norm(cross(du, dv)) > 1e-6 * scale * scale)) return true;
-        return agrees_at(uv);
-    };
-    const double centre[2] = {(m.uv.uv(a)[0] + m.uv.uv(b)[0] + m.uv.uv(c)[0]) / 3,
-                              (m.uv.uv(a)[1] + m.uv.uv(b)[1] + m.uv.uv(c)[1]) / 3};
-    return agrees_at(centre) && agrees_at_corner(m.uv.uv(a)) && agrees_at_corner(m.uv.uv(b)) &&
-           agrees_at_corner(m.uv.uv(c));
+    for (int v : {a, b, c})
+        if (const P3* du_dv = corners.get(k, m, v); du_dv && !(dot(t, *du_dv) > 0)) return false;
+    return true;
+}
+
+}  // namespace
+
+bool agrees_with_surface(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
+    CornerNormals corners(static_cast<size_t>(m.uv.vertex_count()));
+    return agrees(k, m, a, b, c, corners);
 }
 
 bool agrees_at_closest_point(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
@@ -61,8 +94,8 @@ bool agrees_at_closest_point(const KernelView& k, const FaceMesh& m, int a, int 
 
 OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
     OptimizeStats stats;
-    const capmesh_kernel& K = k.kernel();
     TriMesh& t = m.uv;
+    CornerNormals corners(static_cast<size_t>(t.vertex_count()));
     for (int pass = 0; pass < passes; ++pass) {
         int changed = 0;
         // Swaps: improve the worse of the two triangles sharing an edge.
@@ -81,7 +114,7 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
                 const double after = std::min(tri_quality(m, c, a, d), tri_quality(m, c, d, b));
                 if (after <= before * 1.001) continue;
                 if (orient2d(t.uv(c), t.uv(a), t.uv(d)) <= 0 || orient2d(t.uv(c), t.uv(d), t.uv(b)) <= 0) continue;
-                if (!agrees_with_surface(k, m, c, a, d) || !agrees_with_surface(k, m, c, d, b)) continue;
+                if (!agrees(k, m, c, a, d, corners) || !agrees(k, m, c, d, b, corners)) continue;
                 if (t.swap(s, i)) {
                     ++stats.swaps;
                     ++changed;
@@ -117,17 +150,18 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
             for (auto& c : centre) c /= count;
             capmesh_face_projection pr{};
             const double seed[2] = {t.uv(v)[0], t.uv(v)[1]};
-            if (!CAPMESH_SUCCEEDED(K.project_face(k.model(), m.face, centre.data(), seed, &pr))) continue;
+            if (!CAPMESH_SUCCEEDED(k.project_near(m.face, centre.data(), seed, &pr))) continue;
             const double old_uv[2] = {seed[0], seed[1]};
             const P3 old_p = at(m, v);
             t.move_vertex(v, pr.uv[0], pr.uv[1]);
             m.xyz[static_cast<size_t>(v)] = {pr.p[0], pr.p[1], pr.p[2]};
+            corners.forget(v);
             double after = 1, sum_after = 0;
             bool valid = true;
             for (int s : ring) {
                 const auto& x = t.tri(s);
                 valid = valid && orient2d(t.uv(x.v[0]), t.uv(x.v[1]), t.uv(x.v[2])) > 0 &&
-                        agrees_with_surface(k, m, x.v[0], x.v[1], x.v[2]);
+                        agrees(k, m, x.v[0], x.v[1], x.v[2], corners);
                 const double q = tri_quality(m, x.v[0], x.v[1], x.v[2]);
                 after = std::min(after, q);
                 sum_after += q;
@@ -138,6 +172,7 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
             if (!valid || !better) {
                 t.move_vertex(v, old_uv[0], old_uv[1]);
                 m.xyz[static_cast<size_t>(v)] = old_p;
+                corners.forget(v);
             } else {
                 ++stats.moves;
                 ++changed;
