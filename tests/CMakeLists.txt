@@ -366,6 +366,13 @@ add_test(NAME mesh_isolate_crash COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/cmake/i
   "${CMAKE_BINARY_DIR}/tests/isolate")
 set_tests_properties(mesh_partial_failure mesh_isolate_crash PROPERTIES LABELS "smoke;cli;reliability")
 
+# ---- the benchmark's tools ---------------------------------------------------
+if(CAPMESH_WITH_OCC)
+  add_test(NAME bench_tools COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/cmake/bench_tools.sh"
+    "$<TARGET_FILE_DIR:capmesh>" "${_models}" "${CMAKE_BINARY_DIR}/tests/bench")
+  set_tests_properties(bench_tools PROPERTIES LABELS "cli;bench")
+endif()
+
 # ---- progress, quiet output, logs, interruption ---------------------------------
 add_test(NAME cli_log_file COMMAND sh -c
   "rm -f '${CMAKE_BINARY_DIR}/tests/capmesh.log' && $<TARGET_FILE:capmesh> -v --log-file '${CMAKE_BINARY_DIR}/tests/capmesh.log' plugins > /dev/null && grep -q 'scanning plugin folder' '${CMAKE_BINARY_DIR}/tests/capmesh.log'")
