@@ -345,6 +345,68 @@ bool TriMesh::insert(int v, int hint) {
     return where < 0 ? insert_in_face(t, v) : insert_on_edge(t, where, v);
 }
 
+namespace {
+
+enum class Crossings { kFound, kBlocked, kNotLocal };
+
+}  // namespace
+
+// The edges crossed by the open segment a-b, found by walking from a
+// through the triangles the segment passes (each crossing as (triangle,
+// index of the edge), the edge opposite that vertex). kBlocked when a vertex
+// lies on the segment or a constrained edge crosses it; kNotLocal when the
+// walk leaves the mesh (a hole, the domain's border), for the caller to
+// search every triangle instead.
+static Crossings walk_crossings(const TriMesh& m, int a, int b, std::vector<std::pair<int, int>>& out) {
+    out.clear();
+    const double* pa = m.uv(a);
+    const double* pb = m.uv(b);
+    const double l = (pb[0] - pa[0]) * (pb[0] - pa[0]) + (pb[1] - pa[1]) * (pb[1] - pa[1]);
+    auto on_segment = [&](int w) {
+        const double* pw = m.uv(w);
+        const double s = (pw[0] - pa[0]) * (pb[0] - pa[0]) + (pw[1] - pa[1]) * (pb[1] - pa[1]);
+        return s > 0 && s < l;
+    };
+    // The triangle around a through whose opposite edge the segment leaves.
+    int t = TriMesh::kNone, i = -1;
+    for (int r : m.ring(a)) {
+        const auto& x = m.tri(r);
+        const int k = x.v[0] == a ? 0 : x.v[1] == a ? 1 : 2;
+        const int p = x.v[static_cast<size_t>((k + 1) % 3)], q = x.v[static_cast<size_t>((k + 2) % 3)];
+        if (p == b || q == b) {  // a - b is an edge already: nothing crosses it
+            out.clear();
+            return Crossings::kFound;
+        }
+        const int op = orient2d(pa, pb, m.uv(p)), oq = orient2d(pa, pb, m.uv(q));
+        if ((op == 0 && on_segment(p)) || (oq == 0 && on_segment(q))) return Crossings::kBlocked;
+        if (op * oq < 0 && orient2d(m.uv(p), m.uv(q), pa) * orient2d(m.uv(p), m.uv(q), pb) < 0) {
+            t = r;
+            i = k;
+        }
+    }
+    if (t == TriMesh::kNone) return Crossings::kNotLocal;
+    for (int steps = 0; steps <= m.triangle_slots(); ++steps) {
+        const auto& x = m.tri(t);
+        const int p = x.v[static_cast<size_t>((i + 1) % 3)], q = x.v[static_cast<size_t>((i + 2) % 3)];
+        if (m.constrained(p, q)) return Crossings::kBlocked;
+        out.push_back({t, i});
+        const int n = x.nb[static_cast<size_t>(i)];
+        if (n == TriMesh::kNone || !m.alive(n)) return Crossings::kNotLocal;
+        const auto& y = m.tri(n);
+        const int j = y.v[0] != p && y.v[0] != q ? 0 : y.v[1] != p && y.v[1] != q ? 1 : 2;
+        const int r = y.v[static_cast<size_t>(j)];
+        if (r == b) return Crossings::kFound;
+        const int o = orient2d(pa, pb, m.uv(r));
+        if (o == 0) return on_segment(r) ? Crossings::kBlocked : Crossings::kNotLocal;
+        // Leave n through the edge whose ends lie on both sides of the segment.
+        // r on p's side: out through r-q, the edge opposite p; else through p-r.
+        const int drop = o == orient2d(pa, pb, m.uv(p)) ? p : q;
+        t = n;
+        i = y.v[0] == drop ? 0 : y.v[1] == drop ? 1 : 2;
+    }
+    return Crossings::kNotLocal;
+}
+
 bool TriMesh::recover_edge(int a, int b) {
     if (find_edge(a, b) != kNone || find_edge(b, a) != kNone) return true;
     const double* pa = uv(a);
@@ -355,34 +417,40 @@ bool TriMesh::recover_edge(int a, int b) {
         const int o3 = orient2d(uv(p), uv(q), pa), o4 = orient2d(uv(p), uv(q), pb);
         return o1 * o2 < 0 && o3 * o4 < 0;
     };
+    std::vector<std::pair<int, int>> crossing;
     for (int iteration = 0; iteration < 64; ++iteration) {
-        // Collect the crossing edges once per round (a local search near the segment).
-        std::vector<std::pair<int, int>> crossing;
-        bool blocked = false;
-        for (int t = 0; t < triangle_slots(); ++t) {
-            if (!alive(t)) continue;
-            const Tri& x = tris_[static_cast<size_t>(t)];
-            for (int i = 0; i < 3; ++i) {
-                const int p = x.v[static_cast<size_t>((i + 1) % 3)], q = x.v[static_cast<size_t>((i + 2) % 3)];
-                if (p > q && x.nb[static_cast<size_t>(i)] != kNone) continue;  // each interior edge once
-                if (p == a || p == b || q == a || q == b) continue;
-                if (crosses(p, q)) {
-                    if (constrained(p, q)) return false;
-                    crossing.push_back({t, i});
+        // Collect the crossing edges once per round: by walking along the
+        // segment, or over every triangle where the walk cannot.
+        const Crossings walked = walk_crossings(*this, a, b, crossing);
+        if (walked == Crossings::kBlocked) return false;
+        if (walked == Crossings::kNotLocal) {
+            crossing.clear();
+            bool blocked = false;
+            for (int t = 0; t < triangle_slots(); ++t) {
+                if (!alive(t)) continue;
+                const Tri& x = tris_[static_cast<size_t>(t)];
+                for (int i = 0; i < 3; ++i) {
+                    const int p = x.v[static_cast<size_t>((i + 1) % 3)], q = x.v[static_cast<size_t>((i + 2) % 3)];
+                    if (p > q && x.nb[static_cast<size_t>(i)] != kNone) continue;  // each interior edge once
+                    if (p == a || p == b || q == a || q == b) continue;
+                    if (crosses(p, q)) {
+                        if (constrained(p, q)) return false;
+                        crossing.push_back({t, i});
+                    }
+                }
+                // A vertex exactly on the segment blocks it.
+                for (int w : x.v) {
+                    if (w == a || w == b) continue;
+                    if (orient2d(pa, pb, uv(w)) == 0) {
+                        const double* pw = uv(w);
+                        const double s = (pw[0] - pa[0]) * (pb[0] - pa[0]) + (pw[1] - pa[1]) * (pb[1] - pa[1]);
+                        const double l = (pb[0] - pa[0]) * (pb[0] - pa[0]) + (pb[1] - pa[1]) * (pb[1] - pa[1]);
+                        if (s > 0 && s < l) blocked = true;
+                    }
                 }
             }
-            // A vertex exactly on the segment blocks it.
-            for (int w : x.v) {
-                if (w == a || w == b) continue;
-                if (orient2d(pa, pb, uv(w)) == 0) {
-                    const double* pw = uv(w);
-                    const double s = (pw[0] - pa[0]) * (pb[0] - pa[0]) + (pw[1] - pa[1]) * (pb[1] - pa[1]);
-                    const double l = (pb[0] - pa[0]) * (pb[0] - pa[0]) + (pb[1] - pa[1]) * (pb[1] - pa[1]);
-                    if (s > 0 && s < l) blocked = true;
-                }
-            }
+            if (blocked) return false;
         }
-        if (blocked) return false;
         if (crossing.empty()) break;
         bool progress = false;
         for (auto [t, i] : crossing) {
