@@ -27,19 +27,11 @@ class CornerNormals {
 public:
     explicit CornerNormals(size_t vertices) : n_(vertices), state_(vertices, kUnknown) {}
     // Null where the surface is singular or cannot be evaluated.
+    // Vertices past `vertices` are evaluated on every call, not kept.
     const P3* get(const KernelView& k, const FaceMesh& m, int v) {
         const auto i = static_cast<size_t>(v);
-        if (i >= state_.size()) return nullptr;
-        if (state_[i] == kUnknown) {
-            capmesh_surface_eval s{};
-            state_[i] = kSingular;
-            if (CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, m.uv.uv(v), 1, &s))) {
-                const P3 du{s.du[0], s.du[1], s.du[2]}, dv{s.dv[0], s.dv[1], s.dv[2]};
-                const double scale = norm(du) + norm(dv);
-                n_[i] = cross(du, dv);
-                if (norm(n_[i]) > 1e-6 * scale * scale) state_[i] = kRegular;
-            }
-        }
+        if (i >= state_.size()) return evaluate(k, m, v, scratch_) ? &scratch_ : nullptr;
+        if (state_[i] == kUnknown) state_[i] = evaluate(k, m, v, n_[i]) ? kRegular : kSingular;
         return state_[i] == kRegular ? &n_[i] : nullptr;
     }
     void forget(int v) {
@@ -47,7 +39,16 @@ public:
     }
 
 private:
+    static bool evaluate(const KernelView& k, const FaceMesh& m, int v, P3& n) {
+        capmesh_surface_eval s{};
+        if (!CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, m.uv.uv(v), 1, &s))) return false;
+        const P3 du{s.du[0], s.du[1], s.du[2]}, dv{s.dv[0], s.dv[1], s.dv[2]};
+        const double scale = norm(du) + norm(dv);
+        n = cross(du, dv);
+        return norm(n) > 1e-6 * scale * scale;
+    }
     enum : char { kUnknown, kRegular, kSingular };
+    P3 scratch_{};
     std::vector<P3> n_;
     std::vector<char> state_;
 };
@@ -74,8 +75,8 @@ bool agrees(const KernelView& k, const FaceMesh& m, int a, int b, int c, CornerN
 }  // namespace
 
 bool agrees_with_surface(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
-    CornerNormals corners(static_cast<size_t>(m.uv.vertex_count()));
-    return agrees(k, m, a, b, c, corners);
+    CornerNormals uncached(0);
+    return agrees(k, m, a, b, c, uncached);
 }
 
 bool agrees_at_closest_point(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
