@@ -378,7 +378,7 @@ add_test(NAME cli_log_file COMMAND sh -c
   "rm -f '${CMAKE_BINARY_DIR}/tests/capmesh.log' && $<TARGET_FILE:capmesh> -v --log-file '${CMAKE_BINARY_DIR}/tests/capmesh.log' plugins > /dev/null && grep -q 'scanning plugin folder' '${CMAKE_BINARY_DIR}/tests/capmesh.log'")
 set_tests_properties(cli_log_file PROPERTIES LABELS "smoke;cli")
 add_test(NAME mesh_interrupted_cleanly COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/cmake/interrupt.sh"
-  $<TARGET_FILE:capmesh> "${_models}/sphere.json" "${CMAKE_BINARY_DIR}/tests/interrupted.msh")
+  $<TARGET_FILE:capmesh> "${_models}/sphere.json" "${CMAKE_BINARY_DIR}/tests/interrupted.msh" 0.03)
 set_tests_properties(mesh_interrupted_cleanly PROPERTIES LABELS "cli")
 add_cli_test(mesh_quiet_when_not_a_terminal ARGS mesh "${_models}/sphere.json" -o "${CMAKE_BINARY_DIR}/tests/sphere_quiet.msh"
   STDERR "^$")
@@ -386,7 +386,7 @@ find_program(SCRIPT_EXECUTABLE script)
 if(SCRIPT_EXECUTABLE)
   # The same run inside a pseudo-terminal draws the progress bar.
   add_test(NAME mesh_progress_bar_on_a_terminal
-    COMMAND "${SCRIPT_EXECUTABLE}" -qec "$<TARGET_FILE:capmesh> mesh ${_models}/sphere.json -o ${CMAKE_BINARY_DIR}/tests/sphere_pty.msh" /dev/null)
+    COMMAND "${SCRIPT_EXECUTABLE}" -qec "$<TARGET_FILE:capmesh> mesh ${_models}/sphere.json --size 0.03 -o ${CMAKE_BINARY_DIR}/tests/sphere_pty.msh" /dev/null)
   set_tests_properties(mesh_progress_bar_on_a_terminal PROPERTIES LABELS "cli"
     PASS_REGULAR_EXPRESSION "meshing faces +[0-9]+% \\[#")
 endif()
