@@ -30,8 +30,12 @@ FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& siz
     for (int v = 0; v < fm.uv.vertex_count(); ++v)
         if (fm.uv.vertex_triangle(v) != TriMesh::kNone) f.grid.add(v, f.p(v));
     if (layers.enabled) f.stats.singular = build_singular_layers(f, boundary_edges, layers.max_layers);
-    const int limit = 20 * fm.uv.vertex_count() + 100000;
-    for (int iteration = 0; !f.queue.empty() && iteration < limit; ++iteration) {
+    // A guard against a front that never closes, not a budget: it grows with
+    // the points the front places (a fixed cap from the boundary's vertex
+    // count stopped fronts of 10^5 triangles half-way and left the rest to
+    // the background mesh). Every step closes an edge or postpones one, at
+    // most three times, and the points are kept apart by the size field.
+    for (long iteration = 0; !f.queue.empty() && iteration < 20L * fm.uv.vertex_count() + 100000; ++iteration) {
         const FrontEdge fe = f.queue.top();
         f.queue.pop();
         if (!f.edges.count({fe.a, fe.b})) continue;  // already closed
