@@ -72,13 +72,18 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
         a = std::min(a, c.angle_deg);
         q.sharpest_corner_deg = std::min(q.sharpest_corner_deg, c.angle_deg);
     }
-    struct EdgeUse {
-        int forward = 0, backward = 0;
-        int face = -1;  // a face using it (for per-face band shares)
-        int second_face = -1;
+    // Edge uses and (face, node) pairs as flat vectors, sorted afterwards: a
+    // map of edges cost about 100 bytes per triangle, the largest share of
+    // the host's peak memory on a mesh of 10^6 triangles.
+    struct HalfEdge {
+        uint64_t key;     // smaller node << 32 | larger node
+        int32_t face;
+        int32_t forward;  // 1 when the triangle runs smaller -> larger
     };
-    std::map<int, std::set<int64_t>> face_nodes;
-    std::map<std::pair<int64_t, int64_t>, EdgeUse> uses;
+    std::vector<HalfEdge> half_edges;
+    half_edges.reserve(3 * m.triangles.size());
+    std::vector<std::pair<int32_t, uint32_t>> face_node_pairs;
+    face_node_pairs.reserve(3 * m.triangles.size());
     std::vector<double> all;
     std::map<int, std::vector<double>> per_face;
     all.reserve(m.triangles.size());
@@ -113,14 +118,14 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
         all.push_back(g);
         per_face[t.face].push_back(g);
         for (int e = 0; e < 3; ++e) {
-            const int64_t x = t.nodes[e], y = t.nodes[(e + 1) % 3];
-            EdgeUse& u = uses[{std::min(x, y), std::max(x, y)}];
-            (x < y ? u.forward : u.backward)++;
-            if (u.face < 0) u.face = t.face;
-            else if (u.face != t.face) u.second_face = t.face;
-            face_nodes[t.face].insert(x);
+            const auto x = static_cast<uint64_t>(t.nodes[e]), y = static_cast<uint64_t>(t.nodes[(e + 1) % 3]);
+            half_edges.push_back({std::min(x, y) << 32 | std::max(x, y), t.face, x < y ? 1 : 0});
+            face_node_pairs.push_back({t.face, static_cast<uint32_t>(x)});
         }
     }
+    std::sort(half_edges.begin(), half_edges.end(), [](const HalfEdge& a, const HalfEdge& b) { return a.key < b.key; });
+    std::sort(face_node_pairs.begin(), face_node_pairs.end());
+    face_node_pairs.erase(std::unique(face_node_pairs.begin(), face_node_pairs.end()), face_node_pairs.end());
     finish(q, all);
     for (auto& [face, gammas] : per_face) finish(q.faces[face], gammas);
     // Segments of the model's free edges (one face, not degenerate): the
@@ -142,7 +147,22 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
     size_t in_band = 0, in_band_global = 0;
     std::map<int, std::pair<size_t, size_t>> face_band;  // in band, edges
     const double lo = 1 / std::sqrt(2.0), hi = std::sqrt(2.0);
-    for (const auto& [edge, u] : uses) {
+    size_t edge_count = 0;
+    for (size_t i = 0; i < half_edges.size();) {
+        size_t j = i;
+        struct {
+            int forward = 0, backward = 0;
+            int face = -1, second_face = -1;  // faces using it (for per-face band shares)
+        } u;
+        for (; j < half_edges.size() && half_edges[j].key == half_edges[i].key; ++j) {
+            (half_edges[j].forward ? u.forward : u.backward)++;
+            if (u.face < 0) u.face = half_edges[j].face;
+            else if (u.face != half_edges[j].face) u.second_face = half_edges[j].face;
+        }
+        const std::pair<int64_t, int64_t> edge{static_cast<int64_t>(half_edges[i].key >> 32),
+                                               static_cast<int64_t>(half_edges[i].key & 0xffffffffu)};
+        i = j;
+        ++edge_count;
         const int n = u.forward + u.backward;
         q.open_edges += n == 1;
         const bool beside_missing_face = n == 1 && missing_face_segments.count(edge);
@@ -163,9 +183,9 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
             }
         in_band_global += length >= lo * h && length <= hi * h;
     }
-    q.edges = uses.size();
+    q.edges = edge_count;
+    for (const auto& [f, node] : face_node_pairs) ++q.faces[f].nodes;
     for (auto& [f, s] : q.faces) {
-        s.nodes = face_nodes[f].size();
         const auto& b = face_band[f];
         s.band_share = b.second ? static_cast<double>(b.first) / static_cast<double>(b.second) : 0;
     }
