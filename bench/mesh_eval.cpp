@@ -120,23 +120,19 @@ MeshMeasures measure_mesh(const SurfaceMesh& m, double h, const capmesh_kernel* 
             continue;
         }
         size_t against = 0;
-        double seed[2] = {0, 0};
-        bool have_seed = false;
         for (size_t i : list) {
             const auto& t = m.triangles[i];
             const P3 &a = m.nodes[t[0]], &b = m.nodes[t[1]], &c = m.nodes[t[2]];
             const P3 centre = centroid(i);
             const P3 n = cross(sub(b, a), sub(c, a));
-            const double span = std::max({norm(sub(b, a)), norm(sub(c, b)), norm(sub(a, c))});
+            // Unseeded: the true closest point. A seed from the previous
+            // triangle lands on the wrong sheet of a thin part (the blade's
+            // tip) and would count good triangles as inverted.
             capmesh_face_projection pr{};
-            // The previous triangle's point is a good seed; a seed that lands
-            // farther than the triangle's own size is retried without one.
-            bool ok = CAPMESH_SUCCEEDED(K->project_face(model, face, centre.data(), have_seed ? seed : nullptr, &pr));
-            if (!ok || (have_seed && pr.distance > span))
-                ok = CAPMESH_SUCCEEDED(K->project_face(model, face, centre.data(), nullptr, &pr));
             double normal[3];
-            if (!ok || !CAPMESH_SUCCEEDED(K->face_normal(model, face, pr.uv, normal))) continue;
-            seed[0] = pr.uv[0], seed[1] = pr.uv[1], have_seed = true;
+            if (!CAPMESH_SUCCEEDED(K->project_face(model, face, centre.data(), nullptr, &pr)) ||
+                !CAPMESH_SUCCEEDED(K->face_normal(model, face, pr.uv, normal)))
+                continue;
             against += dot(n, P3{normal[0], normal[1], normal[2]}) <= 0;
         }
         // A surface meshed the other way round as a whole is an orientation
