@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <thread>
 
 namespace capmesh::host {
 
@@ -61,7 +62,36 @@ bool triangle_inverted(const MeshData& m, const capmesh_kernel& K, const capmesh
     return n[0] * normal[0] + n[1] * normal[1] + n[2] * normal[2] <= 0;
 }
 
-MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_model* model, double h) {
+namespace {
+
+// Per triangle: inverted against the surface? The projections are most of
+// the measure's time, and independent.
+std::vector<char> inversion_flags(const MeshData& m, const capmesh_kernel& K, const capmesh_model* model, int threads) {
+    std::vector<char> inverted(m.triangles.size(), 0);
+    auto run = [&](size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+            const auto& t = m.triangles[i];
+            inverted[i] = triangle_inverted(m, K, model, t, point(m, t.nodes[0]), point(m, t.nodes[1]), point(m, t.nodes[2]));
+        }
+    };
+    const size_t n = m.triangles.size();
+    const size_t workers = K.thread_safety == CAPMESH_THREAD_CONCURRENT_QUERIES
+                               ? std::min<size_t>(static_cast<size_t>(std::max(threads, 1)), n / 1000 + 1)
+                               : 1;
+    if (workers <= 1) {
+        run(0, n);
+        return inverted;
+    }
+    std::vector<std::thread> pool;
+    for (size_t w = 0; w < workers; ++w) pool.emplace_back(run, n * w / workers, n * (w + 1) / workers);
+    for (auto& t : pool) t.join();
+    return inverted;
+}
+
+}  // namespace
+
+MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_model* model, double h, int threads) {
+    const std::vector<char> inverted = inversion_flags(m, K, model, threads);
     MeshQuality q;
     q.triangles = m.triangles.size();
     q.nodes = m.nodes.size();
@@ -87,12 +117,13 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
     std::vector<double> all;
     std::map<int, std::vector<double>> per_face;
     all.reserve(m.triangles.size());
-    for (const auto& t : m.triangles) {
+    for (size_t ti = 0; ti < m.triangles.size(); ++ti) {
+        const auto& t = m.triangles[ti];
         const P3 p[3] = {point(m, t.nodes[0]), point(m, t.nodes[1]), point(m, t.nodes[2])};
         const double g = mesher::gamma_quality(p[0], p[1], p[2]);
         QualityStats& f = q.faces[t.face];
         ++f.triangles;
-        const bool inv = triangle_inverted(m, K, model, t, p[0], p[1], p[2]);
+        const bool inv = inverted[ti] != 0;
         bool small = false, forced = true;
         for (int c = 0; c < 3; ++c) {
             const double a = angle_at(p[c], p[(c + 1) % 3], p[(c + 2) % 3]);

@@ -43,8 +43,11 @@ struct MeshQuality : QualityStats {
 };
 
 // `h` is the global target size (for band_share_global, and band_share when
-// the mesh carries no node sizes).
-MeshQuality measure(const MeshData& mesh, const capmesh_kernel& kernel, const capmesh_model* model, double h);
+// the mesh carries no node sizes). With `threads` > 1 and a kernel that
+// allows concurrent queries, the per-triangle inversion checks run on that
+// many threads; the result is the same.
+MeshQuality measure(const MeshData& mesh, const capmesh_kernel& kernel, const capmesh_model* model, double h,
+                    int threads = 1);
 
 // Whether triangle t (corners a, b, c) faces against the surface normal at
 // the surface point closest to its centroid.

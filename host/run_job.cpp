@@ -135,7 +135,7 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
     }
     out.counts = {view.count(CAPMESH_VERTEX), view.count(CAPMESH_EDGE), view.count(CAPMESH_FACE)};
     for (int f = 0; f < out.counts.faces; ++f) out.face_names.push_back(view.name(CAPMESH_FACE, f));
-    const MeshQuality q = measure(data, model->k(), model->model(), h);
+    const MeshQuality q = measure(data, model->k(), model->model(), h, std::max(1, r.threads));
     RunInfo info;
     info.model = r.model;
     info.kernel = model->plugin().descriptor->id;
