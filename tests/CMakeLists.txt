@@ -366,6 +366,11 @@ add_test(NAME mesh_isolate_crash COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/cmake/i
   "${CMAKE_BINARY_DIR}/tests/isolate")
 set_tests_properties(mesh_partial_failure mesh_isolate_crash PROPERTIES LABELS "smoke;cli;reliability")
 
+# ---- threads: the same mesh and report ------------------------------------------
+add_test(NAME mesh_report_independent_of_threads COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/cmake/threads_report.py"
+  $<TARGET_FILE:capmesh> "${_models}/fighter.json" "${CMAKE_BINARY_DIR}/tests/threads")
+set_tests_properties(mesh_report_independent_of_threads PROPERTIES LABELS "smoke;cli;threads")
+
 # ---- the benchmark's tools ---------------------------------------------------
 if(CAPMESH_WITH_OCC)
   add_test(NAME bench_tools COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/cmake/bench_tools.sh"
