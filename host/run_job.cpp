@@ -218,7 +218,10 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServi
     if (outcome.exit_code != kExitOk && outcome.exit_code != kExitDegraded) return outcome.exit_code;
     MeshOutput output{outcome.mesh, outcome.counts, outcome.face_names};
     try {
-        for (const auto& out : r.outputs) write_file_atomically(out.path, render_mesh(output, out.format));
+        for (const auto& out : r.outputs)
+            write_file_atomically(out.path, [&](const std::function<void(std::string_view)>& write) {
+                stream_mesh(output, out.format, write);
+            });
         if (!r.report.empty()) write_file_atomically(r.report, outcome.report_text);
         for (const auto& p : r.pictures) write_file_atomically(p, render_picture(outcome.mesh, p));
     } catch (const std::exception& e) {

@@ -6,13 +6,21 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <string>
+#include <string_view>
 
 namespace capmesh::host {
 
 class RecordWriter {
 public:
-    RecordWriter(std::string& out, bool binary) : out_(out), binary_(binary) {}
+    // Where full chunks go when the output is streamed (to a file) rather
+    // than kept whole in `out`: a mesh of 10^6 triangles is about 70 MB of
+    // ASCII MSH, and growing one string to that size briefly held 1.5 times
+    // as much again.
+    using Sink = std::function<void(std::string_view)>;
+
+    RecordWriter(std::string& out, bool binary, Sink sink = {}) : out_(out), binary_(binary), sink_(std::move(sink)) {}
     bool binary() const { return binary_; }
 
     RecordWriter& size(std::uint64_t v) { return binary_ ? raw(v) : text(std::to_string(v)); }
@@ -27,14 +35,24 @@ public:
     RecordWriter& u16(std::uint16_t v) { return binary_ ? raw(v) : text(std::to_string(v)); }
     // Ends a record: a newline in text mode, nothing in binary mode.
     void end() {
-        if (binary_) return;
-        if (!out_.empty() && out_.back() == ' ') out_.back() = '\n';
-        else out_ += '\n';
+        if (!binary_) {
+            if (!out_.empty() && out_.back() == ' ') out_.back() = '\n';
+            else out_ += '\n';
+        }
+        maybe_flush();
     }
     // A line of text in either mode (section markers).
     void line(const std::string& s) {
         out_ += s;
         out_ += '\n';
+        maybe_flush();
+    }
+    // Hands what is left to the sink (nothing without one).
+    void flush() {
+        if (sink_ && !out_.empty()) {
+            sink_(out_);
+            out_.clear();
+        }
     }
 
 private:
@@ -50,8 +68,13 @@ private:
         out_ += ' ';
         return *this;
     }
+    // Only at record ends: end() may still turn the last ' ' into '\n'.
+    void maybe_flush() {
+        if (sink_ && out_.size() >= (1u << 20)) flush();
+    }
     std::string& out_;
     bool binary_;
+    Sink sink_;
 };
 
 }  // namespace capmesh::host

@@ -63,4 +63,12 @@ std::string render_mesh(const MeshOutput& o, MeshFormat format) {
     return {};
 }
 
+void stream_mesh(const MeshOutput& o, MeshFormat format, const std::function<void(std::string_view)>& write) {
+    if (format == MeshFormat::msh41 || format == MeshFormat::msh41_binary) {
+        stream_msh41(o, format == MeshFormat::msh41_binary, write);
+        return;
+    }
+    write(render_mesh(o, format));
+}
+
 }  // namespace capmesh::host

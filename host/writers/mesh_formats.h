@@ -4,6 +4,7 @@
 
 #include "mesh_output.h"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -21,5 +22,7 @@ const char* format_name(MeshFormat format);
 std::string format_names();
 
 std::string render_mesh(const MeshOutput& output, MeshFormat format);
+// The same, in pieces of about 1 MB where the writer can (MSH 4.1), else whole.
+void stream_mesh(const MeshOutput& output, MeshFormat format, const std::function<void(std::string_view)>& write);
 
 }  // namespace capmesh::host

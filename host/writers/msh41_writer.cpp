@@ -21,10 +21,11 @@ int dim_of(capmesh_kind kind) { return kind == CAPMESH_VERTEX ? 0 : kind == CAPM
 
 }  // namespace
 
-std::string write_msh41(const MeshOutput& o, bool binary) {
+namespace {
+
+void emit_msh41(const MeshOutput& o, bool binary, std::string& text, const RecordWriter::Sink& sink) {
     const MeshData& m = o.mesh;
-    std::string text;
-    RecordWriter w(text, binary);
+    RecordWriter w(text, binary, sink);
     w.line("$MeshFormat");
     w.line(binary ? "4.1 1 8" : "4.1 0 8");
     if (binary) {
@@ -127,7 +128,20 @@ std::string write_msh41(const MeshOutput& o, bool binary) {
     }
     if (binary) text += '\n';
     w.line("$EndElements");
+    w.flush();
+}
+
+}  // namespace
+
+std::string write_msh41(const MeshOutput& o, bool binary) {
+    std::string text;
+    emit_msh41(o, binary, text, {});
     return text;
+}
+
+void stream_msh41(const MeshOutput& o, bool binary, const RecordWriter::Sink& sink) {
+    std::string buffer;
+    emit_msh41(o, binary, buffer, sink);
 }
 
 }  // namespace capmesh::host

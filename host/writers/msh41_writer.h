@@ -5,6 +5,7 @@
 // index + 1).
 #pragma once
 
+#include "binary_text.h"
 #include "mesh_output.h"
 
 #include <string>
@@ -12,5 +13,7 @@
 namespace capmesh::host {
 
 std::string write_msh41(const MeshOutput& output, bool binary);
+// The same, handed to `sink` in chunks of about 1 MB.
+void stream_msh41(const MeshOutput& output, bool binary, const RecordWriter::Sink& sink);
 
 }  // namespace capmesh::host
