@@ -69,7 +69,12 @@ struct Front {
     const SizeField& sizes;
     const Gradation& gradation;
     std::set<std::pair<int, int>> edges;  // directed front edges, unmeshed region on the left
-    std::set<std::array<int, 3>> frozen;  // built triangles, by sorted vertices
+    // Built triangles: per triangle slot, its sorted vertices (-1s when not
+    // built). A built triangle's three edges are constrained, so nothing
+    // swaps, splits or moves it while the front runs; the vertices are kept
+    // to tell a slot reused by another triangle. (A set of vertex triples
+    // cost about 48 bytes and a tree search per triangle.)
+    std::vector<std::array<int, 3>> frozen;
     std::set<std::pair<int, int>> boundary;
     VertexGrid grid;
     std::priority_queue<FrontEdge, std::vector<FrontEdge>, std::greater<>> queue;
@@ -95,8 +100,13 @@ struct Front {
     }
 
     bool is_frozen(int t) const {
+        if (t < 0 || static_cast<size_t>(t) >= frozen.size()) return false;
         const auto& x = fm.uv.tri(t);
-        return frozen.count(sorted(x.v[0], x.v[1], x.v[2])) != 0;
+        return frozen[static_cast<size_t>(t)] == sorted(x.v[0], x.v[1], x.v[2]);
+    }
+    void freeze(int t, int a, int b, int c) {
+        if (static_cast<size_t>(t) >= frozen.size()) frozen.resize(static_cast<size_t>(t) + 1, {-1, -1, -1});
+        frozen[static_cast<size_t>(t)] = sorted(a, b, c);
     }
 
     int add_point(const double uv[2], const double xyz[3]) {
@@ -122,7 +132,7 @@ struct Front {
         // (the uv sliver along a collapsed side): nothing to orient.
         const bool collapsed = dist(a, b) == 0 || dist(b, c) == 0 || dist(c, a) == 0;
         if (collapsed ? !allow_collapsed : !agrees_with_surface(k, fm, a, b, c)) return false;
-        frozen.insert(sorted(a, b, c));
+        freeze(t, a, b, c);
         edges.erase({a, b});
         // The new triangle's other edges: close the front where it already
         // runs the other way, otherwise advance it (but never along a
