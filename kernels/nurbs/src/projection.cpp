@@ -112,24 +112,33 @@ SurfaceProjection project_to_surface(const NurbsSurface& s, const Vec3& q, const
         const size_t starts = std::min<size_t>(6, grid.size());
         std::partial_sort(grid.begin(), grid.begin() + static_cast<long>(starts), grid.end(),
                           [](const Candidate& a, const Candidate& b) { return a.f < b.f; });
+        std::vector<Candidate> ends;
         for (size_t i = 0; i < starts; ++i) {
             const Candidate c = descend(s, q, grid[i].u, grid[i].v, keeper, scale);
+            ends.push_back(c);
             if (c.f < best.f) best = c;
         }
-        // Subdivision: a finer local grid around the best point, then descend again.
+        // Subdivision: a finer local grid around the best ends, then descend
+        // again. Around the best three, not the best one only: for a point far
+        // from the surface f is nearly flat and the descents stop in shallow
+        // local minima that differ in the fifth digit.
         if (!(best.f <= on_surface)) {
+            std::sort(ends.begin(), ends.end(), [](const Candidate& a, const Candidate& b) { return a.f < b.f; });
             const double hu = (box.u1 - box.u0) / static_cast<double>(us.size()),
                          hv = (box.v1 - box.v0) / static_cast<double>(vs.size());
-            Candidate local = best;
-            for (int i = -8; i <= 8; ++i)
-                for (int j = -8; j <= 8; ++j) {
-                    double u = best.u + hu * i / 8.0, v = best.v + hv * j / 8.0;
-                    keeper.apply(u, v);
-                    const double f = half_sq(s.point(u, v), q);
-                    if (f < local.f) local = {u, v, f};
-                }
-            const Candidate c = descend(s, q, local.u, local.v, keeper, scale);
-            if (c.f < best.f) best = c;
+            for (size_t e = 0; e < std::min<size_t>(3, ends.size()); ++e) {
+                const Candidate centre = ends[e];
+                Candidate local = centre;
+                for (int i = -8; i <= 8; ++i)
+                    for (int j = -8; j <= 8; ++j) {
+                        double u = centre.u + hu * i / 8.0, v = centre.v + hv * j / 8.0;
+                        keeper.apply(u, v);
+                        const double f = half_sq(s.point(u, v), q);
+                        if (f < local.f) local = {u, v, f};
+                    }
+                const Candidate c = descend(s, q, local.u, local.v, keeper, scale);
+                if (c.f < best.f) best = c;
+            }
         }
         // The box corners themselves: the samples stay inside, and a descent
         // towards a corner where a side collapses (the tip of a three-sided
