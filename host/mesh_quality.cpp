@@ -5,7 +5,9 @@
 #include "quality.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -95,11 +97,21 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
     MeshQuality q;
     q.triangles = m.triangles.size();
     q.nodes = m.nodes.size();
-    // Sharp corners of the model, by (face, vertex).
+    // Sharp corners of the model, by (face, vertex): the best angle a mesh
+    // can keep there. Where two faces meet at a vertex between the same two
+    // edges (the skins of a wing at its tip), one of them must split its
+    // corner, or both would join the same two nodes and pinch the mesh: half
+    // the corner is then the best.
+    const auto corners = mesher::face_corners(capmesh::KernelView(K, model));
+    std::map<std::array<int, 3>, int> faces_at;  // (vertex, edges) -> faces
+    auto corner_key = [](const mesher::FaceCorner& c) {
+        return std::array<int, 3>{c.vertex, std::min(c.edge_in, c.edge_out), std::max(c.edge_in, c.edge_out)};
+    };
+    for (const auto& c : corners) ++faces_at[corner_key(c)];
     std::map<std::pair<int, int>, double> corner;
-    for (const auto& c : mesher::face_corners(capmesh::KernelView(K, model))) {
+    for (const auto& c : corners) {
         auto& a = corner.try_emplace({c.face, c.vertex}, 360).first->second;
-        a = std::min(a, c.angle_deg);
+        a = std::min(a, faces_at[corner_key(c)] > 1 ? c.angle_deg / 2 : c.angle_deg);
         q.sharpest_corner_deg = std::min(q.sharpest_corner_deg, c.angle_deg);
     }
     // Edge uses and (face, node) pairs as flat vectors, sorted afterwards: a

@@ -2,6 +2,7 @@
 
 #include "quality.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace capmesh::mesher {
@@ -27,6 +28,19 @@ bool end_direction(const KernelView& k, int coedge, bool at_start, P3& direction
     return norm(direction) > 0 && norm(normal) > 1e-9 * scale;
 }
 
+// The 3D tangent of the coedge's edge curve at the coedge's start or end,
+// along the loop. Used where the surface gives no tangent plane.
+bool curve_direction(const KernelView& k, int coedge, bool at_start, P3& direction) {
+    const auto ci = k.coedge(coedge);
+    const auto ei = k.edge(ci.edge);
+    const bool low = (ci.sense > 0) == at_start;
+    capmesh_curve_eval c{};
+    if (!CAPMESH_SUCCEEDED(k.kernel().eval_edge(k.model(), ci.edge, low ? ei.t_range[0] : ei.t_range[1], 1, &c)))
+        return false;
+    direction = {ci.sense * c.d1[0], ci.sense * c.d1[1], ci.sense * c.d1[2]};
+    return norm(direction) > 0;
+}
+
 }  // namespace
 
 std::vector<FaceCorner> face_corners(const KernelView& k) {
@@ -36,19 +50,40 @@ std::vector<FaceCorner> face_corners(const KernelView& k) {
         for (int l : k.adjacent(CAPMESH_FACE, f, CAPMESH_LOOP)) {
             const auto coedges = k.adjacent(CAPMESH_LOOP, l, CAPMESH_COEDGE);
             const size_t n = coedges.size();
+            if (n < 2) continue;
+            auto degenerate = [&](size_t i) { return k.edge(k.coedge(coedges[i % n]).edge).degenerate; };
             for (size_t i = 0; i < n; ++i) {
-                const int in = coedges[i], next = coedges[(i + 1) % n];
-                if (n < 2 || k.edge(k.coedge(in).edge).degenerate || k.edge(k.coedge(next).edge).degenerate) continue;
-                P3 d_in, d_out, n_in, n_out;
-                if (!end_direction(k, in, false, d_in, n_in) || !end_direction(k, next, true, d_out, n_out)) continue;
-                const P3 nrm = n_out;
-                const double turn = std::atan2(dot(nrm, cross(d_in, d_out)) / norm(nrm), dot(d_in, d_out));
+                if (degenerate(i)) continue;
+                // The next coedge with a curve; the ones skipped collapse to
+                // a point of the face (a wing tip, a pole).
+                size_t j = i + 1;
+                while (j < i + n && degenerate(j)) ++j;
+                if (j == i + n) continue;
+                const int in = coedges[i], next = coedges[j % n];
                 const auto ci = k.coedge(next);
                 const auto ei = k.edge(ci.edge);
                 FaceCorner c;
                 c.face = f;
                 c.vertex = ci.sense > 0 ? ei.start_vertex : ei.end_vertex;
-                c.angle_deg = (pi - turn) * 180 / pi;
+                c.edge_in = k.coedge(in).edge;
+                c.edge_out = ci.edge;
+                c.across_collapsed_side = j > i + 1;
+                // A seam running into a pole or an apex and back out is no corner.
+                if (c.edge_in == c.edge_out) continue;
+                P3 d_in, d_out, n_in, n_out;
+                if (!c.across_collapsed_side && end_direction(k, in, false, d_in, n_in) &&
+                    end_direction(k, next, true, d_out, n_out)) {
+                    const P3 nrm = n_out;
+                    const double turn = std::atan2(dot(nrm, cross(d_in, d_out)) / norm(nrm), dot(d_in, d_out));
+                    c.angle_deg = (pi - turn) * 180 / pi;
+                } else if (curve_direction(k, in, false, d_in) && curve_direction(k, next, true, d_out)) {
+                    // No tangent plane at the corner: the angle between the
+                    // two curves, taken as convex.
+                    const double cosine = -dot(d_in, d_out) / (norm(d_in) * norm(d_out));
+                    c.angle_deg = std::acos(std::clamp(cosine, -1.0, 1.0)) * 180 / pi;
+                } else {
+                    continue;
+                }
                 out.push_back(c);
             }
         }

@@ -15,11 +15,14 @@ struct FaceCorner {
     int face = -1;
     int vertex = -1;
     double angle_deg = 180;  // interior angle, in (0, 360)
+    int edge_in = -1, edge_out = -1;     // the model edges meeting there, along the loop
+    bool across_collapsed_side = false;  // degenerate edges lie between them
 };
 
-// Every corner between two consecutive non-degenerate coedges of a loop
-// (corners next to a degenerate edge, and corners where the surface's first
-// derivatives vanish, are left out: they have no tangent-plane angle).
+// Every corner between two consecutive non-degenerate coedges of a loop,
+// degenerate coedges between them skipped. Where the surface has no tangent
+// plane (across a collapsed side, or where its first derivatives vanish) the
+// angle is the one between the two edge curves, taken as convex.
 std::vector<FaceCorner> face_corners(const KernelView& k);
 
 }  // namespace capmesh::mesher
