@@ -20,6 +20,7 @@ add_library(capmesh_mesher STATIC
   advancing_front.cpp
   singular_layers.cpp
   singular_layer_builder.cpp
+  shared_chords.cpp
   surface_mesher.cpp)
 target_include_directories(capmesh_mesher PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

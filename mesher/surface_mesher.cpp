@@ -7,6 +7,7 @@
 #include "mesh_checker.h"
 #include "optimize_3d.h"
 #include "quality.h"
+#include "shared_chords.h"
 
 #include <atomic>
 #include <chrono>
@@ -232,6 +233,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
         }
         out.faces.push_back(r.result);
     }
+    split_shared_chords(k, out);
     if (cb.progress) cb.progress(1.0, "done");
     return out;
 }
