@@ -28,17 +28,27 @@ bool end_direction(const KernelView& k, int coedge, bool at_start, P3& direction
     return norm(direction) > 0 && norm(normal) > 1e-9 * scale;
 }
 
-// The 3D tangent of the coedge's edge curve at the coedge's start or end,
-// along the loop. Used where the surface gives no tangent plane.
+// The direction of the coedge's edge curve at the coedge's start or end,
+// along the loop, from a short secant: used where the surface gives no
+// tangent plane, and there the curve's own derivative may vanish as well (a
+// curve with collapsed control points at a wing's leading edge).
 bool curve_direction(const KernelView& k, int coedge, bool at_start, P3& direction) {
     const auto ci = k.coedge(coedge);
     const auto ei = k.edge(ci.edge);
     const bool low = (ci.sense > 0) == at_start;
-    capmesh_curve_eval c{};
-    if (!CAPMESH_SUCCEEDED(k.kernel().eval_edge(k.model(), ci.edge, low ? ei.t_range[0] : ei.t_range[1], 1, &c)))
-        return false;
-    direction = {ci.sense * c.d1[0], ci.sense * c.d1[1], ci.sense * c.d1[2]};
-    return norm(direction) > 0;
+    const double t_end = low ? ei.t_range[0] : ei.t_range[1], span = ei.t_range[1] - ei.t_range[0];
+    capmesh_curve_eval end{}, inner{};
+    if (!CAPMESH_SUCCEEDED(k.kernel().eval_edge(k.model(), ci.edge, t_end, 0, &end))) return false;
+    for (double step = 1e-6; step <= 1e-2; step *= 10) {
+        const double t = low ? t_end + step * span : t_end - step * span;
+        if (!CAPMESH_SUCCEEDED(k.kernel().eval_edge(k.model(), ci.edge, t, 0, &inner))) return false;
+        const P3 secant = sub(P3{inner.p[0], inner.p[1], inner.p[2]}, P3{end.p[0], end.p[1], end.p[2]});
+        if (norm(secant) == 0) continue;
+        // Along the loop: leaving the start, arriving at the end.
+        direction = at_start ? secant : P3{-secant[0], -secant[1], -secant[2]};
+        return true;
+    }
+    return false;
 }
 
 }  // namespace
