@@ -1,5 +1,7 @@
 #include "edge_discretization.h"
 
+#include "corner_angles.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -41,6 +43,100 @@ double edge_point_size(const KernelView& k, const SizeField& sizes, int edge, do
 
 namespace {
 
+// A face corner sharper than kSharpWedgeDeg, seen from one of its two edges.
+// Across a wedge of angle a, at arc length d from its apex, the face is
+// w = 2 sin(a / 2) d wide: with segments of the global size there, every
+// triangle in the wedge is as thin as the wedge. Graded as w grows, only the
+// apex triangle keeps the corner's angle (see grade_into_wedges).
+struct WedgeEnd {
+    bool at_start = false;  // the apex is the edge's start vertex
+    double width_per_length = 0;  // 2 sin(a / 2)
+};
+constexpr double kSharpWedgeDeg = 40;
+// Below this, a corner is a cusp: no grading resolves it.
+constexpr double kCuspDeg = 1;
+
+double edge_length(const KernelView& k, int e) {
+    const auto ei = k.edge(e);
+    double length = 0;
+    std::array<double, 3> previous{};
+    for (int i = 0; i <= 32; ++i) {
+        capmesh_curve_eval c{};
+        k.kernel().eval_edge(k.model(), e, ei.t_range[0] + (ei.t_range[1] - ei.t_range[0]) * i / 32.0, 0, &c);
+        if (i > 0)
+            length += std::sqrt(std::pow(c.p[0] - previous[0], 2) + std::pow(c.p[1] - previous[1], 2) +
+                                std::pow(c.p[2] - previous[2], 2));
+        previous = {c.p[0], c.p[1], c.p[2]};
+    }
+    return length;
+}
+
+std::vector<std::vector<WedgeEnd>> sharp_wedge_ends(const KernelView& k, int edge_count, double h) {
+    std::vector<std::vector<WedgeEnd>> out(static_cast<size_t>(edge_count));
+    const double pi = std::acos(-1.0);
+    const auto corners = face_corners(k);
+    auto same_edges = [](const FaceCorner& x, const FaceCorner& y) {
+        return x.vertex == y.vertex && std::minmax(x.edge_in, x.edge_out) == std::minmax(y.edge_in, y.edge_out);
+    };
+    for (const FaceCorner& c : corners) {
+        if (!(c.angle_deg < kSharpWedgeDeg && c.angle_deg >= kCuspDeg)) continue;
+        // A corner two faces share between the same two edges (a knife-edge
+        // wing tip, both skins) is left alone: there the skins nearly touch,
+        // and graded rows squeezed into both fold the front.
+        int sharing = 0;
+        for (const FaceCorner& o : corners) sharing += same_edges(c, o);
+        if (sharing > 1) continue;
+        // A wedge shorter than the size holds a few triangles whatever is
+        // done; grading it would only refine the faces beside it (a blade's
+        // tip cap, whose blade then meshed worse).
+        if (c.edge_in < 0 || c.edge_out < 0 || c.edge_in >= edge_count || c.edge_out >= edge_count ||
+            edge_length(k, c.edge_in) < h || edge_length(k, c.edge_out) < h)
+            continue;
+        const double w = 2 * std::sin(c.angle_deg * pi / 360);
+        for (int e : {c.edge_in, c.edge_out}) {
+            if (e < 0 || e >= edge_count) continue;
+            const auto ei = k.edge(e);
+            if (ei.closed || ei.start_vertex == ei.end_vertex) continue;  // which end is ambiguous
+            const bool at_start = ei.start_vertex == c.vertex;
+            if (!at_start && ei.end_vertex != c.vertex) continue;
+            auto& ends = out[static_cast<size_t>(e)];
+            const auto same = std::find_if(ends.begin(), ends.end(), [&](const WedgeEnd& x) { return x.at_start == at_start; });
+            if (same == ends.end()) ends.push_back({at_start, w});
+            else same->width_per_length = std::min(same->width_per_length, w);
+        }
+    }
+    return out;
+}
+
+// Sizes along an edge into a sharp wedge: the first segment keeps the size
+// at the apex (r0), and from there to kWedgeReach r0 the size follows the
+// wedge's width, so that each triangle across it is near equilateral: the
+// segments grow geometrically, by 2 sin(a / 2) / (sqrt(3) / 2) per segment.
+// The reach is bounded because the edge's other faces take these sizes too
+// (a blade's tip cap is such a wedge: graded along its whole length, the
+// blade beside it got sizes a quarter of its own).
+constexpr double kWedgeReach = 6;
+void grade_into_wedges(std::vector<double>& h, const std::vector<double>& s, const std::vector<WedgeEnd>& ends,
+                       double h_min, double ratio) {
+    if (ends.empty()) return;
+    const double across = 2 / std::sqrt(3.0);  // side of the equilateral triangle across a unit width
+    std::vector<double> keep(h.size(), 0);     // apex segments, kept as they are
+    for (const WedgeEnd& w : ends) {
+        const size_t apex = w.at_start ? 0 : h.size() - 1;
+        const double r0 = h[apex];
+        for (size_t i = 0; i < h.size(); ++i) {
+            const double d = w.at_start ? s[i] : s.back() - s[i];
+            if (d < r0) keep[i] = std::max(keep[i], h[i]);
+            else if (d <= kWedgeReach * r0) h[i] = std::min(h[i], std::max(across * w.width_per_length * d, h_min));
+        }
+    }
+    // Graded again beyond the reach; the apex segments are restored after.
+    for (size_t i = 1; i < h.size(); ++i) h[i] = std::min(h[i], h[i - 1] + (ratio - 1) * (s[i] - s[i - 1]));
+    for (size_t i = h.size() - 1; i-- > 0;) h[i] = std::min(h[i], h[i + 1] + (ratio - 1) * (s[i + 1] - s[i]));
+    for (size_t i = 0; i < h.size(); ++i)
+        if (keep[i] > 0) h[i] = keep[i];
+}
+
 // The integral n(t) of ds / h sampled along one edge.
 struct EdgeSamples {
     std::vector<double> t, n, h;
@@ -49,7 +145,7 @@ struct EdgeSamples {
 };
 
 EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, Gradation& gradation, int e,
-                        const capmesh_edge_info& ei) {
+                        const capmesh_edge_info& ei, const std::vector<WedgeEnd>& wedges) {
     const capmesh_kernel& K = k.kernel();
     const double ratio = sizes.options().gradation;
     const int count = 200;
@@ -76,6 +172,8 @@ EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, Gradation& 
         for (size_t i = 1; i < out.h.size(); ++i) out.h[i] = std::min(out.h[i], out.h[i - 1] + (ratio - 1) * (s[i] - s[i - 1]));
         for (size_t i = out.h.size() - 1; i-- > 0;) out.h[i] = std::min(out.h[i], out.h[i + 1] + (ratio - 1) * (s[i + 1] - s[i]));
     }
+    // After the gradation pass, which would shrink the apex segment too.
+    if (ratio > 1) grade_into_wedges(out.h, s, wedges, sizes.h_min(), ratio);
     for (size_t i = 1; i < out.n.size(); ++i)
         out.n[i] = out.n[i - 1] + 0.5 * (s[i] - s[i - 1]) * (1 / out.h[i - 1] + 1 / out.h[i]);
     const double total = out.n.back();
@@ -104,9 +202,12 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
     std::vector<EdgeMesh> meshes(static_cast<size_t>(ne));
     std::vector<EdgeSamples> samples(static_cast<size_t>(ne));
     std::vector<capmesh_edge_info> infos(static_cast<size_t>(ne));
+    const auto wedges = sharp_wedge_ends(k, ne, sizes.h());
     for (int e = 0; e < ne; ++e) {
         infos[static_cast<size_t>(e)] = k.edge(e);
-        if (!infos[static_cast<size_t>(e)].degenerate) samples[static_cast<size_t>(e)] = sample_edge(k, sizes, gradation, e, infos[static_cast<size_t>(e)]);
+        if (!infos[static_cast<size_t>(e)].degenerate)
+            samples[static_cast<size_t>(e)] =
+                sample_edge(k, sizes, gradation, e, infos[static_cast<size_t>(e)], wedges[static_cast<size_t>(e)]);
     }
     // Every loop needs at least 3 boundary nodes: give more segments to the
     // longest edge of a loop that would have fewer.
@@ -143,6 +244,7 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
         }
         const EdgeSamples& es = samples[static_cast<size_t>(e)];
         m.forced = es.forced;
+        for (const WedgeEnd& w : wedges[static_cast<size_t>(e)]) m.wedge_apex[w.at_start ? 0 : 1] = true;
         const double total = es.n.back();
         m.t.push_back(t0);
         m.nodes.push_back(ei.start_vertex);

@@ -38,6 +38,9 @@ struct EdgeMesh {
     std::vector<double> size;  // the size at each node, at most its segments' lengths (a gradation source)
     std::vector<double> target;  // the size field's value at each node
     bool forced = false;       // more segments than the size asks for: a closed edge or a loop needed 3 nodes
+    // The start or end is the apex of a sharp wedge: the segment there keeps
+    // the apex's size and the next ones grow with the wedge's width.
+    std::array<bool, 2> wedge_apex{};
 };
 
 // A chord coarser than this cuts through the model and folds the faces on

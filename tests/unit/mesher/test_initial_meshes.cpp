@@ -83,6 +83,9 @@ TEST_CASE("edges, boundaries and initial meshes of every model, at h = diagonal 
                 continue;
             }
             for (size_t i = 0; i < lengths.size(); ++i) {
+                // Into a sharp wedge the size jumps by design: the apex
+                // segment keeps the apex's size, the next follows the width.
+                if ((em.wedge_apex[0] && i < 2) || (em.wedge_apex[1] && i + 2 >= lengths.size())) continue;
                 ++segments;
                 const double r = lengths[i] / targets[i];
                 const bool ok = r >= 1 / std::sqrt(2.0) * 0.97 && r <= std::sqrt(2.0) * 1.03;

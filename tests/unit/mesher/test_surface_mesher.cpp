@@ -2,13 +2,20 @@
 #include "model_loader.h"
 #include "plugin_registry.h"
 #include "corner_angles.h"
+#include "model_builder.h"
+#include "model_io.h"
+#include "quality.h"
 #include "surface_mesher.h"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <map>
+
+#include <nlohmann/json.hpp>
 
 using namespace capmesh;
 using namespace capmesh::mesher;
@@ -69,4 +76,74 @@ TEST_CASE("the fighter's pinched wing tips give a manifold mesh with their corne
         CHECK(x[1] != x[2]);
         CHECK(x[0] != x[2]);
     }
+}
+
+TEST_CASE("a sharp wedge is graded towards its apex, so only the apex triangle keeps its angle", "[smoke][mesher]") {
+    using namespace capmesh::nurbs;
+    // A plane triangle with an 8 degree corner at the origin, 10 long: at
+    // h = 1 the wedge is narrower than the size for most of its length.
+    const KnotVector linear(1, {0, 0, 1, 1}, 2, false);
+    const NurbsSurface plane(linear, linear, {Vec3{{0, 0, 0}}, Vec3{{0, 2, 0}}, Vec3{{10, 0, 0}}, Vec3{{10, 2, 0}}});
+    const double top = 10 * std::tan(8 * M_PI / 180);
+    const Vec3 apex{{0, 0, 0}}, a{{10, 0, 0}}, b{{10, top, 0}};
+    ModelBuilder builder;
+    const int bottom = builder.edge(Curve3(linear, {apex, a}), "bottom");
+    const int end = builder.edge(Curve3(linear, {a, b}), "end");
+    const int slant = builder.edge(Curve3(linear, {b, apex}), "slant");
+    const Vec2 uv_apex{{0, 0}}, uv_a{{1, 0}}, uv_b{{1, top / 2}};
+    builder.face(plane, 1,
+                 {{{bottom, 1, line_pcurve(uv_apex, uv_a, 0, 1)},
+                   {end, 1, line_pcurve(uv_a, uv_b, 0, 1)},
+                   {slant, 1, line_pcurve(uv_b, uv_apex, 0, 1)}}},
+                 "wedge");
+    const std::string text = write_model(builder.finish()).dump();
+    host::HostServices services;
+    host::PluginRegistry registry(services.table());
+    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
+    const auto* nurbs = registry.find("nurbs", CAPMESH_PLUGIN_KERNEL);
+    REQUIRE(nurbs);
+    capmesh_model* m = nullptr;
+    REQUIRE(nurbs->kernel->load_memory(text.data(), text.size(), "wedge", nullptr, &m) == CAPMESH_OK);
+    {
+        const KernelView k(*nurbs->kernel, m);
+        MeshOptions o;
+        o.sizes.h = 1;
+        const SurfaceMesh mesh = mesh_surface(k, o);
+        REQUIRE(mesh.faces.size() == 1);
+        REQUIRE(mesh.faces[0].ok);
+        // Along both sides of the wedge the segments after the apex's grow
+        // with the width (by about 2 sin 4 deg / (sqrt 3 / 2) = 16 % each).
+        for (int e : {bottom, slant}) {
+            std::vector<std::pair<double, double>> from_apex;  // (distance of the nearer end, length)
+            for (size_t s = 0; s < mesh.segments.size(); ++s) {
+                if (mesh.segment_edge[s] != e) continue;
+                const auto &p = mesh.nodes.p[static_cast<size_t>(mesh.segments[s][0])],
+                           &q = mesh.nodes.p[static_cast<size_t>(mesh.segments[s][1])];
+                from_apex.push_back({std::min(std::hypot(p[0], p[1]), std::hypot(q[0], q[1])),
+                                     std::hypot(p[0] - q[0], p[1] - q[1])});
+            }
+            std::sort(from_apex.begin(), from_apex.end());
+            REQUIRE(from_apex.size() >= 8);
+            std::vector<double> length;
+            for (const auto& x : from_apex) length.push_back(x.second);
+            CHECK(length[1] < 0.5 * length[0]);  // the apex segment keeps the apex's size
+            for (size_t i = 2; i < 6; ++i) {
+                CHECK(length[i] > length[i - 1]);
+                CHECK(length[i] < 1.4 * length[i - 1]);
+            }
+        }
+        // Every triangle under 10 degrees has its small angle at the apex.
+        int small = 0, at_apex = 0;
+        for (const auto& t : mesh.triangles) {
+            P3 p[3];
+            for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
+            if (min_angle_deg(p[0], p[1], p[2]) >= 10) continue;
+            ++small;
+            for (int i = 0; i < 3; ++i) at_apex += norm(p[i]) < 1e-12;
+        }
+        CHECK(small >= 1);
+        CHECK(small == at_apex);
+        CHECK(small <= 2);
+    }
+    nurbs->kernel->release_model(m);
 }
