@@ -2,7 +2,8 @@
 
 #include "predicates.h"
 
-#include <set>
+#include <algorithm>
+#include <cstdint>
 #include <sstream>
 
 namespace capmesh::mesher {
@@ -12,7 +13,11 @@ std::vector<std::string> check_mesh(const TriMesh& m, bool require_closed_bounda
     auto report = [&](const std::string& text) {
         if (problems.size() < limit) problems.push_back(text);
     };
-    std::set<std::pair<int, int>> edges;
+    // Directed edges as sorted 64-bit keys: a std::set of pairs cost 120
+    // bytes per triangle, the face mesher's peak memory on a large face.
+    auto key = [](int a, int b) { return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b); };
+    std::vector<uint64_t> edges;
+    edges.reserve(3 * static_cast<size_t>(m.triangle_count()));
     for (int t = 0; t < m.triangle_slots(); ++t) {
         if (!m.alive(t)) continue;
         const auto& x = m.tri(t);
@@ -22,8 +27,7 @@ std::vector<std::string> check_mesh(const TriMesh& m, bool require_closed_bounda
             report("triangle " + std::to_string(t) + " is not counter-clockwise in uv (inverted or flat)");
         for (int i = 0; i < 3; ++i) {
             const int a = x.v[static_cast<size_t>((i + 1) % 3)], b = x.v[static_cast<size_t>((i + 2) % 3)];
-            if (!edges.insert({a, b}).second)
-                report("edge " + std::to_string(a) + "->" + std::to_string(b) + " is used twice in one direction");
+            edges.push_back(key(a, b));
             const int n = x.nb[static_cast<size_t>(i)];
             if (n == TriMesh::kNone) {
                 if (require_closed_boundary && !m.constrained(a, b))
@@ -50,8 +54,14 @@ std::vector<std::string> check_mesh(const TriMesh& m, bool require_closed_bounda
             }
         }
     }
+    std::sort(edges.begin(), edges.end());
+    for (size_t i = 1; i < edges.size(); ++i)
+        if (edges[i] == edges[i - 1])
+            report("edge " + std::to_string(edges[i] >> 32) + "->" + std::to_string(edges[i] & 0xffffffffu) +
+                   " is used twice in one direction");
+    auto has = [&](int a, int b) { return std::binary_search(edges.begin(), edges.end(), key(a, b)); };
     m.for_each_constrained([&](int a, int b) {
-        if (!edges.count({a, b}) && !edges.count({b, a}))
+        if (!has(a, b) && !has(b, a))
             report("boundary edge " + std::to_string(a) + "-" + std::to_string(b) + " is missing from the mesh");
     });
     return problems;
