@@ -43,12 +43,12 @@ FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& siz
     }
     for (int t = 0; t < fm.uv.triangle_slots(); ++t)
         if (fm.uv.alive(t) && !f.is_frozen(t)) ++f.stats.leftovers;
-    // Only the face boundary stays constrained; interior edges are free for the optimizer.
-    std::vector<std::pair<int, int>> interior;
-    fm.uv.for_each_constrained([&](int a, int b) {
-        if (!f.boundary.count({std::min(a, b), std::max(a, b)})) interior.push_back({a, b});
-    });
-    for (auto [a, b] : interior) fm.uv.set_constrained(a, b, false);
+    // Only the face boundary stays constrained; interior edges are free for
+    // the optimizer. Rebuilt from the boundary rather than filtered: a list
+    // of the interior edges, made when the front is at its largest, was the
+    // face mesher's peak memory.
+    fm.uv.clear_constrained();
+    for (const auto& [a, b] : f.boundary) fm.uv.set_constrained(a, b);
     return f.stats;
 }
 

@@ -10,6 +10,7 @@
 #include "predicates.h"
 #include "quality.h"
 #include "surface_eval.h"
+#include "vector_growth.h"
 
 #include <algorithm>
 #include <cmath>
@@ -69,12 +70,11 @@ struct Front {
     const SizeField& sizes;
     const Gradation& gradation;
     std::set<std::pair<int, int>> edges;  // directed front edges, unmeshed region on the left
-    // Built triangles: per triangle slot, its sorted vertices (-1s when not
-    // built). A built triangle's three edges are constrained, so nothing
-    // swaps, splits or moves it while the front runs; the vertices are kept
-    // to tell a slot reused by another triangle. (A set of vertex triples
-    // cost about 48 bytes and a tree search per triangle.)
-    std::vector<std::array<int, 3>> frozen;
+    // Built triangles are marked in the mesh (a flag in each triangle's
+    // padding, cleared when its slot is reused). A built triangle's three
+    // edges are constrained, so nothing swaps, splits or moves it while the
+    // front runs. (Sorted vertex triples per slot cost 12 bytes a slot, a
+    // set of them about 48 bytes a triangle.)
     std::set<std::pair<int, int>> boundary;
     VertexGrid grid;
     std::priority_queue<FrontEdge, std::vector<FrontEdge>, std::greater<>> queue;
@@ -93,24 +93,13 @@ struct Front {
         queue.push({layer, dist(a, b), a, b, 0, order == FrontOrder::layers ? layer : 0});
     }
 
-    static std::array<int, 3> sorted(int a, int b, int c) {
-        std::array<int, 3> t{a, b, c};
-        std::sort(t.begin(), t.end());
-        return t;
-    }
-
-    bool is_frozen(int t) const {
-        if (t < 0 || static_cast<size_t>(t) >= frozen.size()) return false;
-        const auto& x = fm.uv.tri(t);
-        return frozen[static_cast<size_t>(t)] == sorted(x.v[0], x.v[1], x.v[2]);
-    }
-    void freeze(int t, int a, int b, int c) {
-        if (static_cast<size_t>(t) >= frozen.size()) frozen.resize(static_cast<size_t>(t) + 1, {-1, -1, -1});
-        frozen[static_cast<size_t>(t)] = sorted(a, b, c);
-    }
+    bool is_frozen(int t) const { return t >= 0 && t < fm.uv.triangle_slots() && fm.uv.marked(t); }
+    void freeze(int t) { fm.uv.mark(t); }
 
     int add_point(const double uv[2], const double xyz[3]) {
         const int v = fm.uv.add_vertex(uv[0], uv[1]);
+        reserve_one_more(fm.node);
+        reserve_one_more(fm.xyz);
         fm.node.push_back(-1);
         fm.xyz.push_back({xyz[0], xyz[1], xyz[2]});
         return v;
@@ -132,7 +121,7 @@ struct Front {
         // (the uv sliver along a collapsed side): nothing to orient.
         const bool collapsed = dist(a, b) == 0 || dist(b, c) == 0 || dist(c, a) == 0;
         if (collapsed ? !allow_collapsed : !agrees_with_surface(k, fm, a, b, c)) return false;
-        freeze(t, a, b, c);
+        freeze(t);
         edges.erase({a, b});
         // The new triangle's other edges: close the front where it already
         // runs the other way, otherwise advance it (but never along a

@@ -1,6 +1,7 @@
 #include "tri_mesh.h"
 
 #include "predicates.h"
+#include "vector_growth.h"
 
 #include <algorithm>
 #include <deque>
@@ -9,6 +10,8 @@
 namespace capmesh::mesher {
 
 int TriMesh::add_vertex(double u, double v) {
+    reserve_one_more(uv_);
+    reserve_one_more(vt_);
     uv_.push_back({u, v});
     vt_.push_back(kNone);
     return static_cast<int>(uv_.size() - 1);
@@ -24,6 +27,7 @@ int TriMesh::new_triangle(int a, int b, int c) {
         tris_[static_cast<size_t>(t)] = Tri{};
     } else {
         t = static_cast<int>(tris_.size());
+        reserve_one_more(tris_);
         tris_.emplace_back();
     }
     Tri& x = tris_[static_cast<size_t>(t)];

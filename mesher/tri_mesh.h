@@ -9,10 +9,11 @@
 // (-1 on the boundary of the mesh).
 #pragma once
 
+#include "edge_key_set.h"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <unordered_set>
 #include <vector>
 
 namespace capmesh::mesher {
@@ -25,6 +26,7 @@ public:
         std::array<int, 3> v{};
         std::array<int, 3> nb{kNone, kNone, kNone};
         bool alive = true;
+        bool marked = false;  // a user's flag (the front's "built"), cleared when the slot is reused
     };
 
     int add_vertex(double u, double v);
@@ -40,17 +42,25 @@ public:
     int triangle_count() const { return alive_; }
     const Tri& tri(int t) const { return tris_[static_cast<std::size_t>(t)]; }
     bool alive(int t) const { return tris_[static_cast<std::size_t>(t)].alive; }
+    // The per-triangle flag: set by the user, gone with the triangle.
+    void mark(int t) { tris_[static_cast<std::size_t>(t)].marked = true; }
+    bool marked(int t) const {
+        const Tri& x = tris_[static_cast<std::size_t>(t)];
+        return x.alive && x.marked;
+    }
     void kill(int t);  // removes a triangle, leaving a hole boundary (neighbors get -1)
     // Re-seats every vertex on a live incident triangle (after bulk kills).
     void rebuild_vertex_map();
 
     // Constrained edges (the domain boundary): never swapped or collapsed.
     void set_constrained(int a, int b, bool on = true);
-    bool constrained(int a, int b) const { return constrained_.count(key(a, b)) != 0; }
+    bool constrained(int a, int b) const { return constrained_.contains(key(a, b)); }
     std::size_t constrained_count() const { return constrained_.size(); }
+    // Unconstrains every edge (and frees the set's memory).
+    void clear_constrained() { constrained_.clear(); }
     template <class F>
     void for_each_constrained(F&& f) const {
-        for (uint64_t k : constrained_) f(static_cast<int>(k >> 32), static_cast<int>(k & 0xffffffffu));
+        constrained_.for_each([&](uint64_t k) { f(static_cast<int>(k >> 32), static_cast<int>(k & 0xffffffffu)); });
     }
 
     // Index i with edge i of t running a -> b, or -1.
@@ -93,7 +103,7 @@ private:
     std::vector<Tri> tris_;
     std::vector<int> vt_;  // vertex -> an incident live triangle
     std::vector<int> free_;
-    std::unordered_set<uint64_t> constrained_;
+    EdgeKeySet constrained_;
     int alive_ = 0;
 };
 

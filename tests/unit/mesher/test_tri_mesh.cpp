@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <set>
+
 #include <cmath>
 #include <random>
 
@@ -180,4 +182,32 @@ TEST_CASE("the longest/shortest loop brings every interior edge into range", "[s
             longest = std::max(longest, length(m.uv(x.v[static_cast<size_t>((i + 1) % 3)]), m.uv(x.v[static_cast<size_t>((i + 2) % 3)])));
     }
     CHECK(longest <= std::sqrt(2.0) + 1e-9);
+}
+
+TEST_CASE("the edge key set agrees with std::set through inserts, erases and regrowth", "[smoke][mesher]") {
+    EdgeKeySet keys;
+    std::set<uint64_t> reference;
+    uint64_t state = 12345;
+    auto next = [&] {  // a small xorshift: ids below 2^31, as the mesh's are
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        return state;
+    };
+    for (int round = 0; round < 200000; ++round) {
+        const uint64_t lo = next() % 3000, hi = lo + 1 + next() % 3000;
+        const uint64_t key = (lo << 32) | hi;
+        if (next() % 3 == 0) {
+            CHECK(keys.erase(key) == (reference.erase(key) == 1));
+        } else {
+            CHECK(keys.insert(key) == reference.insert(key).second);
+        }
+        if (round % 997 == 0) REQUIRE(keys.size() == reference.size());
+    }
+    REQUIRE(keys.size() == reference.size());
+    std::set<uint64_t> listed;
+    keys.for_each([&](uint64_t k) { listed.insert(k); });
+    CHECK(listed == reference);
+    for (uint64_t k : reference) CHECK(keys.contains(k));
+    CHECK_FALSE(keys.contains((uint64_t{7} << 32) | 7));  // a vertex's "edge" with itself is never a key
 }
