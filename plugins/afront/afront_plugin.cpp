@@ -7,9 +7,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -128,29 +131,62 @@ capmesh_status mesh(const capmesh_mesh_request* request, const capmesh_mesh_sink
         MeshCallbacks cb;
         if (host && host->is_cancelled) cb.cancelled = [host] { return host->is_cancelled(host) != 0; };
         if (host && host->progress) cb.progress = [host](double f, const char* stage) { host->progress(host, f, stage); };
-        const SurfaceMesh m = mesh_surface(k, o, cb);
+        SurfaceMesh m = mesh_surface(k, o, cb);
         if (cb.cancelled && cb.cancelled()) {
             say(message, capacity, "cancelled");
             return CAPMESH_CANCELLED;
         }
-        // Emit: nodes first, then triangles and segments (ids are 0-based node indices).
-        std::vector<capmesh_node> nodes(m.nodes.p.size());
-        for (size_t i = 0; i < nodes.size(); ++i) {
-            nodes[i].id = static_cast<int64_t>(i);
-            std::copy(m.nodes.p[i].begin(), m.nodes.p[i].end(), nodes[i].p);
-            nodes[i].dim = m.nodes.dim[i];
-            nodes[i].entity = m.nodes.entity[i];
-            nodes[i].param[0] = m.node_uv[2 * i];
-            nodes[i].param[1] = m.node_uv[2 * i + 1];
+        // Emit: nodes first, then triangles and segments (ids are 0-based
+        // node indices), in pieces, and free each array once sent: a whole
+        // copy in the ABI's records (56 bytes a node, 32 a triangle) beside
+        // the mesh and the host's copy was the run's peak memory.
+        constexpr size_t kPiece = size_t{1} << 16;
+        capmesh_status s = CAPMESH_OK;
+        std::vector<capmesh_node> nodes;
+        for (size_t begin = 0; begin < m.nodes.p.size() && s == CAPMESH_OK; begin += kPiece) {
+            const size_t end = std::min(m.nodes.p.size(), begin + kPiece);
+            nodes.resize(end - begin);
+            for (size_t i = begin; i < end; ++i) {
+                capmesh_node& n = nodes[i - begin];
+                n.id = static_cast<int64_t>(i);
+                std::copy(m.nodes.p[i].begin(), m.nodes.p[i].end(), n.p);
+                n.dim = m.nodes.dim[i];
+                n.entity = m.nodes.entity[i];
+                n.param[0] = m.node_uv[2 * i];
+                n.param[1] = m.node_uv[2 * i + 1];
+            }
+            s = sink->add_nodes(sink->sink_data, nodes.data(), nodes.size());
         }
-        capmesh_status s = sink->add_nodes(sink->sink_data, nodes.data(), nodes.size());
         if (s != CAPMESH_OK) return s;
-        std::vector<capmesh_triangle> tris(m.triangles.size());
-        for (size_t i = 0; i < tris.size(); ++i) {
-            for (int c = 0; c < 3; ++c) tris[i].nodes[c] = m.triangles[i][static_cast<size_t>(c)];
-            tris[i].face = m.triangle_face[i];
+        if (CAPMESH_HAS_SLOT(sink, capmesh_mesh_sink, add_node_sizes) && sink->add_node_sizes) {
+            std::vector<int64_t> ids;
+            for (size_t begin = 0; begin < m.node_size.size() && s == CAPMESH_OK; begin += kPiece) {
+                const size_t end = std::min(m.node_size.size(), begin + kPiece);
+                ids.resize(end - begin);
+                for (size_t i = begin; i < end; ++i) ids[i - begin] = static_cast<int64_t>(i);
+                s = sink->add_node_sizes(sink->sink_data, ids.data(), m.node_size.data() + begin, ids.size());
+            }
+            if (s != CAPMESH_OK) return s;
         }
-        if ((s = sink->add_triangles(sink->sink_data, tris.data(), tris.size())) != CAPMESH_OK) return s;
+        std::vector<std::array<double, 3>>().swap(m.nodes.p);
+        std::vector<capmesh_kind>().swap(m.nodes.dim);
+        std::vector<int>().swap(m.nodes.entity);
+        std::vector<double>().swap(m.nodes.param);
+        std::vector<double>().swap(m.node_uv);
+        std::vector<double>().swap(m.node_size);
+        std::vector<capmesh_triangle> tris;
+        for (size_t begin = 0; begin < m.triangles.size() && s == CAPMESH_OK; begin += kPiece) {
+            const size_t end = std::min(m.triangles.size(), begin + kPiece);
+            tris.resize(end - begin);
+            for (size_t i = begin; i < end; ++i) {
+                for (int c = 0; c < 3; ++c) tris[i - begin].nodes[c] = m.triangles[i][static_cast<size_t>(c)];
+                tris[i - begin].face = m.triangle_face[i];
+            }
+            s = sink->add_triangles(sink->sink_data, tris.data(), tris.size());
+        }
+        if (s != CAPMESH_OK) return s;
+        std::vector<std::array<int, 3>>().swap(m.triangles);
+        std::vector<int>().swap(m.triangle_face);
         std::vector<capmesh_segment> segs(m.segments.size());
         for (size_t i = 0; i < segs.size(); ++i) {
             segs[i].nodes[0] = m.segments[i][0];
@@ -158,11 +194,6 @@ capmesh_status mesh(const capmesh_mesh_request* request, const capmesh_mesh_sink
             segs[i].edge = m.segment_edge[i];
         }
         if ((s = sink->add_segments(sink->sink_data, segs.data(), segs.size())) != CAPMESH_OK) return s;
-        if (CAPMESH_HAS_SLOT(sink, capmesh_mesh_sink, add_node_sizes) && sink->add_node_sizes) {
-            std::vector<int64_t> ids(m.node_size.size());
-            for (size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int64_t>(i);
-            if ((s = sink->add_node_sizes(sink->sink_data, ids.data(), m.node_size.data(), ids.size())) != CAPMESH_OK) return s;
-        }
         if (CAPMESH_HAS_SLOT(sink, capmesh_mesh_sink, add_face_results) && sink->add_face_results) {
             std::vector<capmesh_face_result> results(m.faces.size());
             for (size_t i = 0; i < results.size(); ++i) {
