@@ -1,12 +1,23 @@
 #include "mesh_data.h"
 
+#include <algorithm>
+
 namespace capmesh::host {
 
 namespace {
 
+// Room for `more` records, growing by half rather than doubling: a mesh
+// arrives in pieces, and doubling left up to half of the largest arrays
+// unused at the host's peak.
+template <class Vector>
+void grow_for(Vector& v, size_t more) {
+    if (v.size() + more > v.capacity()) v.reserve(std::max(v.size() + more, v.size() + v.size() / 2));
+}
+
 capmesh_status add_nodes(void* data, const capmesh_node* nodes, size_t count) {
     auto& d = *static_cast<MeshData*>(data);
     try {
+        grow_for(d.nodes, count);
         for (size_t i = 0; i < count; ++i) {
             // The host numbers nodes by arrival; a mesher must use ids 0..n-1 in order.
             if (nodes[i].id != static_cast<int64_t>(d.nodes.size())) return CAPMESH_BAD_INPUT;
@@ -21,6 +32,7 @@ capmesh_status add_nodes(void* data, const capmesh_node* nodes, size_t count) {
 capmesh_status add_triangles(void* data, const capmesh_triangle* t, size_t count) {
     auto& d = *static_cast<MeshData*>(data);
     try {
+        grow_for(d.triangles, count);
         for (size_t i = 0; i < count; ++i) {
             for (int c = 0; c < 3; ++c)
                 if (t[i].nodes[c] < 0 || t[i].nodes[c] >= static_cast<int64_t>(d.nodes.size())) return CAPMESH_BAD_INPUT;

@@ -31,17 +31,17 @@ double angle_at(const P3& o, const P3& x, const P3& y) {
 }
 
 
-void finish(QualityStats& s, std::vector<double>& gammas) {
-    if (gammas.empty()) {
+// Mean (from the exact sum) and 1st percentile of one range of gammas.
+void finish(QualityStats& s, double sum, float* begin, float* end) {
+    const auto n = static_cast<size_t>(end - begin);
+    if (n == 0) {
         s.min_angle_deg = s.gamma_min = s.gamma_p1 = 0;
         return;
     }
-    double sum = 0;
-    for (double g : gammas) sum += g;
-    s.gamma_mean = sum / static_cast<double>(gammas.size());
-    const size_t k = gammas.size() / 100;
-    std::nth_element(gammas.begin(), gammas.begin() + static_cast<std::ptrdiff_t>(k), gammas.end());
-    s.gamma_p1 = gammas[k];
+    s.gamma_mean = sum / static_cast<double>(n);
+    float* k = begin + n / 100;
+    std::nth_element(begin, k, end);
+    s.gamma_p1 = *k;
 }
 
 }  // namespace
@@ -114,21 +114,39 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
         a = std::min(a, faces_at[corner_key(c)] > 1 ? c.angle_deg / 2 : c.angle_deg);
         q.sharpest_corner_deg = std::min(q.sharpest_corner_deg, c.angle_deg);
     }
-    // Edge uses and (face, node) pairs as flat vectors, sorted afterwards: a
-    // map of edges cost about 100 bytes per triangle, the largest share of
-    // the host's peak memory on a mesh of 10^6 triangles.
+    // Edge uses as a flat vector of 12-byte records, sorted afterwards (a
+    // map of edges cost about 100 bytes per triangle, 16-byte records 48):
+    // the host's peak memory on a mesh of 10^6 triangles is here.
+#pragma pack(push, 4)
     struct HalfEdge {
         uint64_t key;     // smaller node << 32 | larger node
-        int32_t face;
-        int32_t forward;  // 1 when the triangle runs smaller -> larger
+        int32_t face_and_direction;  // face * 2 + 1 when the triangle runs smaller -> larger
     };
+#pragma pack(pop)
+    static_assert(sizeof(HalfEdge) == 12);
     std::vector<HalfEdge> half_edges;
     half_edges.reserve(3 * m.triangles.size());
+    // Nodes per face: a face's own interior nodes are counted once each by a
+    // flag; the few other (face, node) pairs (boundary nodes, or a node of
+    // another face) go through a sorted list.
+    std::vector<char> counted(m.nodes.size(), 0);
     std::vector<std::pair<int32_t, uint32_t>> face_node_pairs;
-    face_node_pairs.reserve(3 * m.triangles.size());
-    std::vector<double> all;
-    std::map<int, std::vector<double>> per_face;
-    all.reserve(m.triangles.size());
+    // Gammas as floats, grouped by face (counting sort), for the percentiles:
+    // 4 bytes a triangle instead of a copy per face and one for all.
+    std::map<int, size_t> face_start;
+    for (const auto& t : m.triangles) ++face_start[t.face];
+    {
+        size_t offset = 0;
+        for (auto& [f, start] : face_start) {
+            const size_t count = start;
+            start = offset;
+            offset += count;
+        }
+    }
+    std::map<int, size_t> face_fill = face_start;
+    std::map<int, double> face_sum;
+    std::vector<float> gammas(m.triangles.size());
+    double sum_all = 0;
     for (size_t ti = 0; ti < m.triangles.size(); ++ti) {
         const auto& t = m.triangles[ti];
         const P3 p[3] = {point(m, t.nodes[0]), point(m, t.nodes[1]), point(m, t.nodes[2])};
@@ -158,19 +176,28 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
             s->gamma_min = std::min(s->gamma_min, g);
             s->inverted += inv;
         }
-        all.push_back(g);
-        per_face[t.face].push_back(g);
+        gammas[face_fill[t.face]++] = static_cast<float>(g);
+        face_sum[t.face] += g;
+        sum_all += g;
         for (int e = 0; e < 3; ++e) {
             const auto x = static_cast<uint64_t>(t.nodes[e]), y = static_cast<uint64_t>(t.nodes[(e + 1) % 3]);
-            half_edges.push_back({std::min(x, y) << 32 | std::max(x, y), t.face, x < y ? 1 : 0});
-            face_node_pairs.push_back({t.face, static_cast<uint32_t>(x)});
+            half_edges.push_back({std::min(x, y) << 32 | std::max(x, y), t.face * 2 + (x < y ? 1 : 0)});
+            const auto& n = m.nodes[static_cast<size_t>(x)];
+            if (n.dim == CAPMESH_FACE && n.entity == t.face) {
+                if (!counted[static_cast<size_t>(x)]) ++q.faces[t.face].nodes;
+                counted[static_cast<size_t>(x)] = 1;
+            } else {
+                face_node_pairs.push_back({t.face, static_cast<uint32_t>(x)});
+            }
         }
     }
+    std::vector<char>().swap(counted);
     std::sort(half_edges.begin(), half_edges.end(), [](const HalfEdge& a, const HalfEdge& b) { return a.key < b.key; });
     std::sort(face_node_pairs.begin(), face_node_pairs.end());
     face_node_pairs.erase(std::unique(face_node_pairs.begin(), face_node_pairs.end()), face_node_pairs.end());
-    finish(q, all);
-    for (auto& [face, gammas] : per_face) finish(q.faces[face], gammas);
+    for (const auto& [face, start] : face_start)
+        finish(q.faces[face], face_sum[face], gammas.data() + start, gammas.data() + face_fill[face]);
+    finish(q, sum_all, gammas.data(), gammas.data() + gammas.size());
     // Segments of the model's free edges (one face, not degenerate): the
     // mesh is open there by design.
     const capmesh::KernelView view(K, model);
@@ -198,9 +225,10 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
             int face = -1, second_face = -1;  // faces using it (for per-face band shares)
         } u;
         for (; j < half_edges.size() && half_edges[j].key == half_edges[i].key; ++j) {
-            (half_edges[j].forward ? u.forward : u.backward)++;
-            if (u.face < 0) u.face = half_edges[j].face;
-            else if (u.face != half_edges[j].face) u.second_face = half_edges[j].face;
+            const int face = half_edges[j].face_and_direction >> 1;
+            ((half_edges[j].face_and_direction & 1) ? u.forward : u.backward)++;
+            if (u.face < 0) u.face = face;
+            else if (u.face != face) u.second_face = face;
         }
         const std::pair<int64_t, int64_t> edge{static_cast<int64_t>(half_edges[i].key >> 32),
                                                static_cast<int64_t>(half_edges[i].key & 0xffffffffu)};
@@ -227,7 +255,7 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
         in_band_global += length >= lo * h && length <= hi * h;
     }
     q.edges = edge_count;
-    for (const auto& [f, node] : face_node_pairs) ++q.faces[f].nodes;
+    for (const auto& [f, node] : face_node_pairs) ++q.faces[f].nodes;  // after the faces' own nodes
     for (auto& [f, s] : q.faces) {
         const auto& b = face_band[f];
         s.band_share = b.second ? static_cast<double>(b.first) / static_cast<double>(b.second) : 0;
