@@ -72,6 +72,21 @@ capmesh_status add_node_sizes(void* data, const int64_t* ids, const double* size
     }
 }
 
+capmesh_status reserve(void* data, size_t nodes, size_t triangles, size_t segments) {
+    auto& d = *static_cast<MeshData*>(data);
+    try {
+        // A hint: capped, so that a mesher's wrong count cannot exhaust memory
+        // before a single record arrived.
+        constexpr size_t kMostHinted = size_t{1} << 28;
+        d.nodes.reserve(d.nodes.size() + std::min(nodes, kMostHinted));
+        d.triangles.reserve(d.triangles.size() + std::min(triangles, kMostHinted));
+        d.segments.reserve(d.segments.size() + std::min(segments, kMostHinted));
+        return CAPMESH_OK;
+    } catch (...) {
+        return CAPMESH_FAILURE;
+    }
+}
+
 capmesh_status add_face_results(void* data, const capmesh_face_result* results, size_t count) {
     auto& d = *static_cast<MeshData*>(data);
     try {
@@ -107,6 +122,7 @@ capmesh_mesh_sink make_sink(MeshData& data) {
     sink.add_node_sizes = add_node_sizes;
     sink.add_face_results = add_face_results;
     sink.add_layer_results = add_layer_results;
+    sink.reserve = reserve;
     return sink;
 }
 

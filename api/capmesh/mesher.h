@@ -81,6 +81,13 @@ typedef struct capmesh_mesh_sink {
     /* Optional, as above: one record per singular place where the mesher
      * could build layers (with 0 where it built none), emitted last. */
     capmesh_status (*add_layer_results)(void* sink_data, const capmesh_layer_result* results, size_t count);
+    /* Optional, as above: how many more records of each kind the mesher is
+     * about to emit (0 for a kind it is not about to emit), called before
+     * emitting them, as often as it likes. A hint for the host to allocate
+     * once; the mesher may emit more or fewer. On a mesh of 10^6 triangles,
+     * arrays grown piece by piece cost the host a third more memory at its
+     * peak. */
+    capmesh_status (*reserve)(void* sink_data, size_t nodes, size_t triangles, size_t segments);
 } capmesh_mesh_sink;
 
 /* Everything a mesher needs for one job. Host-owned, borrowed for the call. */

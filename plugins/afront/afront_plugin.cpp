@@ -142,6 +142,10 @@ capmesh_status mesh(const capmesh_mesh_request* request, const capmesh_mesh_sink
         // the mesh and the host's copy was the run's peak memory.
         constexpr size_t kPiece = size_t{1} << 16;
         capmesh_status s = CAPMESH_OK;
+        // Each kind is announced when it comes, after the arrays before it
+        // are freed: the host's copy and ours overlap as little as they can.
+        const bool can_reserve = CAPMESH_HAS_SLOT(sink, capmesh_mesh_sink, reserve) && sink->reserve;
+        if (can_reserve && (s = sink->reserve(sink->sink_data, m.nodes.p.size(), 0, 0)) != CAPMESH_OK) return s;
         std::vector<capmesh_node> nodes;
         for (size_t begin = 0; begin < m.nodes.p.size() && s == CAPMESH_OK; begin += kPiece) {
             const size_t end = std::min(m.nodes.p.size(), begin + kPiece);
@@ -174,6 +178,8 @@ capmesh_status mesh(const capmesh_mesh_request* request, const capmesh_mesh_sink
         std::vector<double>().swap(m.nodes.param);
         std::vector<double>().swap(m.node_uv);
         std::vector<double>().swap(m.node_size);
+        if (can_reserve && (s = sink->reserve(sink->sink_data, 0, m.triangles.size(), m.segments.size())) != CAPMESH_OK)
+            return s;
         std::vector<capmesh_triangle> tris;
         for (size_t begin = 0; begin < m.triangles.size() && s == CAPMESH_OK; begin += kPiece) {
             const size_t end = std::min(m.triangles.size(), begin + kPiece);
