@@ -27,7 +27,6 @@ int TriMesh::new_triangle(int a, int b, int c) {
         tris_[static_cast<size_t>(t)] = Tri{};
     } else {
         t = static_cast<int>(tris_.size());
-        reserve_one_more(tris_);
         tris_.emplace_back();
     }
     Tri& x = tris_[static_cast<size_t>(t)];

@@ -9,6 +9,7 @@
 // (-1 on the boundary of the mesh).
 #pragma once
 
+#include "block_array.h"
 #include "edge_key_set.h"
 
 #include <array>
@@ -100,7 +101,7 @@ private:
     void relink(const std::vector<int>& tris, const std::vector<int>& outside);
 
     std::vector<std::array<double, 2>> uv_;
-    std::vector<Tri> tris_;
+    BlockArray<Tri> tris_;
     std::vector<int> vt_;  // vertex -> an incident live triangle
     std::vector<int> free_;
     EdgeKeySet constrained_;
