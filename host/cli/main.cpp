@@ -17,6 +17,10 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <csignal>
 #include <exception>
 #include <iostream>
@@ -37,6 +41,14 @@ extern "C" void on_interrupt(int) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+    // Arrays of 1 MB and more are mapped on their own and given back when
+    // freed. glibc otherwise raises this threshold after the first such free,
+    // and later large arrays come from the heap, whose freed memory stays
+    // resident: the peak RSS of one 10^6-triangle run varied between 187 and
+    // 215 MB from run to run.
+    mallopt(M_MMAP_THRESHOLD, 1 << 20);
+#endif
     CLI::App app{"capmesh: surface meshing through CAD-kernel and mesher plugins"};
     app.set_version_flag("--version",
                          std::string("capmesh ") + kCapmeshVersion + " (plugin ABI " +
