@@ -141,6 +141,7 @@ capmesh_status mesh(const capmesh_mesh_request* request, const capmesh_mesh_sink
         // copy in the ABI's records (56 bytes a node, 32 a triangle) beside
         // the mesh and the host's copy was the run's peak memory.
         constexpr size_t kPiece = size_t{1} << 16;
+        const size_t triangle_count = m.triangles.size();
         capmesh_status s = CAPMESH_OK;
         // Each kind is announced when it comes, after the arrays before it
         // are freed: the host's copy and ours overlap as little as they can.
@@ -237,7 +238,7 @@ capmesh_status mesh(const capmesh_mesh_request* request, const capmesh_mesh_sink
                                        " faces failed; first: " + first_failure);
             return failed == static_cast<int>(m.faces.size()) ? CAPMESH_FAILURE : CAPMESH_DEGRADED;
         }
-        say(message, capacity, std::to_string(tris.size()) + " triangles on " + std::to_string(m.faces.size()) + " faces");
+        say(message, capacity, std::to_string(triangle_count) + " triangles on " + std::to_string(m.faces.size()) + " faces");
         return CAPMESH_OK;
     } catch (const std::invalid_argument& e) {
         say(message, capacity, e.what());
