@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <algorithm>
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 namespace capmesh::mesher {
@@ -16,9 +18,22 @@ struct Entry {
 };
 }  // namespace
 
-RefinementStats refine_longest_shortest(TriMesh& m, const EdgeLength& length, int max_vertices,
+RefinementStats refine_longest_shortest(TriMesh& m, const EdgeLength& measure, int max_vertices,
                                         const std::function<void(int)>& on_vertex) {
     RefinementStats stats;
+    // Vertices never move and their ids are never reused, so an edge's length
+    // is measured once: each measure costs surface and curvature evaluations,
+    // and the passes below met every surviving edge again.
+    std::unordered_map<std::uint64_t, double> known;
+    known.reserve(static_cast<size_t>(4 * m.vertex_count()));
+    auto length = [&](int a, int b) {
+        if (a > b) std::swap(a, b);
+        const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+                                  static_cast<std::uint32_t>(b);
+        auto [it, fresh] = known.try_emplace(key, 0.0);
+        if (fresh) it->second = measure(m.uv(a), m.uv(b));
+        return it->second;
+    };
     const double too_long = std::sqrt(2.0), too_short = 1 / std::sqrt(2.0);
     // Passes over the edges sorted by length: the longest are split first,
     // then the shortest collapsed, until a pass changes nothing.
@@ -29,7 +44,7 @@ RefinementStats refine_longest_shortest(TriMesh& m, const EdgeLength& length, in
             const auto& x = m.tri(t);
             for (int i = 0; i < 3; ++i) {
                 const int a = x.v[static_cast<size_t>((i + 1) % 3)], b = x.v[static_cast<size_t>((i + 2) % 3)];
-                if (a < b && !m.constrained(a, b)) edges.push_back({length(m.uv(a), m.uv(b)), a, b});
+                if (a < b && !m.constrained(a, b)) edges.push_back({length(a, b), a, b});
             }
         }
         std::sort(edges.begin(), edges.end());
@@ -53,14 +68,14 @@ RefinementStats refine_longest_shortest(TriMesh& m, const EdgeLength& length, in
             if (e.length >= too_short) break;
             int i;
             const int t = m.find_edge(e.a, e.b, &i);
-            if (t == TriMesh::kNone || length(m.uv(e.a), m.uv(e.b)) >= too_short) continue;
+            if (t == TriMesh::kNone || length(e.a, e.b) >= too_short) continue;
             // Remove either end (collapse(t, i) removes b, the reverse edge
             // removes a), but only if no edge of the result grows too long:
             // that keeps the loop from oscillating between splits and collapses.
             auto stays_short = [&](int keep, int gone) {
                 for (int r : m.ring(gone))
                     for (int w : m.tri(r).v)
-                        if (w != keep && w != gone && length(m.uv(keep), m.uv(w)) > too_long) return false;
+                        if (w != keep && w != gone && length(keep, w) > too_long) return false;
                 return true;
             };
             int j;
