@@ -23,7 +23,7 @@ inline constexpr int kMaxDegree = 31;
 // ders[k][j] is the k-th derivative of N_{span-p+j, p}.
 struct BasisDerivatives {
     int span = 0;
-    std::array<std::array<double, kMaxDegree + 1>, 3> ders{};
+    std::array<std::array<double, kMaxDegree + 1>, 3> ders;  // rows above the order asked are not set
 };
 
 class KnotVector {

@@ -70,42 +70,70 @@ MaybeProblem NurbsSurface::validate() const {
     return std::nullopt;
 }
 
+namespace {
+
+// Homogeneous sums H[k][l] = sum_a sum_b Nu^(k)_a Nv^(l)_b (w P, w) for
+// k + l <= Order, contracted along v first (one row sum per a), then along u:
+// (p+1)(q+1)(Order+1) + (p+1)(Order+1)(Order+2)/2 four-vector updates
+// instead of (p+1)(q+1)(Order+1)(Order+2)/2. Order is a template argument so
+// the accumulators stay in registers: the generic loop spent most of its time
+// storing and reloading them, and evaluation was most of a blade's meshing.
+template <int Order>
+void homogeneous_sums(const BasisDerivatives& bu, const BasisDerivatives& bv, int pu, int pv, int nv,
+                      const Vec3* poles, const double* weights, double H[3][3][4]) {
+    for (int a = 0; a <= pu; ++a) {
+        const size_t first = static_cast<size_t>((bu.span - pu + a) * nv + bv.span - pv);
+        double R[Order + 1][4] = {};
+        for (int b = 0; b <= pv; ++b) {
+            const Vec3& q = poles[first + static_cast<size_t>(b)];
+            const double w = weights ? weights[first + static_cast<size_t>(b)] : 1.0;
+            const double x = q.v[0] * w, y = q.v[1] * w, z = q.v[2] * w;
+            for (int l = 0; l <= Order; ++l) {
+                const double n = bv.ders[static_cast<size_t>(l)][static_cast<size_t>(b)];
+                R[l][0] += n * x;
+                R[l][1] += n * y;
+                R[l][2] += n * z;
+                R[l][3] += n * w;
+            }
+        }
+        for (int k = 0; k <= Order; ++k) {
+            const double n = bu.ders[static_cast<size_t>(k)][static_cast<size_t>(a)];
+            for (int l = 0; l + k <= Order; ++l)
+                for (int c = 0; c < 4; ++c) H[k][l][c] += n * R[l][c];
+        }
+    }
+}
+
+}  // namespace
+
 SurfaceDerivatives NurbsSurface::evaluate(double u, double v, int order) const {
+    order = std::clamp(order, 0, 2);
     u = u_.to_domain(u);
     v = v_.to_domain(v);
     BasisDerivatives bu, bv;
     u_.basis(u, order, bu);
     v_.basis(v, order, bv);
-    const int pu = u_.degree(), pv = v_.degree();
-    // A[k][l], w[k][l]: derivatives of the weighted surface, k + l <= order.
-    Vec3 A[3][3] = {};
-    double w[3][3] = {};
-    for (int a = 0; a <= pu; ++a) {
-        const int i = bu.span - pu + a;
-        for (int b = 0; b <= pv; ++b) {
-            const int j = bv.span - pv + b;
-            const double wij = weight(i, j);
-            const Vec3 pw = pole(i, j) * wij;
-            for (int k = 0; k <= order; ++k)
-                for (int l = 0; l + k <= order; ++l) {
-                    const double nn = bu.ders[k][a] * bv.ders[l][b];
-                    A[k][l] += pw * nn;
-                    w[k][l] += wij * nn;
-                }
-        }
+    double H[3][3][4] = {};
+    const double* w = weights_.empty() ? nullptr : weights_.data();
+    switch (order) {
+        case 0: homogeneous_sums<0>(bu, bv, u_.degree(), v_.degree(), nv(), poles_.data(), w, H); break;
+        case 1: homogeneous_sums<1>(bu, bv, u_.degree(), v_.degree(), nv(), poles_.data(), w, H); break;
+        default: homogeneous_sums<2>(bu, bv, u_.degree(), v_.degree(), nv(), poles_.data(), w, H); break;
     }
+    auto A = [&](int k, int l) { return Vec3{{H[k][l][0], H[k][l][1], H[k][l][2]}}; };
+    auto W = [&](int k, int l) { return H[k][l][3]; };
     // A4.4 with binomials for order <= 2.
     SurfaceDerivatives d;
-    const double w0 = w[0][0];
-    d.p = A[0][0] / w0;
+    const double w0 = W(0, 0);
+    d.p = A(0, 0) / w0;
     if (order >= 1) {
-        d.du = (A[1][0] - d.p * w[1][0]) / w0;
-        d.dv = (A[0][1] - d.p * w[0][1]) / w0;
+        d.du = (A(1, 0) - d.p * W(1, 0)) / w0;
+        d.dv = (A(0, 1) - d.p * W(0, 1)) / w0;
     }
     if (order >= 2) {
-        d.duu = (A[2][0] - d.du * (2 * w[1][0]) - d.p * w[2][0]) / w0;
-        d.dvv = (A[0][2] - d.dv * (2 * w[0][1]) - d.p * w[0][2]) / w0;
-        d.duv = (A[1][1] - d.du * w[0][1] - d.dv * w[1][0] - d.p * w[1][1]) / w0;
+        d.duu = (A(2, 0) - d.du * (2 * W(1, 0)) - d.p * W(2, 0)) / w0;
+        d.dvv = (A(0, 2) - d.dv * (2 * W(0, 1)) - d.p * W(0, 2)) / w0;
+        d.duv = (A(1, 1) - d.du * W(0, 1) - d.dv * W(1, 0) - d.p * W(1, 1)) / w0;
     }
     return d;
 }
