@@ -4,7 +4,6 @@
 #include "vector_growth.h"
 
 #include <algorithm>
-#include <deque>
 #include <map>
 
 namespace capmesh::mesher {
@@ -97,13 +96,39 @@ int TriMesh::edge_index(int t, int a, int b) const {
 }
 
 int TriMesh::find_edge(int a, int b, int* index) const {
-    for (int t : ring(a)) {
+    const int start = vt_[static_cast<size_t>(a)];
+    if (start == kNone) return kNone;
+    auto found = [&](int t) {
         const int i = edge_index(t, a, b);
-        if (i >= 0) {
-            if (index) *index = i;
-            return t;
+        if (i >= 0 && index) *index = i;
+        return i >= 0;
+    };
+    // Turn around a through the neighbour links, one way and then, from a
+    // boundary, the other: no list is built (the ring's allocation was most
+    // of this call). A link that leaves a, or a fan over 64 triangles, falls
+    // back to the ring.
+    constexpr int kMaxFan = 64, kUnsure = -2, kRound = -3;
+    auto turn_around = [&](int turn) {
+        int t = start;
+        for (int steps = 0; steps < kMaxFan; ++steps) {
+            const Tri& x = tris_[static_cast<size_t>(t)];
+            int k = 0;
+            while (k < 3 && x.v[static_cast<size_t>(k)] != a) ++k;
+            if (k == 3) return kUnsure;
+            if (found(t)) return t;
+            const int n = x.nb[static_cast<size_t>((k + turn) % 3)];
+            if (n == kNone || !alive(n)) return kNone;  // a boundary: the other way next
+            if (n == start) return kRound;  // once round the whole fan
+            t = n;
         }
-    }
+        return kUnsure;
+    };
+    int t = turn_around(1);
+    if (t == kNone) t = turn_around(2);
+    if (t >= 0) return t;
+    if (t != kUnsure) return kNone;
+    for (int r : ring(a))
+        if (found(r)) return r;
     return kNone;
 }
 
@@ -111,18 +136,16 @@ std::vector<int> TriMesh::ring(int v) const {
     std::vector<int> out;
     const int start = vt_[static_cast<size_t>(v)];
     if (start == kNone) return out;
-    std::deque<int> queue{start};
+    out.reserve(8);
     out.push_back(start);
-    while (!queue.empty()) {
-        const int t = queue.front();
-        queue.pop_front();
+    // Breadth first over the triangles through v; `out` is its own queue
+    // (a std::deque here allocated a block on every call).
+    for (size_t next = 0; next < out.size(); ++next) {
+        const int t = out[next];
         for (int n : tris_[static_cast<size_t>(t)].nb) {
             if (n == kNone || !alive(n) || std::find(out.begin(), out.end(), n) != out.end()) continue;
             const auto& nv = tris_[static_cast<size_t>(n)].v;
-            if (nv[0] == v || nv[1] == v || nv[2] == v) {
-                out.push_back(n);
-                queue.push_back(n);
-            }
+            if (nv[0] == v || nv[1] == v || nv[2] == v) out.push_back(n);
         }
     }
     return out;

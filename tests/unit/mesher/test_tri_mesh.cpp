@@ -211,3 +211,33 @@ TEST_CASE("the edge key set agrees with std::set through inserts, erases and reg
     for (uint64_t k : reference) CHECK(keys.contains(k));
     CHECK_FALSE(keys.contains((uint64_t{7} << 32) | 7));  // a vertex's "edge" with itself is never a key
 }
+
+TEST_CASE("find_edge turns around boundary and interior vertices as a search of every triangle does",
+          "[smoke][mesher]") {
+    TriMesh m = square(6);
+    // Interior vertices with fans of many sizes.
+    refine_longest_shortest(m, [](const double* a, const double* b) { return 9 * std::hypot(b[0] - a[0], b[1] - a[1]); },
+                            400);
+    REQUIRE_VALID(m);
+    int checked = 0, present = 0;
+    for (int a = 0; a < m.vertex_count(); ++a)
+        for (int b = 0; b < m.vertex_count(); ++b) {
+            if (a == b) continue;
+            int expected = TriMesh::kNone, expected_index = -1;
+            for (int t = 0; t < m.triangle_slots(); ++t)
+                if (m.alive(t) && m.edge_index(t, a, b) >= 0) {
+                    expected = t;
+                    expected_index = m.edge_index(t, a, b);
+                }
+            int index = -1;
+            const int t = m.find_edge(a, b, &index);
+            ++checked;
+            REQUIRE(t == expected);
+            if (t != TriMesh::kNone) {
+                ++present;
+                CHECK(index == expected_index);
+            }
+        }
+    CHECK(present == 3 * m.triangle_count());  // every half-edge found once
+    CHECK(checked > 1000);
+}
