@@ -18,6 +18,14 @@ constexpr double kDenseRatio = 0.25;
 // point is this much longer than the chord: split too, whatever the size.
 constexpr double kFoldRatio = 1.15;
 constexpr int kMaxDepth = 14;
+// A fan triangle (apex, P, Q) of a stripe must not fold against the fine fan
+// of the dense stripe between P and Q: its normal stays within this angle of
+// every fine triangle's (a right angle, less a margin). A coarse triangle
+// from the trailing edge of a thin section near a blade's tip to its leading
+// edge fails this, and the front then rejects it against the surface normals.
+constexpr double kFanAgreement = 0.05;
+// The longest piece the fold-free choice considers, in sizes.
+constexpr double kLongestPiece = 2.5;
 constexpr int kRounds = 12;
 constexpr int kBisections = 40;
 
@@ -144,6 +152,90 @@ struct Solver {
     }
 };
 
+
+// Unit normals of the fine fan: the triangles (apex, dense[i], dense[i+1]).
+std::vector<P3> fine_fan_normals(const P3& apex, const std::vector<LayerPoint>& dense) {
+    std::vector<P3> n(dense.size() > 0 ? dense.size() - 1 : 0, P3{0, 0, 0});
+    for (size_t i = 0; i + 1 < dense.size(); ++i) {
+        const P3 c = cross(sub(dense[i].xyz, apex), sub(dense[i + 1].xyz, apex));
+        const double l = norm(c);
+        if (l > 0) n[i] = {c[0] / l, c[1] / l, c[2] / l};
+    }
+    return n;
+}
+
+// Whether the fan triangle (apex, p, q) agrees with the fine triangles first..last.
+// With `rim_ends`, the fine triangles at either end of a piece of several
+// need only not fold back: there the fine fan may turn round a rim (the
+// leading or trailing edge of a thin section) on which the point lies.
+bool fan_agrees(const P3& apex, const P3& p, const P3& q, const std::vector<P3>& fine, size_t first, size_t last,
+                bool rim_ends = false) {
+    const P3 c = cross(sub(p, apex), sub(q, apex));
+    const double l = norm(c);
+    if (!(l > 0)) return false;
+    for (size_t i = first; i <= last && i < fine.size(); ++i) {
+        const bool end = rim_ends && last > first && (i == first || i == last);
+        if (norm(fine[i]) > 0 && dot(c, fine[i]) < (end ? -kFanAgreement : kFanAgreement) * l) return false;
+    }
+    return true;
+}
+
+// Whether the fine fan turns over (a thin section: its two sides face away
+// from each other).
+bool turns_over(const std::vector<P3>& fine) {
+    for (size_t i = 0; i < fine.size(); ++i)
+        for (size_t j = i + 1; j < fine.size(); ++j)
+            if (dot(fine[i], fine[j]) < -0.5) return true;
+    return false;
+}
+
+// The dense points to keep as a stripe's points when the even spacing folds:
+// a partition of the dense stripe into pieces that each agree with their
+// fine fan (its end triangles may turn round a rim), at least `min_pieces`
+// of them, with chords as close to the size as can be (least squares of
+// log(chord / size); pieces longer than kLongestPiece sizes are not
+// considered). The dense
+// points are at the layer's distance already. Empty when none exists.
+std::vector<size_t> fold_free_pieces(const P3& apex, const std::vector<LayerPoint>& dense, const std::vector<double>& arc,
+                                     double size, size_t min_pieces) {
+    const size_t n = dense.size();
+    const std::vector<P3> fine = fine_fan_normals(apex, dense);
+    constexpr double kInf = 1e300;
+    // best[j][c]: least cost of dense[0..j] in c pieces (c capped at min_pieces).
+    const size_t cap = std::max<size_t>(min_pieces, 1);
+    std::vector<std::vector<double>> best(n, std::vector<double>(cap + 1, kInf));
+    std::vector<std::vector<std::pair<size_t, size_t>>> from(n, std::vector<std::pair<size_t, size_t>>(cap + 1));
+    best[0][0] = 0;
+    for (size_t j = 1; j < n; ++j)
+        for (size_t i = j; i-- > 0;) {
+            const double length = arc[j] - arc[i];
+            if (j > i + 1 && length > kLongestPiece * size) break;
+            if (!fan_agrees(apex, dense[i].xyz, dense[j].xyz, fine, i, j - 1, true)) continue;
+            // By the chord: around the nose of a thin section the arc is long
+            // and the chord, the triangle's side, short.
+            const double chord = norm(sub(dense[j].xyz, dense[i].xyz));
+            const double cost = std::pow(std::log(std::max(chord, 1e-300) / size), 2);
+            for (size_t c = 0; c <= cap; ++c) {
+                if (best[i][c] >= kInf) continue;
+                const size_t c2 = std::min(cap, c + 1);
+                if (best[i][c] + cost < best[j][c2]) {
+                    best[j][c2] = best[i][c] + cost;
+                    from[j][c2] = {i, c};
+                }
+            }
+        }
+    if (best[n - 1][cap] >= kInf) return {};
+    std::vector<size_t> kept{n - 1};
+    for (size_t j = n - 1, c = cap; j > 0;) {
+        const auto [i, ci] = from[j][c];
+        kept.push_back(i);
+        j = i;
+        c = ci;
+    }
+    std::reverse(kept.begin(), kept.end());
+    return kept;
+}
+
 }  // namespace
 
 std::optional<std::vector<LayerPoint>> make_stripe(const KernelView& k, const StripeRequest& request, const LayerPoint& b,
@@ -189,7 +281,29 @@ std::optional<std::vector<LayerPoint>> make_stripe(const KernelView& k, const St
         stripe.push_back(x);
     }
     stripe.push_back(dense.back());
-    return stripe;
+    // The even spacing keeps the size; where one of its fan triangles folds
+    // against the fine fan, the pieces are chosen among the dense points.
+    const std::vector<P3> fine = fine_fan_normals(request.apex, dense);
+    bool agrees = true;
+    for (size_t j = 1, first = 0; j < stripe.size() && agrees; ++j) {
+        // The fine triangles under piece j: those between its ends' arc lengths.
+        const double end_arc = length * static_cast<double>(j) / static_cast<double>(pieces);
+        size_t last = first;
+        while (last + 1 < fine.size() && arc[last + 1] < end_arc) ++last;
+        agrees = fan_agrees(request.apex, stripe[j - 1].xyz, stripe[j].xyz, fine, first, last);
+        first = last;
+    }
+    // Only round a thin section (the fine fan turns over: its two sides face
+    // away from each other) is the even spacing replaced; elsewhere a fold
+    // found here is left to the connection's checks, as before.
+    if (agrees || !wraps || !turns_over(fine)) return stripe;
+    // Three pieces would leave one triangle across the leading edge, between
+    // the section's two sides: four put a point on the rim.
+    const std::vector<size_t> kept = fold_free_pieces(request.apex, dense, arc, size, 4);
+    if (kept.empty()) return std::nullopt;
+    std::vector<LayerPoint> chosen;
+    for (size_t i : kept) chosen.push_back(dense[i]);
+    return chosen;
 }
 
 double stripe_length(const std::vector<LayerPoint>& stripe) {

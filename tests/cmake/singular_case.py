@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
-"""singular_case.py CAPMESH JOB MIN_ANGLE GAMMA_MEAN MAX_CLOSE_PAIRS MAX_INVERTED
+"""singular_case.py CAPMESH JOB MIN_ANGLE GAMMA_MEAN MAX_CLOSE_PAIRS MAX_INVERTED[/MAX_INVERTED_WITHOUT_LAYERS]
 
 Runs a singularity example job twice, with its layering as given and with
 layering off, and checks the first: around every singular point (the
 triangles with a node within 3h of it, the report's "near") no inverted
 triangle (at most MAX_INVERTED where the TSV row says why), a minimum angle of at least MIN_ANGLE degrees, a mean gamma of at
 least GAMMA_MEAN, and at most MAX_CLOSE_PAIRS pairs of nodes closer than h/4.
-The run without layers must mesh too, with no more inverted triangles; both
-are printed side by side."""
+The run without layers must mesh too, with no more inverted triangles (or at
+most MAX_INVERTED_WITHOUT_LAYERS where the row gives it: the plain front's
+failure the layers exist to fix); both are printed side by side."""
 import json
 import os
 import subprocess
@@ -15,8 +16,12 @@ import sys
 
 if os.environ.get("CAPMESH_MISSING"):
     sys.exit(f"this case needs the geometry corpus at {os.environ['CAPMESH_MISSING']}, which is missing")
-capmesh, job_path, min_angle, gamma_mean, max_close, max_inverted = (sys.argv[1], sys.argv[2], float(sys.argv[3]),
-                                                                  float(sys.argv[4]), int(sys.argv[5]), int(sys.argv[6]))
+capmesh, job_path, min_angle, gamma_mean, max_close = (sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4]),
+                                                       int(sys.argv[5]))
+# MAX_INVERTED may be "ON/OFF": the bounds with layers and without.
+max_inverted, _, max_inverted_off = sys.argv[6].partition("/")
+max_inverted = int(max_inverted)
+max_inverted_off = int(max_inverted_off) if max_inverted_off else None
 job_dir = os.path.dirname(os.path.abspath(job_path))
 job = json.load(open(job_path))
 
@@ -63,7 +68,10 @@ for r in table(on):
     if r[7] > max_close: problems.append(f"{where}: {r[7]} node pairs closer than h/4 > {max_close}")
 if on["overall"]["inverted"] > max_inverted:
     problems.append(f"{on['overall']['inverted']} inverted triangles in the mesh")
-if off["overall"]["inverted"] > max(max_inverted, on["overall"]["inverted"]) and max_inverted == 0:
+if max_inverted_off is not None:
+    if off["overall"]["inverted"] > max_inverted_off:
+        problems.append(f"without layers, {off['overall']['inverted']} inverted triangles in the mesh > {max_inverted_off}")
+elif off["overall"]["inverted"] > max(max_inverted, on["overall"]["inverted"]) and max_inverted == 0:
     problems.append(f"without layers, {off['overall']['inverted']} inverted triangles in the mesh")
 if problems:
     sys.exit("\n".join(problems))
