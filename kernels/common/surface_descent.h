@@ -122,6 +122,18 @@ bool interior_critical(const Eval& eval, const P3& q, double u, double v, const 
            std::abs(dot3(r, d.dv)) <= kCos * rn * std::sqrt(dot3(d.dv, d.dv));
 }
 
+// True when the Hessian of the distance is positive definite at (u, v): a
+// minimum, not a maximum or a saddle of it.
+template <class Eval>
+bool local_minimum(const Eval& eval, const P3& q, double u, double v) {
+    const SurfacePoint2 d = eval(u, v);
+    const P3 r = sub3(d.p, q);
+    const double h00 = dot3(d.du, d.du) + dot3(r, d.duu);
+    const double h01 = dot3(d.du, d.dv) + dot3(r, d.duv);
+    const double h11 = dot3(d.dv, d.dv) + dot3(r, d.dvv);
+    return h00 > 0 && h11 > 0 && h00 * h11 - h01 * h01 > 0;
+}
+
 // Of the parameters u - T, u, u + T, the one inside [a, b] nearest to `seed`:
 // on a seam this picks the side the caller is on.
 inline double seed_side(double u, double seed, double period, double a, double b) {

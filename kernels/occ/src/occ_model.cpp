@@ -219,7 +219,8 @@ ThreadCache::ThreadCache(const OccModel& m)
       surfaces_(m.faces.size()),
       curves_(m.edges.size()),
       pcurves_(m.coedges.size()),
-      analyses_(m.faces.size()) {}
+      analyses_(m.faces.size()),
+      samples_(m.faces.size()) {}
 
 BRepAdaptor_Surface& ThreadCache::surface(int face) {
     auto& slot = surfaces_[static_cast<size_t>(face)];
@@ -249,6 +250,25 @@ ShapeAnalysis_Surface& ThreadCache::analysis(int face) {
     auto& slot = analyses_[static_cast<size_t>(face)];
     if (!slot) slot = std::make_unique<ShapeAnalysis_Surface>(BRep_Tool::Surface(model_.faces[static_cast<size_t>(face)].face));
     return *slot;
+}
+
+const std::vector<std::array<double, 5>>& ThreadCache::samples(int face) {
+    auto& grid = samples_[static_cast<size_t>(face)];
+    if (!grid.empty()) return grid;
+    // 17 x 17 points: fine enough that the nearest one descends to the
+    // closest point on the faces of the corpus, coarse enough to scan.
+    constexpr int kSteps = 16;
+    const FaceRec& f = model_.faces[static_cast<size_t>(face)];
+    BRepAdaptor_Surface& s = surface(face);
+    grid.reserve((kSteps + 1) * (kSteps + 1));
+    for (int i = 0; i <= kSteps; ++i)
+        for (int j = 0; j <= kSteps; ++j) {
+            const double u = f.u0 + (f.u1 - f.u0) * i / kSteps, v = f.v0 + (f.v1 - f.v0) * j / kSteps;
+            gp_Pnt p;
+            s.D0(u, v, p);
+            grid.push_back({p.X(), p.Y(), p.Z(), u, v});
+        }
+    return grid;
 }
 
 }  // namespace capmesh::occ

@@ -15,6 +15,7 @@
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -67,6 +68,9 @@ struct ThreadCache {
     BRepAdaptor_Curve& curve(int edge);
     Geom2dAdaptor_Curve& pcurve(int coedge);
     ShapeAnalysis_Surface& analysis(int face);
+    // Points of the face's surface on a regular grid over its parameter box,
+    // as x, y, z, u, v: the start of a global closest-point search.
+    const std::vector<std::array<double, 5>>& samples(int face);
 
 private:
     const OccModel& model_;
@@ -74,6 +78,7 @@ private:
     std::vector<std::unique_ptr<BRepAdaptor_Curve>> curves_;
     std::vector<std::unique_ptr<Geom2dAdaptor_Curve>> pcurves_;
     std::vector<std::unique_ptr<ShapeAnalysis_Surface>> analyses_;
+    std::vector<std::vector<std::array<double, 5>>> samples_;
 };
 
 class OccModel {

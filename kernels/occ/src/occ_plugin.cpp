@@ -366,7 +366,40 @@ capmesh_status occ_project_face(const capmesh_model* model, int32_t face, const 
             to_domain(f, u, v);
             best = ks::descend(eval, q, u, v, box, scale);
         }
-        const bool accept = seed && (best.f <= on_surface || (best.f <= near && ks::interior_critical(eval, q, best.u, best.v, box)));
+        bool accept = seed && (best.f <= on_surface || (best.f <= near && ks::interior_critical(eval, q, best.u, best.v, box)));
+        if (!accept) {
+            // The nearest point of a cached grid over the face, descended:
+            // most global searches end here. ShapeAnalysis, below, builds its
+            // search grid again on every call, which was most of a run's time
+            // on B-spline faces. Accepted: a foot point inside the box, or
+            // the same point of its sides as the seeded descent found.
+            const auto& grid = cache.samples(face);
+            size_t nearest = 0;
+            double nearest_d2 = 1e300;
+            for (size_t i = 0; i < grid.size(); ++i) {
+                const auto& g = grid[i];
+                const double d2 = (g[0] - p[0]) * (g[0] - p[0]) + (g[1] - p[1]) * (g[1] - p[1]) + (g[2] - p[2]) * (g[2] - p[2]);
+                if (d2 < nearest_d2) nearest_d2 = d2, nearest = i;
+            }
+            ks::DescentResult g = ks::descend(eval, q, grid[nearest][3], grid[nearest][4], box, scale);
+            // On a seam, the same point on the other side too: the descent
+            // does not cross the box's sides.
+            double twin[2] = {grid[nearest][3], grid[nearest][4]};
+            if (f.periodic_u && (twin[0] <= f.u0 || twin[0] >= f.u1)) twin[0] = twin[0] <= f.u0 ? f.u1 : f.u0;
+            if (f.periodic_v && (twin[1] <= f.v0 || twin[1] >= f.v1)) twin[1] = twin[1] <= f.v0 ? f.v1 : f.v0;
+            if (twin[0] != grid[nearest][3] || twin[1] != grid[nearest][4]) {
+                const ks::DescentResult t = ks::descend(eval, q, twin[0], twin[1], box, scale);
+                if (t.f < g.f) g = t;
+            }
+            const double same = 1e-9 * std::max(f.u1 - f.u0, f.v1 - f.v0);
+            const bool agrees = seed && std::abs(g.u - best.u) <= same && std::abs(g.v - best.v) <= same;
+            if (g.f < best.f * (1 - 1e-9) || !seed) best = g;
+            // A critical point only where the distance is a minimum: from a
+            // cone's apex row the descent can stop on the opposite generator,
+            // a maximum across it.
+            accept = best.f <= on_surface || agrees ||
+                     (ks::interior_critical(eval, q, best.u, best.v, box) && ks::local_minimum(eval, q, best.u, best.v));
+        }
         if (!accept) {
             // ShapeAnalysis finds the global answer robustly at poles and
             // seams; the descent then polishes it inside the face's box.
@@ -374,7 +407,7 @@ capmesh_status occ_project_face(const capmesh_model* model, int32_t face, const 
             double u = guess.X(), v = guess.Y();
             to_domain(f, u, v);
             const ks::DescentResult r = ks::descend(eval, q, u, v, box, scale);
-            if (r.f < best.f * (1 - 1e-9) || !seed) best = r;
+            if (r.f < best.f * (1 - 1e-9)) best = r;  // unseeded, best is the grid's descent
             // And a coarse grid, for faces whose box ShapeAnalysis does not know.
             if (best.f > on_surface) {
                 for (int i = 0; i <= 6; ++i)
