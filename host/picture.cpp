@@ -232,18 +232,64 @@ std::string render_png(const MeshData& m, const Picture& pic) {
     return encode_png(rgb, w, h);
 }
 
-std::string render_uv_svg(const std::vector<std::array<double, 6>>& tris, const std::vector<double>& gamma,
-                          const std::string& title, const Picture& pic) {
+MeshData focused(const MeshData& m, const Focus& f) {
+    MeshData out;
+    std::vector<int64_t> renumber(m.nodes.size(), -1);
+    auto near = [&](int64_t n) {
+        const auto& p = m.nodes[static_cast<size_t>(n)].p;
+        const double dx = p[0] - f.centre[0], dy = p[1] - f.centre[1], dz = p[2] - f.centre[2];
+        return dx * dx + dy * dy + dz * dz <= f.radius * f.radius;
+    };
+    for (const auto& t : m.triangles) {
+        if (!near(t.nodes[0]) && !near(t.nodes[1]) && !near(t.nodes[2])) continue;
+        capmesh_triangle kept = t;
+        for (auto& n : kept.nodes) {
+            auto& id = renumber[static_cast<size_t>(n)];
+            if (id < 0) {
+                id = static_cast<int64_t>(out.nodes.size());
+                out.nodes.push_back(m.nodes[static_cast<size_t>(n)]);
+                out.nodes.back().id = id;
+            }
+            n = id;
+        }
+        out.triangles.push_back(kept);
+    }
+    return out;
+}
+
+std::string render_uv_svg(const std::vector<std::array<double, 6>>& all, const std::vector<double>& all_gamma,
+                          const std::string& title, const Picture& pic, const UvWindow* window) {
+    std::vector<std::array<double, 6>> tris;
+    std::vector<double> gamma;
+    for (size_t i = 0; i < all.size(); ++i) {
+        bool inside = !window;
+        for (int c = 0; c < 3 && !inside; ++c)
+            inside = all[i][2 * c] >= (*window)[0] && all[i][2 * c] <= (*window)[1] && all[i][2 * c + 1] >= (*window)[2] &&
+                     all[i][2 * c + 1] <= (*window)[3];
+        if (!inside) continue;
+        tris.push_back(all[i]);
+        gamma.push_back(i < all_gamma.size() ? all_gamma[i] : 1);
+    }
     double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
-    for (const auto& t : tris)
-        for (int c = 0; c < 3; ++c)
-            u0 = std::min(u0, t[2 * c]), u1 = std::max(u1, t[2 * c]), v0 = std::min(v0, t[2 * c + 1]), v1 = std::max(v1, t[2 * c + 1]);
+    if (window) {
+        u0 = (*window)[0], u1 = (*window)[1], v0 = (*window)[2], v1 = (*window)[3];
+    } else {
+        for (const auto& t : tris)
+            for (int c = 0; c < 3; ++c)
+                u0 = std::min(u0, t[2 * c]), u1 = std::max(u1, t[2 * c]), v0 = std::min(v0, t[2 * c + 1]), v1 = std::max(v1, t[2 * c + 1]);
+    }
     const double margin = 40;
     // Each axis scaled on its own: the parametric box fills the picture.
     const double sx = (pic.width - 2 * margin) / std::max(u1 - u0, 1e-300), sy = (pic.height - 2 * margin) / std::max(v1 - v0, 1e-300);
     std::string s = svg_header(pic);
     s += "<text x=\"10\" y=\"20\" font-family=\"sans-serif\" font-size=\"14\">" + title + "</text>\n";
-    s += "<g stroke=\"#202020\" stroke-width=\"0.5\" stroke-linejoin=\"round\">\n";
+    // A window clips what reaches past it.
+    if (window)
+        s += "<clipPath id=\"window\"><rect x=\"" + std::to_string(margin) + "\" y=\"" + std::to_string(margin) +
+             "\" width=\"" + std::to_string(pic.width - 2 * margin) + "\" height=\"" + std::to_string(pic.height - 2 * margin) +
+             "\"/></clipPath>\n";
+    s += std::string("<g stroke=\"#202020\" stroke-width=\"0.5\" stroke-linejoin=\"round\"") +
+         (window ? " clip-path=\"url(#window)\"" : "") + ">\n";
     char buffer[160];
     for (size_t i = 0; i < tris.size(); ++i) {
         s += "<polygon points=\"";
@@ -260,12 +306,22 @@ std::string render_uv_svg(const std::vector<std::array<double, 6>>& tris, const 
     return s;
 }
 
-std::string render_picture(const MeshData& mesh, const std::string& path) {
+std::string render_picture(const MeshData& mesh, const std::string& path, const Focus* focus) {
     std::string ext = std::filesystem::path(path).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".svg") return render_svg(mesh);
-    if (ext == ".png") return render_png(mesh);
-    throw std::invalid_argument(path + ": a picture is .svg or .png");
+    if (ext != ".svg" && ext != ".png") throw std::invalid_argument(path + ": a picture is .svg or .png");
+    MeshData part;
+    if (focus) {
+        part = focused(mesh, *focus);
+        if (part.triangles.empty()) {
+            char where[160];
+            std::snprintf(where, sizeof where, "no triangle has a node within %.6g of (%.6g, %.6g, %.6g)", focus->radius,
+                          focus->centre[0], focus->centre[1], focus->centre[2]);
+            throw std::invalid_argument(path + ": --zoom: " + where);
+        }
+    }
+    const MeshData& shown = focus ? part : mesh;
+    return ext == ".svg" ? render_svg(shown) : render_png(shown);
 }
 
 }  // namespace capmesh::host

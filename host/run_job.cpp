@@ -218,12 +218,16 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServi
     if (outcome.exit_code != kExitOk && outcome.exit_code != kExitDegraded) return outcome.exit_code;
     MeshOutput output{outcome.mesh, outcome.counts, outcome.face_names};
     try {
+        // Pictures first: a focus that shows nothing fails before any file is written.
+        std::vector<std::string> pictures;
+        for (const auto& p : r.pictures)
+            pictures.push_back(render_picture(outcome.mesh, p, r.picture_focus ? &*r.picture_focus : nullptr));
         for (const auto& out : r.outputs)
             write_file_atomically(out.path, [&](const std::function<void(std::string_view)>& write) {
                 stream_mesh(output, out.format, write);
             });
         if (!r.report.empty()) write_file_atomically(r.report, outcome.report_text);
-        for (const auto& p : r.pictures) write_file_atomically(p, render_picture(outcome.mesh, p));
+        for (size_t i = 0; i < r.pictures.size(); ++i) write_file_atomically(r.pictures[i], pictures[i]);
     } catch (const std::exception& e) {
         std::cerr << where << e.what() << "\n";
         return kExitBadInput;

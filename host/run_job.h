@@ -9,6 +9,8 @@
 #include "plugin_registry.h"
 #include "writers/mesh_formats.h"
 
+#include "picture.h"
+
 #include <nlohmann/json.hpp>
 
 #include <optional>
@@ -32,6 +34,7 @@ struct MeshRun {
     std::vector<MeshOutputSpec> outputs;
     std::string report;            // report.json path, or empty
     std::vector<std::string> pictures;  // .svg or .png pictures of the mesh
+    std::optional<Focus> picture_focus; // the pictures show only this neighbourhood
     bool quiet = false;
     double max_triangles = 50e6;   // refused before meshing when the estimate is above
     double time_limit_s = 0;       // > 0: stop (nothing written, exit 4) after this long

@@ -111,6 +111,9 @@ int main(int argc, char** argv) {
     mesh->add_option("--time-limit", mesh_options.time_limit_s, "Stop after this many seconds (nothing written, exit 4)")
         ->check(CLI::PositiveNumber);
     mesh->add_option("--picture", mesh_options.pictures, "Draw the mesh, coloured by quality, to FILE.svg or FILE.png (repeatable)");
+    mesh->add_option("--zoom", mesh_options.zoom, "X,Y,Z,R: the pictures show only the triangles within R of (X, Y, Z)")
+        ->delimiter(',')
+        ->expected(4);
     mesh->add_option("--param", mesh_options.params, "One mesher parameter, KEY=VALUE (repeatable)");
 
     std::string job_path;
@@ -129,6 +132,9 @@ int main(int argc, char** argv) {
     uv->add_option("--kernel-options", uv_options.kernel_options, "Kernel options as a JSON object");
     uv->add_option("--mesher", uv_options.mesher, "Mesher id or name")->capture_default_str();
     uv->add_option("--param", uv_options.params, "One mesher parameter, KEY=VALUE (repeatable)");
+    uv->add_option("--window", uv_options.window, "U0,U1,V0,V1: draw only that part of the parametric plane")
+        ->delimiter(',')
+        ->expected(4);
 
     try {
         app.parse(argc, argv);

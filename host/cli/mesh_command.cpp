@@ -42,6 +42,17 @@ int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& o, HostSe
     run.outputs.push_back({o.output, *format});
     run.report = o.report;
     run.pictures = o.pictures;
+    if (!o.zoom.empty()) {
+        if (o.zoom.size() != 4 || !(o.zoom[3] > 0)) {
+            std::cerr << "capmesh: mesh: --zoom: expected X,Y,Z,R (a centre and a positive radius)\n";
+            return kExitBadInput;
+        }
+        if (o.pictures.empty()) {
+            std::cerr << "capmesh: mesh: --zoom frames the pictures: give --picture FILE.svg or FILE.png too\n";
+            return kExitBadInput;
+        }
+        run.picture_focus = Focus{{o.zoom[0], o.zoom[1], o.zoom[2]}, o.zoom[3]};
+    }
     run.quiet = o.quiet;
     run.isolate = o.isolate;
     if (!o.mesher_options.empty()) {

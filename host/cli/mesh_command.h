@@ -14,6 +14,7 @@ struct MeshCommandOptions {
     std::string format;                  // empty: from the output's extension
     std::string report;                  // report.json path, or empty
     std::vector<std::string> pictures;   // --picture FILE.svg|png
+    std::vector<double> zoom;            // --zoom X,Y,Z,R: the pictures show only that neighbourhood
     double max_triangles = 50e6;
     double time_limit_s = 0;
     std::string mesher_options;          // a JSON object of mesher parameters

@@ -22,6 +22,10 @@ int run_picture_uv(const PluginRegistry& registry, const PictureUvOptions& o, co
         std::cerr << "capmesh: picture-uv: " << o.output << ": the parametric picture is written as .svg\n";
         return kExitBadInput;
     }
+    if (!o.window.empty() && (o.window.size() != 4 || !(o.window[0] < o.window[1]) || !(o.window[2] < o.window[3]))) {
+        std::cerr << "capmesh: picture-uv: --window: expected U0,U1,V0,V1 with U0 < U1 and V0 < V1\n";
+        return kExitBadInput;
+    }
     const LoadedPlugin* mesher = registry.find(o.mesher, CAPMESH_PLUGIN_MESHER);
     if (!mesher) {
         std::cerr << "capmesh: picture-uv: no mesher plugin '" << o.mesher << "' is loaded (see capmesh plugins)\n";
@@ -115,8 +119,24 @@ int run_picture_uv(const PluginRegistry& registry, const PictureUvOptions& o, co
     }
     const std::string title = o.model + ", face " + std::to_string(o.face) + ": " + std::to_string(tris.size()) +
                               " triangles in the parametric plane";
+    UvWindow window{};
+    if (!o.window.empty()) {
+        window = {o.window[0], o.window[1], o.window[2], o.window[3]};
+        size_t shown = 0;
+        for (const auto& t : tris)
+            for (int c = 0; c < 3; ++c)
+                if (t[2 * c] >= window[0] && t[2 * c] <= window[1] && t[2 * c + 1] >= window[2] && t[2 * c + 1] <= window[3]) {
+                    ++shown;
+                    break;
+                }
+        if (shown == 0) {
+            std::cerr << "capmesh: picture-uv: " << o.output << ": --window: no triangle of face " << o.face
+                      << " has a vertex in it\n";
+            return kExitBadInput;
+        }
+    }
     try {
-        write_file_atomically(o.output, render_uv_svg(tris, gammas, title));
+        write_file_atomically(o.output, render_uv_svg(tris, gammas, title, {}, o.window.empty() ? nullptr : &window));
     } catch (const std::exception& e) {
         std::cerr << "capmesh: picture-uv: " << e.what() << "\n";
         return kExitBadInput;

@@ -1,4 +1,4 @@
-// `capmesh picture-uv MODEL --face ID -o uv.svg [--size H] [--param K=V]`:
+// `capmesh picture-uv MODEL --face ID -o uv.svg [--size H] [--param K=V] [--window U0,U1,V0,V1]`:
 // meshes one face and draws its mesh in the parametric plane.
 #pragma once
 
@@ -14,6 +14,7 @@ struct PictureUvOptions {
     int face = -1;
     double size = 0;
     std::vector<std::string> params;
+    std::vector<double> window;  // --window U0,U1,V0,V1: only that part of the plane
 };
 
 int run_picture_uv(const PluginRegistry& registry, const PictureUvOptions& options, const capmesh_host* host);
