@@ -109,23 +109,7 @@ std::string legend(const Picture& pic) {
     return s;
 }
 
-// PNG: CRC-32 per chunk, rows compressed by zlib.
-std::uint32_t crc32(const unsigned char* data, size_t n, std::uint32_t crc = 0) {
-    static std::uint32_t table[256];
-    static bool ready = false;
-    if (!ready) {
-        for (std::uint32_t i = 0; i < 256; ++i) {
-            std::uint32_t c = i;
-            for (int k = 0; k < 8; ++k) c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
-            table[i] = c;
-        }
-        ready = true;
-    }
-    crc = ~crc;
-    for (size_t i = 0; i < n; ++i) crc = table[(crc ^ data[i]) & 0xff] ^ (crc >> 8);
-    return ~crc;
-}
-
+// PNG: chunks carry zlib's CRC-32, rows are compressed by zlib.
 void put32(std::string& s, std::uint32_t v) {
     for (int k = 3; k >= 0; --k) s += static_cast<char>((v >> (8 * k)) & 0xff);
 }
@@ -134,7 +118,7 @@ void chunk(std::string& png, const char* type, const std::string& data) {
     put32(png, static_cast<std::uint32_t>(data.size()));
     std::string body = std::string(type, 4) + data;
     png += body;
-    put32(png, crc32(reinterpret_cast<const unsigned char*>(body.data()), body.size()));
+    put32(png, static_cast<std::uint32_t>(::crc32(0L, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
 }
 
 std::string encode_png(const std::vector<unsigned char>& rgb, int w, int h) {

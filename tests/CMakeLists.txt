@@ -127,7 +127,7 @@ add_cli_test(picture_uv_bad_face ARGS picture-uv "${PROJECT_SOURCE_DIR}/examples
 add_cli_test(picture_uv_not_svg ARGS picture-uv "${PROJECT_SOURCE_DIR}/examples/models/cone.json" --face 0
   -o "${CMAKE_BINARY_DIR}/tests/never.png" RC 2 STDERR "never.png: the parametric picture is written as .svg")
 add_test(NAME mesh_pictures_png_and_svg COMMAND sh -c
-  "$<TARGET_FILE:capmesh> mesh '${PROJECT_SOURCE_DIR}/examples/models/torus.json' -o '${CMAKE_BINARY_DIR}/tests/pic.msh' --picture '${CMAKE_BINARY_DIR}/tests/pic.png' --picture '${CMAKE_BINARY_DIR}/tests/pic.svg' && head -c 8 '${CMAKE_BINARY_DIR}/tests/pic.png' | grep -q PNG && grep -q '<polygon' '${CMAKE_BINARY_DIR}/tests/pic.svg' && ${DEBIAN_PYTHON3} -c 'import sys, xml.dom.minidom as m; m.parse(sys.argv[1])' '${CMAKE_BINARY_DIR}/tests/pic.svg'")
+  "$<TARGET_FILE:capmesh> mesh '${PROJECT_SOURCE_DIR}/examples/models/torus.json' -o '${CMAKE_BINARY_DIR}/tests/pic.msh' --picture '${CMAKE_BINARY_DIR}/tests/pic.png' --picture '${CMAKE_BINARY_DIR}/tests/pic.svg' && ${DEBIAN_PYTHON3} '${CMAKE_CURRENT_SOURCE_DIR}/cmake/png_check.py' '${CMAKE_BINARY_DIR}/tests/pic.png' && grep -q '<polygon' '${CMAKE_BINARY_DIR}/tests/pic.svg' && ${DEBIAN_PYTHON3} -c 'import sys, xml.dom.minidom as m; m.parse(sys.argv[1])' '${CMAKE_BINARY_DIR}/tests/pic.svg'")
 set_tests_properties(mesh_pictures_png_and_svg PROPERTIES LABELS "cli")
 add_cli_test(mesh_picture_bad_extension ARGS mesh "${PROJECT_SOURCE_DIR}/examples/models/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh"
   --picture "${CMAKE_BINARY_DIR}/tests/never.gif" RC 2 STDERR "never.gif: a picture is .svg or .png")
