@@ -355,7 +355,7 @@ set_tests_properties(job_failures_write_nothing PROPERTIES LABELS "jobs" DEPENDS
 add_cli_test(mesh_triangle_limit ARGS mesh "${_models}/torus.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh" --max-triangles 100
   RC 2 STDERR "torus.json: about [0-9.e+]+ triangles at size [0-9.e-]+, more than the limit of 100")
 add_test(NAME mesh_time_limit COMMAND sh -c
-  "rm -f '${CMAKE_BINARY_DIR}/tests/timed.msh'; $<TARGET_FILE:capmesh> mesh '${_models}/sphere.json' -o '${CMAKE_BINARY_DIR}/tests/timed.msh' --time-limit 0.3 2>&1 | grep -q 'the time limit of 0.3 s was reached; nothing written'; rc=$?; test $rc -eq 0 && test ! -e '${CMAKE_BINARY_DIR}/tests/timed.msh'")
+  "rm -f '${CMAKE_BINARY_DIR}/tests/timed.msh'; $<TARGET_FILE:capmesh> mesh '${_models}/sphere.json' --size 0.02 -o '${CMAKE_BINARY_DIR}/tests/timed.msh' --time-limit 0.3 2>&1 | grep -q 'the time limit of 0.3 s was reached; nothing written'; rc=$?; test $rc -eq 0 && test ! -e '${CMAKE_BINARY_DIR}/tests/timed.msh'")
 set_tests_properties(mesh_time_limit PROPERTIES LABELS "cli")
 
 # ---- partial failure and fault isolation ----------------------------------------
