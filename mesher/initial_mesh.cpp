@@ -18,6 +18,26 @@ double face_point_size(const KernelView& k, const SizeField& sizes, const Gradat
     return gradation.apply(s.p, h);
 }
 
+EdgeLength face_edge_length(const KernelView& k, int face, const SizeField& sizes, const Gradation& gradation) {
+    return [&k, face, &sizes, &gradation](const double* a, const double* b) {
+        const double mid[2] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
+        const capmesh_surface_eval s = eval_surface(k, face, mid, 1);
+        const double du = b[0] - a[0], dv = b[1] - a[1];
+        double d3 = 0;
+        for (int c = 0; c < 3; ++c) d3 += std::pow(s.du[c] * du + s.dv[c] * dv, 2);
+        return std::sqrt(d3) / face_point_size(k, sizes, gradation, face, mid);
+    };
+}
+
+void evaluate_new_vertices(const KernelView& k, FaceMesh& fm, int first) {
+    fm.node.resize(static_cast<size_t>(fm.uv.vertex_count()), -1);
+    fm.xyz.resize(static_cast<size_t>(fm.uv.vertex_count()), {0, 0, 0});
+    for (int v = first; v < fm.uv.vertex_count(); ++v) {
+        const capmesh_surface_eval s = eval_surface(k, fm.face, fm.uv.uv(v), 0);
+        fm.xyz[static_cast<size_t>(v)] = {s.p[0], s.p[1], s.p[2]};
+    }
+}
+
 FaceMesh initial_face_mesh(const KernelView& k, int face, const FaceBoundary& boundary, const NodeTable& nodes,
                            const SizeField& sizes, const Gradation& gradation, bool refine) {
     FaceMesh fm;
@@ -39,24 +59,9 @@ FaceMesh initial_face_mesh(const KernelView& k, int face, const FaceBoundary& bo
         fm.node.push_back(-1);
         fm.xyz.push_back({0, 0, 0});
     }
-    // Length in units of the local size: |J d| / h at the uv midpoint.
-    auto length = [&](const double* a, const double* b) {
-        const double mid[2] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])};
-        const capmesh_surface_eval s = eval_surface(k, face, mid, 1);
-        const double du = b[0] - a[0], dv = b[1] - a[1];
-        double d3 = 0;
-        for (int c = 0; c < 3; ++c) d3 += std::pow(s.du[c] * du + s.dv[c] * dv, 2);
-        return std::sqrt(d3) / face_point_size(k, sizes, gradation, face, mid);
-    };
     const int budget = 4 * fm.uv.vertex_count() + 200000;
-    if (refine) refine_longest_shortest(fm.uv, length, budget);
-    // 3D points of the vertices the loop added.
-    fm.node.resize(static_cast<size_t>(fm.uv.vertex_count()), -1);
-    fm.xyz.resize(static_cast<size_t>(fm.uv.vertex_count()), {0, 0, 0});
-    for (int v = fm.boundary_vertices + 4; v < fm.uv.vertex_count(); ++v) {
-        const capmesh_surface_eval s = eval_surface(k, face, fm.uv.uv(v), 0);
-        fm.xyz[static_cast<size_t>(v)] = {s.p[0], s.p[1], s.p[2]};
-    }
+    if (refine) refine_longest_shortest(fm.uv, face_edge_length(k, face, sizes, gradation), budget);
+    evaluate_new_vertices(k, fm, fm.boundary_vertices + 4);
     return fm;
 }
 

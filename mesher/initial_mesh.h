@@ -5,6 +5,7 @@
 #pragma once
 
 #include "face_boundary.h"
+#include "parametric_refinement.h"
 #include "tri_mesh.h"
 
 #include <array>
@@ -24,6 +25,14 @@ struct FaceMesh {
 // (the start of the advancing front).
 FaceMesh initial_face_mesh(const KernelView& k, int face, const FaceBoundary& boundary, const NodeTable& nodes,
                            const SizeField& sizes, const Gradation& gradation, bool refine = true);
+
+// The length of a uv segment of a face in units of the local size: |J d| / h
+// at its uv midpoint (the refinement's measure).
+EdgeLength face_edge_length(const KernelView& k, int face, const SizeField& sizes, const Gradation& gradation);
+
+// The 3D points of the uv vertices from `first` on, evaluated on the surface
+// (vertices the refinement added); they are interior vertices (node -1).
+void evaluate_new_vertices(const KernelView& k, FaceMesh& fm, int first);
 
 // The size at a point of a face: the size field in its tangent plane, graded.
 double face_point_size(const KernelView& k, const SizeField& sizes, const Gradation& gradation, int face,
