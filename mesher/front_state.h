@@ -28,6 +28,11 @@ constexpr double kReuseRatio = 0.5;
 // A vertex closer than this (in units of the ideal side) to the ideal point
 // must be used: a new point there would make a short edge.
 constexpr double kTooClose = 0.6;
+// A vertex is reused only if neither new edge is longer than this many sides
+// or than the front edge itself: where two fronts met leaving a wide edge, a
+// far vertex made a longer one, the next step a longer one still, and a
+// strip of needles 6 sizes long crossed the torus at 10^5 triangles.
+constexpr double kLongestReuse = 1.6;
 
 struct FrontEdge {
     int layer;
@@ -200,8 +205,10 @@ struct Front {
         // Without a point too close to the ideal one, an existing vertex is
         // only worth it when its triangle is nearly as good as the ideal one.
         const double ideal_quality = gamma_quality(p(a), p(b), ideal);
+        const double longest = std::max(kLongestReuse * side, dist(a, b));
         for (const auto& [q, v] : candidates) {
             if (!too_close && q < kReuseRatio * ideal_quality) break;
+            if (std::max(dist(a, v), dist(b, v)) > longest) continue;
             if (build(a, b, v, fe.layer)) {
                 ++stats.reused;
                 return;
