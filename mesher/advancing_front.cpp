@@ -1,8 +1,6 @@
 #include "advancing_front.h"
 
 #include "front_state.h"
-#include "initial_mesh.h"
-#include "parametric_refinement.h"
 #include "singular_layer_builder.h"
 
 namespace capmesh::mesher {
@@ -45,16 +43,6 @@ FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& siz
     }
     for (int t = 0; t < fm.uv.triangle_slots(); ++t)
         if (fm.uv.alive(t) && !f.is_frozen(t)) ++f.stats.leftovers;
-    // Where the front gave up, the background triangles are the boundary's
-    // coarse triangulation (edges of several sizes at 10^5 triangles): they
-    // are refined as the initial mesh would be. Every built triangle's edges
-    // are constrained here, so only the leftover regions change.
-    if (f.stats.leftovers > 0) {
-        const int first = fm.uv.vertex_count();
-        refine_longest_shortest(fm.uv, face_edge_length(k, fm.face, sizes, gradation), 4 * first + 200000);
-        evaluate_new_vertices(k, fm, first);
-        f.stats.leftover_points = fm.uv.vertex_count() - first;
-    }
     // Only the face boundary stays constrained; interior edges are free for
     // the optimizer. Rebuilt from the boundary rather than filtered: a list
     // of the interior edges, made when the front is at its largest, was the

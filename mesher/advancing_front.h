@@ -35,7 +35,6 @@ struct FrontStats {
     int reused = 0;        // existing vertices it used instead
     int postponed = 0;     // edges that had to wait
     int leftovers = 0;     // background triangles kept where the front gave up
-    int leftover_points = 0;  // points the refinement of those added
     std::vector<SingularLayers> singular;  // one per collapsed side, when layering is on
 };
 
