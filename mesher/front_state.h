@@ -28,10 +28,12 @@ constexpr double kReuseRatio = 0.5;
 // A vertex closer than this (in units of the ideal side) to the ideal point
 // must be used: a new point there would make a short edge.
 constexpr double kTooClose = 0.6;
-// A vertex is reused only if neither new edge is longer than this many sides
-// or than the front edge itself: where two fronts met leaving a wide edge, a
-// far vertex made a longer one, the next step a longer one still, and a
-// strip of needles 6 sizes long crossed the torus at 10^5 triangles.
+// A vertex is reused only if neither new edge is longer than this many target
+// sizes or than the front edge itself: where two fronts met leaving a wide
+// edge, a far vertex made a longer one, the next step a longer one still, and
+// a strip of needles 6 sizes long crossed the torus at 10^5 triangles. (By
+// the size, not the side: on a face smaller than the size, the side follows
+// its short edges and the limit left its last triangle unbuilt.)
 constexpr double kLongestReuse = 1.6;
 
 struct FrontEdge {
@@ -142,13 +144,15 @@ struct Front {
         return true;
     }
 
-    // The ideal point for front edge a -> b, projected onto the surface.
-    bool ideal_point(int a, int b, double uv_out[2], P3& p_out, double& side) const {
+    // The ideal point for front edge a -> b, projected onto the surface;
+    // `side` is the new edges' length, `size` the target size there.
+    bool ideal_point(int a, int b, double uv_out[2], P3& p_out, double& side, double& size) const {
         const double* ua = fm.uv.uv(a);
         const double* ub = fm.uv.uv(b);
         const double mid[2] = {0.5 * (ua[0] + ub[0]), 0.5 * (ua[1] + ub[1])};
         const capmesh_surface_eval s = eval_surface(k, fm.face, mid, 1);
         const double h = face_point_size(k, sizes, gradation, fm.face, mid);
+        size = h;
         const P3 pa = p(a), pb = p(b);
         const P3 m{0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])};
         const double ab = norm(sub(pb, pa));
@@ -184,8 +188,8 @@ struct Front {
         const int a = fe.a, b = fe.b;
         double uv[2];
         P3 ideal;
-        double side = 0;
-        if (!ideal_point(a, b, uv, ideal, side)) {
+        double side = 0, size = 0;
+        if (!ideal_point(a, b, uv, ideal, side, size)) {
             postpone(fe);
             return;
         }
@@ -205,7 +209,7 @@ struct Front {
         // Without a point too close to the ideal one, an existing vertex is
         // only worth it when its triangle is nearly as good as the ideal one.
         const double ideal_quality = gamma_quality(p(a), p(b), ideal);
-        const double longest = std::max(kLongestReuse * side, dist(a, b));
+        const double longest = std::max(kLongestReuse * size, dist(a, b));
         for (const auto& [q, v] : candidates) {
             if (!too_close && q < kReuseRatio * ideal_quality) break;
             if (std::max(dist(a, v), dist(b, v)) > longest) continue;
