@@ -125,15 +125,32 @@ MeshMeasures measure_mesh(const SurfaceMesh& m, double h, const capmesh_kernel* 
             const P3 &a = m.nodes[t[0]], &b = m.nodes[t[1]], &c = m.nodes[t[2]];
             const P3 centre = centroid(i);
             const P3 n = cross(sub(b, a), sub(c, a));
-            // Unseeded: the true closest point. A seed from the previous
-            // triangle lands on the wrong sheet of a thin part (the blade's
-            // tip) and would count good triangles as inverted.
-            capmesh_face_projection pr{};
-            double normal[3];
-            if (!CAPMESH_SUCCEEDED(K->project_face(model, face, centre.data(), nullptr, &pr)) ||
-                !CAPMESH_SUCCEEDED(K->face_normal(model, face, pr.uv, normal)))
-                continue;
-            against += dot(n, P3{normal[0], normal[1], normal[2]}) <= 0;
+            // Against the normal at the projection of the centroid from
+            // `seed` (null: the kernel's search for the true closest point).
+            auto disagrees = [&](const double* seed) {
+                capmesh_face_projection pr{};
+                double normal[3];
+                if (!CAPMESH_SUCCEEDED(K->project_face(model, face, centre.data(), seed, &pr)) ||
+                    !CAPMESH_SUCCEEDED(K->face_normal(model, face, pr.uv, normal)))
+                    return false;
+                return dot(n, P3{normal[0], normal[1], normal[2]}) <= 0;
+            };
+            if (!disagrees(nullptr)) continue;
+            // Near a thin part's sharp edge (the blade's trailing edge), the
+            // centroid of a good triangle can be closest to the other sheet.
+            // It is inverted only if the surface disagrees with it on its own
+            // sheet too: from each node's foot point, the centroid's nearby
+            // foot point. The host judges its own meshes the same way, from
+            // the nodes' uv.
+            bool own_sheet_agrees = false;
+            for (const P3* node : {&a, &b, &c}) {
+                capmesh_face_projection foot{};
+                if (CAPMESH_SUCCEEDED(K->project_face(model, face, node->data(), nullptr, &foot)) && !disagrees(foot.uv)) {
+                    own_sheet_agrees = true;
+                    break;
+                }
+            }
+            against += !own_sheet_agrees;
         }
         // A surface meshed the other way round as a whole is an orientation
         // choice, not a fold: its inverted triangles are the ones facing out.

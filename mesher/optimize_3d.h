@@ -19,8 +19,9 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& mesh, int passes
 // True when the 3D triangle (a, b, c) of a face, as ordered in uv, faces the
 // same way as the surface's outward normal at its uv centroid.
 bool agrees_with_surface(const KernelView& k, const FaceMesh& mesh, int a, int b, int c);
-// The check a reader of the finished mesh makes: the normal at the surface
-// point closest to the triangle's 3D centroid (seeded by its uv centroid).
+// The check a reader of the finished mesh makes (the host's): the normal at
+// the surface point closest to the triangle's 3D centroid, seeded by its uv
+// centroid and, where that disagrees, found by the kernel's unseeded search.
 // Stricter than the above where a triangle is large against the surface's
 // radius of curvature, or spans a collapsed side; too costly for inner loops.
 bool agrees_at_closest_point(const KernelView& k, const FaceMesh& mesh, int a, int b, int c);

@@ -19,11 +19,22 @@ namespace capmesh::mesher {
 
 namespace {
 
-// How good a face mesh is: triangles facing against the surface, worst gamma.
+// How good a face mesh is: the triangles a solver cannot use (facing
+// against the surface, or with an angle under 10 degrees), then the worst
+// gamma. A sliver counts as much as a fold: at a thin leading edge
+// under-resolved by the size, one mesh may trade a fold for a 3-degree
+// needle, and the needle is no better.
 struct FaceScore {
     int against = 0;
+    int slivers = 0;
     double worst = 1;
+    int unusable() const { return against + slivers; }
+    bool better_than(const FaceScore& o) const {
+        return unusable() < o.unusable() || (unusable() == o.unusable() && worst > o.worst);
+    }
 };
+
+const double kSliverAngleDeg = 10;
 
 // `strict`: also the closest-point check, as the finished mesh is judged.
 FaceScore score(const KernelView& k, const FaceMesh& m, bool strict = false) {
@@ -37,8 +48,10 @@ FaceScore score(const KernelView& k, const FaceMesh& m, bool strict = false) {
         if (m.node[static_cast<size_t>(x.v[1])] >= 0 && m.node[static_cast<size_t>(x.v[1])] == m.node[static_cast<size_t>(x.v[2])]) continue;
         if (m.node[static_cast<size_t>(x.v[0])] >= 0 && m.node[static_cast<size_t>(x.v[0])] == m.node[static_cast<size_t>(x.v[2])]) continue;
         s.worst = std::min(s.worst, gamma_quality(a, b, c));
-        s.against += !agrees_with_surface(k, m, x.v[0], x.v[1], x.v[2]) ||
-                     (strict && !agrees_at_closest_point(k, m, x.v[0], x.v[1], x.v[2]));
+        const bool against = !agrees_with_surface(k, m, x.v[0], x.v[1], x.v[2]) ||
+                             (strict && !agrees_at_closest_point(k, m, x.v[0], x.v[1], x.v[2]));
+        s.against += against;
+        s.slivers += !against && min_angle_deg(a, b, c) < kSliverAngleDeg;
     }
     return s;
 }
@@ -76,8 +89,7 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
         auto build = [&](bool use_front) { return build_with(use_front, layers); };
         FaceMesh fm = build(front);
         // A face with collapsed sides is meshed with and without the layers,
-        // and keeps the better: fewer triangles against the surface (by the
-        // strict check), then the better worst element; layers on a tie.
+        // and keeps the better (by the strict check); layers on a tie.
         if (front && layers.enabled && !singular.empty()) {
             const auto layered_singular = singular;
             const FaceScore with = score(k, fm, true);
@@ -85,7 +97,7 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
             off.enabled = false;
             FaceMesh plain = build_with(true, off);
             const FaceScore without = score(k, plain, true);
-            if (without.against < with.against || (without.against == with.against && without.worst > with.worst)) {
+            if (without.better_than(with)) {
                 fm = std::move(plain);
                 singular = layered_singular;
                 for (auto& s : singular) s.layers = 0;

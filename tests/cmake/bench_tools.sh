@@ -64,7 +64,24 @@ rc=$?
 [ $rc -eq 2 ] || fail "truncated.msh: exit $rc, expected 2"
 [ "$(wc -l < err.txt)" -eq 1 ] && grep -q 'truncated.msh:[0-9]*: ' err.txt || fail "truncated.msh: $(cat err.txt)"
 
-# 5. The benchmark itself, on two small models.
+# 5. The blade through STEP (its tip is a thin airfoil collapsing to a point):
+# the tip keeps its layers, and neither the host nor the evaluator counts a
+# good triangle whose centroid is nearer the blade's other side as inverted.
+"$bin/nurbs-to-step" "$models/blade.json" blade.step || fail "nurbs-to-step failed on the blade"
+bh=$("$bin/capmesh" inspect --json blade.step | python3 -c "import json, math, sys; b = json.load(sys.stdin)['bbox']; print(math.dist(b[:3], b[3:]) / 50)")
+"$bin/capmesh" mesh blade.step --size "$bh" -o blade.msh > blade.txt || fail "capmesh mesh blade.step failed: $(cat blade.txt)"
+"$bin/capmesh-bench-eval" blade.step blade.msh --size "$bh" > blade.json || fail "evaluator failed on blade.msh"
+python3 - <<'PY' || exit 1
+import json, re
+e = json.load(open("blade.json"))
+text = open("blade.txt").read()
+layers = int(re.search(r"layers built: (\d+)", text).group(1))
+if layers < 1: raise SystemExit(f"FAIL: blade.step: no layers at the tip: {text}")
+if e["inverted"] != 0 or e["min_angle_deg"] < 20:
+    raise SystemExit(f"FAIL: blade.step: inverted {e['inverted']}, min angle {e['min_angle_deg']:.2f}: {text}")
+PY
+
+# 6. The benchmark itself, on two small models.
 python3 "$src/bench/run_bench.py" --build "$(dirname "$bin")" --work "$work/bench" --models plane triangle \
     --time-limit 120 > table.md || fail "run_bench.py failed: $(tail -3 table.md)"
 cat table.md
