@@ -3,6 +3,10 @@
 #include "corner_angles.h"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <exception>
+#include <thread>
 #include <cmath>
 
 namespace capmesh::mesher {
@@ -144,29 +148,59 @@ struct EdgeSamples {
     bool forced = false;
 };
 
-EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, Gradation& gradation, int e,
-                        const capmesh_edge_info& ei, const std::vector<WedgeEnd>& wedges) {
+// The edge sampled at `count` + 1 even parameters: sizes (before the
+// gradation along it) and arc lengths.
+struct RawSamples {
+    std::vector<double> t, h, s;
+};
+
+RawSamples raw_samples(const KernelView& k, const SizeField& sizes, const Gradation& gradation, int e,
+                       const capmesh_edge_info& ei, int count) {
     const capmesh_kernel& K = k.kernel();
-    const double ratio = sizes.options().gradation;
-    const int count = 200;
-    EdgeSamples out;
-    std::vector<double> s(count + 1, 0.0);
-    std::vector<std::array<double, 3>> ps(count + 1);
-    out.t.resize(count + 1);
-    out.h.resize(count + 1);
-    out.n.assign(count + 1, 0.0);
+    RawSamples r;
+    r.t.resize(static_cast<size_t>(count) + 1);
+    r.h.resize(static_cast<size_t>(count) + 1);
+    r.s.assign(static_cast<size_t>(count) + 1, 0.0);
+    std::array<double, 3> previous{};
     const double t0 = ei.t_range[0], t1 = ei.t_range[1];
     for (size_t i = 0; i <= static_cast<size_t>(count); ++i) {
-        out.t[i] = t0 + (t1 - t0) * static_cast<double>(i) / count;
+        r.t[i] = t0 + (t1 - t0) * static_cast<double>(i) / count;
         capmesh_curve_eval c{};
-        K.eval_edge(k.model(), e, out.t[i], 0, &c);
-        ps[i] = {c.p[0], c.p[1], c.p[2]};
-        out.h[i] = edge_point_size(k, sizes, e, out.t[i]);
-        if (ratio > 1) out.h[i] = gradation.apply(ps[i].data(), out.h[i]);
+        K.eval_edge(k.model(), e, r.t[i], 0, &c);
+        const std::array<double, 3> p{c.p[0], c.p[1], c.p[2]};
+        r.h[i] = edge_point_size(k, sizes, e, r.t[i]);
+        if (sizes.options().gradation > 1) r.h[i] = gradation.apply(p.data(), r.h[i]);
         if (i > 0)
-            s[i] = s[i - 1] + std::sqrt(std::pow(ps[i][0] - ps[i - 1][0], 2) + std::pow(ps[i][1] - ps[i - 1][1], 2) +
-                                        std::pow(ps[i][2] - ps[i - 1][2], 2));
+            r.s[i] = r.s[i - 1] + std::sqrt(std::pow(p[0] - previous[0], 2) + std::pow(p[1] - previous[1], 2) +
+                                            std::pow(p[2] - previous[2], 2));
+        previous = p;
     }
+    return r;
+}
+
+// Samples per target size along an edge, and the bounds of their count: a
+// short edge needs few (most of a model's edges are a few sizes long), and
+// sizes vary slowly along an edge (by the gradation at most, between
+// curvature changes), so ten per size integrate n(t) well.
+constexpr int kSamplesPerSize = 10;
+constexpr int kFewestSamples = 32;
+constexpr int kMostSamples = 200;
+
+EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, const Gradation& gradation, int e,
+                        const capmesh_edge_info& ei, const std::vector<WedgeEnd>& wedges) {
+    const double ratio = sizes.options().gradation;
+    RawSamples raw = raw_samples(k, sizes, gradation, e, ei, kFewestSamples);
+    const double smallest = std::max(*std::min_element(raw.h.begin(), raw.h.end()), sizes.h_min());
+    // Graded into a sharp wedge, sizes fall towards the apex far below the
+    // sampled ones: such an edge keeps the most samples.
+    const double wanted = wedges.empty() ? std::ceil(kSamplesPerSize * raw.s.back() / smallest) : kMostSamples;
+    if (wanted > kFewestSamples)
+        raw = raw_samples(k, sizes, gradation, e, ei, static_cast<int>(std::min<double>(wanted, kMostSamples)));
+    EdgeSamples out;
+    out.t = std::move(raw.t);
+    out.h = std::move(raw.h);
+    const std::vector<double>& s = raw.s;
+    out.n.assign(out.t.size(), 0.0);
     // Gradation along the edge, both ways.
     if (ratio > 1) {
         for (size_t i = 1; i < out.h.size(); ++i) out.h[i] = std::min(out.h[i], out.h[i - 1] + (ratio - 1) * (s[i] - s[i - 1]));
@@ -191,7 +225,7 @@ EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, Gradation& 
 }  // namespace
 
 std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& sizes, Gradation& gradation,
-                                       NodeTable& nodes) {
+                                       NodeTable& nodes, int threads) {
     const capmesh_kernel& K = k.kernel();
     const int nv = k.count(CAPMESH_VERTEX), ne = k.count(CAPMESH_EDGE);
     for (int v = 0; v < nv; ++v) {
@@ -203,12 +237,33 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
     std::vector<EdgeSamples> samples(static_cast<size_t>(ne));
     std::vector<capmesh_edge_info> infos(static_cast<size_t>(ne));
     const auto wedges = sharp_wedge_ends(k, ne, sizes.h());
-    for (int e = 0; e < ne; ++e) {
-        infos[static_cast<size_t>(e)] = k.edge(e);
-        if (!infos[static_cast<size_t>(e)].degenerate)
-            samples[static_cast<size_t>(e)] =
-                sample_edge(k, sizes, gradation, e, infos[static_cast<size_t>(e)], wedges[static_cast<size_t>(e)]);
+    for (int e = 0; e < ne; ++e) infos[static_cast<size_t>(e)] = k.edge(e);
+    // Sampling is most of the time here, and each edge's samples depend only
+    // on the edge and the gradation sources added before (read-only now).
+    // A kernel failure on a worker is raised here, the first edge's first.
+    std::atomic<int> next{0};
+    std::vector<std::exception_ptr> failure(static_cast<size_t>(ne));
+    auto sample = [&] {
+        for (int e = next++; e < ne; e = next++) {
+            if (infos[static_cast<size_t>(e)].degenerate) continue;
+            try {
+                samples[static_cast<size_t>(e)] =
+                    sample_edge(k, sizes, gradation, e, infos[static_cast<size_t>(e)], wedges[static_cast<size_t>(e)]);
+            } catch (...) {
+                failure[static_cast<size_t>(e)] = std::current_exception();
+            }
+        }
+    };
+    const int workers = k.kernel().thread_safety == CAPMESH_THREAD_CONCURRENT_QUERIES ? std::min(threads, ne) : 1;
+    if (workers > 1) {
+        std::vector<std::thread> pool;
+        for (int w = 0; w < workers; ++w) pool.emplace_back(sample);
+        for (auto& t : pool) t.join();
+    } else {
+        sample();
     }
+    for (const auto& f : failure)
+        if (f) std::rethrow_exception(f);
     // Every loop needs at least 3 boundary nodes: give more segments to the
     // longest edge of a loop that would have fewer.
     for (int l = 0; l < k.count(CAPMESH_LOOP); ++l) {

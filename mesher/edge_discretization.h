@@ -58,7 +58,9 @@ double turn_limited_size(double kappa);
 double edge_point_size(const KernelView& k, const SizeField& sizes, int edge, double t);
 
 // Meshes every edge; vertex nodes come first in `nodes` (node i = vertex i).
+// The edges are sampled on up to `threads` threads (the kernel must allow
+// concurrent queries); the result does not depend on their number.
 std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& sizes, Gradation& gradation,
-                                       NodeTable& nodes);
+                                       NodeTable& nodes, int threads = 1);
 
 }  // namespace capmesh::mesher

@@ -181,7 +181,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     out.h = sizes.h();
     if (cb.progress) cb.progress(0.0, "meshing edges");
     add_feature_sizes(k, sizes, gradation);
-    const auto edges = discretize_edges(k, sizes, gradation, out.nodes);
+    const auto edges = discretize_edges(k, sizes, gradation, out.nodes, o.threads);
     for (size_t e = 0; e < edges.size(); ++e)
         for (size_t i = 0; i + 1 < edges[e].nodes.size(); ++i) {
             if (edges[e].degenerate) break;
