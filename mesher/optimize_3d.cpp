@@ -4,6 +4,7 @@
 #include "quality.h"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace capmesh::mesher {
@@ -101,6 +102,123 @@ bool agrees_at_closest_point(const KernelView& k, const FaceMesh& m, int a, int 
     return agrees_from(seed) || agrees_from(nullptr);
 }
 
+namespace {
+
+// Below this minimum angle, a triangle's free vertices are moved to open it.
+// Smoothing towards the centroid evens the ring's shapes on average; the few
+// triangles it leaves under 40 degrees are what a solver sees as the worst.
+constexpr double kAngleTargetDeg = 40;
+
+double ring_min_angle(const FaceMesh& m, const std::vector<int>& ring) {
+    double worst = 180;
+    for (int s : ring) {
+        const auto& x = m.uv.tri(s);
+        worst = std::min(worst, min_angle_deg(at(m, x.v[0]), at(m, x.v[1]), at(m, x.v[2])));
+    }
+    return worst;
+}
+
+// Moves the interior vertices of triangles under kAngleTargetDeg by a
+// pattern search in the tangent plane (eight directions, steps from a fifth
+// of the shortest ring edge down to a twentieth), each position projected on
+// the surface: a move is kept when the ring's smallest angle grows and
+// neither its worst gamma nor its gamma sum falls (a larger angle bought with
+// a lower mean lowered the blade's tip below its goal).
+int open_small_angles(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
+    TriMesh& t = m.uv;
+    std::vector<int> candidates;
+    for (int s = 0; s < t.triangle_slots(); ++s) {
+        if (!t.alive(s)) continue;
+        const auto& x = t.tri(s);
+        if (min_angle_deg(at(m, x.v[0]), at(m, x.v[1]), at(m, x.v[2])) >= kAngleTargetDeg) continue;
+        for (int v : x.v)
+            if (m.node[static_cast<size_t>(v)] < 0) candidates.push_back(v);
+    }
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    int moves = 0;
+    for (int v : candidates) {
+        if (t.vertex_triangle(v) == TriMesh::kNone) continue;
+        const auto ring = t.ring(v);
+        bool closed = true;
+        double shortest = 1e300;
+        P3 normal{0, 0, 0};
+        for (int s : ring) {
+            const auto& x = t.tri(s);
+            for (int i = 0; i < 3; ++i) {
+                if (x.v[static_cast<size_t>(i)] != v) continue;
+                closed = closed && x.nb[static_cast<size_t>((i + 1) % 3)] != TriMesh::kNone &&
+                         x.nb[static_cast<size_t>((i + 2) % 3)] != TriMesh::kNone;
+                shortest = std::min(shortest, norm(sub(at(m, x.v[static_cast<size_t>((i + 1) % 3)]), at(m, v))));
+            }
+            const P3 n = cross(sub(at(m, x.v[1]), at(m, x.v[0])), sub(at(m, x.v[2]), at(m, x.v[0])));
+            for (int c = 0; c < 3; ++c) normal[static_cast<size_t>(c)] += n[static_cast<size_t>(c)];
+        }
+        if (!closed || !(norm(normal) > 0) || !(shortest < 1e300)) continue;
+        // The ring's worst gamma and the sum of its gammas.
+        auto ring_gamma = [&] {
+            std::pair<double, double> r{1, 0};
+            for (int s : ring) {
+                const double q = tri_quality(m, t.tri(s).v[0], t.tri(s).v[1], t.tri(s).v[2]);
+                r.first = std::min(r.first, q);
+                r.second += q;
+            }
+            return r;
+        };
+        double best_angle = ring_min_angle(m, ring);
+        if (best_angle >= kAngleTargetDeg) continue;
+        const auto floor_gamma = ring_gamma();
+        // Tangent directions: any unit vector across the ring's mean normal.
+        const P3 n = {normal[0] / norm(normal), normal[1] / norm(normal), normal[2] / norm(normal)};
+        P3 t1 = std::abs(n[0]) < 0.9 ? cross(n, P3{1, 0, 0}) : cross(n, P3{0, 1, 0});
+        t1 = {t1[0] / norm(t1), t1[1] / norm(t1), t1[2] / norm(t1)};
+        const P3 t2 = cross(n, t1);
+        bool moved = false;
+        int tries = 0;  // bounded: each try costs eight projections
+        for (double step = 0.2 * shortest; step > 0.04 * shortest && tries < 16; ++tries) {
+            const P3 from = at(m, v);
+            const double from_uv[2] = {t.uv(v)[0], t.uv(v)[1]};
+            double best_uv[2] = {from_uv[0], from_uv[1]};
+            P3 best_p = from;
+            bool improved = false;
+            for (int d = 0; d < 8; ++d) {
+                const double a = d * M_PI / 4, cu = std::cos(a) * step, cv = std::sin(a) * step;
+                const double target[3] = {from[0] + cu * t1[0] + cv * t2[0], from[1] + cu * t1[1] + cv * t2[1],
+                                          from[2] + cu * t1[2] + cv * t2[2]};
+                capmesh_face_projection pr{};
+                if (!CAPMESH_SUCCEEDED(k.project_near(m.face, target, from_uv, &pr))) continue;
+                t.move_vertex(v, pr.uv[0], pr.uv[1]);
+                m.xyz[static_cast<size_t>(v)] = {pr.p[0], pr.p[1], pr.p[2]};
+                corners.forget(v);
+                bool valid = true;
+                for (int s : ring) {
+                    const auto& x = t.tri(s);
+                    valid = valid && orient2d(t.uv(x.v[0]), t.uv(x.v[1]), t.uv(x.v[2])) > 0 &&
+                            agrees(k, m, x.v[0], x.v[1], x.v[2], corners);
+                }
+                const double angle = valid ? ring_min_angle(m, ring) : 0;
+                const auto gamma = valid ? ring_gamma() : std::pair<double, double>{0, 0};
+                if (valid && angle > best_angle + 0.01 && gamma.first >= floor_gamma.first &&
+                    gamma.second >= floor_gamma.second) {
+                    best_angle = angle;
+                    best_uv[0] = pr.uv[0], best_uv[1] = pr.uv[1];
+                    best_p = {pr.p[0], pr.p[1], pr.p[2]};
+                    improved = true;
+                }
+            }
+            t.move_vertex(v, best_uv[0], best_uv[1]);
+            m.xyz[static_cast<size_t>(v)] = best_p;
+            corners.forget(v);
+            moved = moved || improved;
+            if (!improved) step /= 2;
+        }
+        moves += moved;
+    }
+    return moves;
+}
+
+}  // namespace
+
 OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
     OptimizeStats stats;
     TriMesh& t = m.uv;
@@ -189,6 +307,12 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
         }
         if (changed == 0) break;
     }
+    if (passes > 0)
+        for (int sweep = 0; sweep < 3; ++sweep) {
+            const int moved = open_small_angles(k, m, corners);
+            stats.moves += moved;
+            if (moved == 0) break;
+        }
     return stats;
 }
 

@@ -1,7 +1,9 @@
 // Optimization of a face mesh evaluated in 3D (paper §3.2): edge swaps that
 // raise the worse quality of the two triangles, and smoothing that moves an
 // interior vertex towards the 3D centroid of its neighbours, projected back
-// onto the surface. Both keep the parametric mesh valid (the operators check
+// onto the surface; then the vertices of triangles under 40 degrees are moved
+// by a small pattern search that opens the smallest angle without lowering
+// the ring's gamma. All keep the parametric mesh valid (the operators check
 // orient2d) and never turn a triangle against the surface normal.
 #pragma once
 
