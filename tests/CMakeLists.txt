@@ -202,6 +202,11 @@ if(CAPMESH_WITH_OCC)
   add_test(NAME occ_bad_unreadable COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/cmake/unreadable_file.sh"
     $<TARGET_FILE:capmesh> "${CMAKE_CURRENT_SOURCE_DIR}/data/box.step" "${CMAKE_BINARY_DIR}/tests/unreadable")
   set_tests_properties(occ_bad_unreadable PROPERTIES LABELS "smoke;cli")
+  # The STEP and IGES readers are opened only when needed (occ_exchange.h).
+  add_test(NAME occ_missing_reader COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/cmake/missing_reader.sh"
+    $<TARGET_FILE:capmesh> "${CAPMESH_PLUGIN_OUTPUT_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/data/box.step"
+    "${CMAKE_CURRENT_SOURCE_DIR}/data/box.brep" "${CMAKE_BINARY_DIR}/tests/missing_reader")
+  set_tests_properties(occ_missing_reader PROPERTIES LABELS "smoke;cli")
 
   # check-kernel passes on every corpus file.
   file(GLOB _corpus "${GEOMETRY_CORPUS}/*.brep" "${GEOMETRY_CORPUS}/*.stp" "${GEOMETRY_CORPUS}/*.step"

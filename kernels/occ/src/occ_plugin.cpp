@@ -40,12 +40,15 @@ namespace {
 
 using ks::fail;
 
-// Bad files are bad input, OCC exceptions failures; the rest as every kernel maps them.
+// Bad files are bad input; OCC exceptions and a missing reader library are
+// failures; the rest as every kernel maps them.
 capmesh_status translate(std::exception_ptr error) noexcept {
     try {
         std::rethrow_exception(error);
     } catch (const ReadError& e) {
         return fail(CAPMESH_BAD_INPUT, e.what());
+    } catch (const ReaderMissing& e) {
+        return fail(CAPMESH_FAILURE, e.what());
     } catch (const Standard_Failure& e) {
         return fail(CAPMESH_FAILURE, std::string("OpenCASCADE: ") + e.DynamicType()->Name() + ": " + e.GetMessageString());
     } catch (...) {

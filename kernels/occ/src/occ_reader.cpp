@@ -1,5 +1,7 @@
 #include "occ_reader.h"
 
+#include "occ_exchange.h"
+
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
 #include <BRep_Tool.hxx>
@@ -9,20 +11,17 @@
 #include <TopoDS_Edge.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
-#include <IGESControl_Reader.hxx>
-#include <IGESData_IGESModel.hxx>
-#include <IGESData_GlobalSection.hxx>
-#include <Interface_Static.hxx>
-#include <STEPControl_Reader.hxx>
 #include <ShapeFix_Shape.hxx>
 #include <Standard_Failure.hxx>
-#include <TColStd_SequenceOfAsciiString.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <dlfcn.h>
+#include <map>
+#include <mutex>
 #include <cmath>
 #include <cctype>
 #include <filesystem>
@@ -68,42 +67,62 @@ size_t face_count(const TopoDS_Shape& shape) {
     return static_cast<size_t>(faces.Extent());
 }
 
-ReadResult read_step(const std::string& path, const ReadOptions& o) {
-    STEPControl_Reader reader;
-    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
-        fail(path, "the STEP file could not be parsed (truncated or corrupt)");
-    const int roots = reader.NbRootsForTransfer();
-    if (roots <= 0) fail(path, "the STEP file has no shape to transfer");
-    if (o.step_roots.empty()) {
-        reader.TransferRoots();
-    } else {
-        for (int r : o.step_roots) {
-            if (r < 1 || r > roots)
-                fail(path, "option step_roots: root " + std::to_string(r) + " does not exist (the file has " +
-                               std::to_string(roots) + ")");
-            reader.TransferRoot(r);
+// The directory occ.so itself was loaded from.
+fs::path own_directory() {
+    Dl_info info{};
+    if (!dladdr(reinterpret_cast<void*>(&own_directory), &info) || !info.dli_fname) return {};
+    return fs::path(info.dli_fname).parent_path();
+}
+
+// `symbol` of occ-readers/`library` next to occ.so, opened on first use and
+// kept for the life of the process. A missing or broken reader is the
+// installation's fault, not the file's: ReaderMissing.
+void* exchange_symbol(const std::string& path, const char* library, const char* symbol) {
+    static std::mutex mutex;
+    static std::map<std::string, void*> opened;
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = opened.find(library);
+    if (it == opened.end()) {
+        const fs::path file = own_directory() / kExchangeDirectory / library;
+        dlerror();
+        void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (!handle) {
+            const char* error = dlerror();
+            std::string why = error ? error : "unknown dlopen error";
+            // dlerror() starts with the library's path; keep what follows it.
+            if (auto pos = why.rfind(": "); pos != std::string::npos) why = why.substr(pos + 2);
+            throw ReaderMissing(path + ": the occ kernel's reader " + file.string() + " cannot be loaded (" + why +
+                                "): reinstall capmesh");
         }
+        it = opened.emplace(library, handle).first;
     }
+    void* fn = dlsym(it->second, symbol);
+    if (!fn)
+        throw ReaderMissing(path + ": the occ kernel's reader " + library + " has no " + symbol + ": reinstall capmesh");
+    return fn;
+}
+
+ReadResult read_step(const std::string& path, const ReadOptions& o) {
+    const auto read = reinterpret_cast<ReadStepFunction>(exchange_symbol(path, "occ_step.so", kReadStepSymbol));
+    ExchangeResult r;
+    read(path.c_str(), &o.step_roots, &r);
+    if (!r.error.empty()) fail(path, r.error);
     ReadResult result;
-    result.shape = reader.OneShape();
+    result.shape = r.shape;
     result.format = "step";
-    TColStd_SequenceOfAsciiString length, angle, solid;
-    reader.FileUnits(length, angle, solid);
-    if (length.Length() > 0) result.file_unit = length.First().ToCString();
+    result.file_unit = r.file_unit;
     return result;
 }
 
 ReadResult read_iges(const std::string& path) {
-    IGESControl_Reader reader;
-    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
-        fail(path, "the IGES file could not be parsed (truncated or corrupt)");
-    reader.TransferRoots();
+    const auto read = reinterpret_cast<ReadIgesFunction>(exchange_symbol(path, "occ_iges.so", kReadIgesSymbol));
+    ExchangeResult r;
+    read(path.c_str(), &r);
+    if (!r.error.empty()) fail(path, r.error);
     ReadResult result;
-    result.shape = reader.OneShape();
+    result.shape = r.shape;
     result.format = "iges";
-    const Handle(IGESData_IGESModel) model = Handle(IGESData_IGESModel)::DownCast(reader.Model());
-    if (!model.IsNull() && model->GlobalSection().UnitName())
-        result.file_unit = model->GlobalSection().UnitName()->ToCString();
+    result.file_unit = r.file_unit;
     return result;
 }
 

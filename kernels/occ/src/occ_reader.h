@@ -36,6 +36,13 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// The installation lacks the STEP or IGES reader library (occ_exchange.h):
+// "<path>: <which reader and why>". Not the file's fault: a plugin error.
+class ReaderMissing : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 // Recognises the format by content first, by extension second. Throws
 // ReadError for anything that is not a readable model with at least one face.
 ReadResult read_shape(const std::string& path, const ReadOptions& options);
