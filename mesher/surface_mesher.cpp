@@ -35,6 +35,9 @@ struct FaceScore {
 };
 
 const double kSliverAngleDeg = 10;
+// A face with collapsed sides whose plain front mesh has no unusable triangle
+// and no gamma under this keeps it without trying the layers.
+const double kPlainGoodEnough = 0.5;
 
 // `strict`: also the closest-point check, as the finished mesh is judged.
 FaceScore score(const KernelView& k, const FaceMesh& m, bool strict = false) {
@@ -87,22 +90,23 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
             return m;
         };
         auto build = [&](bool use_front) { return build_with(use_front, layers); };
-        FaceMesh fm = build(front);
-        // A face with collapsed sides is meshed with and without the layers,
-        // and keeps the better (by the strict check); layers on a tie.
+        // A face with collapsed sides is first meshed by the front alone
+        // (its singular points recorded, with no layer). Only when that mesh
+        // has unusable triangles or a worst element under kPlainGoodEnough
+        // are the layers built too, and the better mesh kept by the strict
+        // check, layers on a tie. Where the front alone does well (cones,
+        // spheres), the layers' second meshing is not paid for.
+        LayerOptions recorded_only = layers;
+        if (layers.enabled) recorded_only.max_layers = 0;
+        FaceMesh fm = build_with(front, front ? recorded_only : layers);
         if (front && layers.enabled && !singular.empty()) {
-            const auto layered_singular = singular;
-            const FaceScore with = score(k, fm, true);
-            LayerOptions off = layers;
-            off.enabled = false;
-            FaceMesh plain = build_with(true, off);
-            const FaceScore without = score(k, plain, true);
-            if (without.better_than(with)) {
-                fm = std::move(plain);
-                singular = layered_singular;
-                for (auto& s : singular) s.layers = 0;
-            } else {
-                singular = layered_singular;
+            const FaceScore without = score(k, fm, true);
+            if (without.unusable() > 0 || without.worst < kPlainGoodEnough) {
+                const auto plain_singular = singular;
+                FaceMesh layered = build(true);
+                const FaceScore with = score(k, layered, true);
+                if (without.better_than(with)) singular = plain_singular;
+                else fm = std::move(layered);
             }
         }
         if (front) {

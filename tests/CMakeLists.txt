@@ -418,7 +418,7 @@ find_program(SCRIPT_EXECUTABLE script)
 if(SCRIPT_EXECUTABLE)
   # The same run inside a pseudo-terminal draws the progress bar.
   add_test(NAME mesh_progress_bar_on_a_terminal
-    COMMAND "${SCRIPT_EXECUTABLE}" -qec "$<TARGET_FILE:capmesh> mesh ${_models}/sphere.json --size 0.03 -o ${CMAKE_BINARY_DIR}/tests/sphere_pty.msh" /dev/null)
+    COMMAND "${SCRIPT_EXECUTABLE}" -qec "$<TARGET_FILE:capmesh> mesh ${_models}/sphere.json --size 0.02 -o ${CMAKE_BINARY_DIR}/tests/sphere_pty.msh" /dev/null)
   set_tests_properties(mesh_progress_bar_on_a_terminal PROPERTIES LABELS "cli"
     PASS_REGULAR_EXPRESSION "meshing faces +[0-9]+% \\[#")
 endif()
