@@ -71,7 +71,8 @@ add_executable(capmesh_tests
   unit/mesher/test_initial_meshes.cpp
   unit/mesher/test_singularity_detection.cpp
   unit/mesher/test_size_field.cpp
-  unit/mesher/test_surface_mesher.cpp)
+  unit/mesher/test_surface_mesher.cpp
+  unit/mesher/test_optimize_3d.cpp)
 target_link_libraries(capmesh_tests PRIVATE capmesh_host capmesh_nurbs_core capmesh_mesher Catch2::Catch2 capmesh_warnings)
 target_compile_definitions(capmesh_tests PRIVATE
   CAPMESH_TEST_PLUGIN_ROOT="${TEST_PLUGIN_ROOT}"

@@ -1,0 +1,122 @@
+// The 3D optimization's angle pass, and edge discretization's independence
+// of the thread count, on the analytic NURBS models.
+#include "edge_discretization.h"
+#include "face_boundary.h"
+#include "host_services.h"
+#include "initial_mesh.h"
+#include "mesh_checker.h"
+#include "model_loader.h"
+#include "optimize_3d.h"
+#include "predicates.h"
+#include "plugin_registry.h"
+#include "quality.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+using namespace capmesh;
+using namespace capmesh::mesher;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path model_path(const char* name) { return fs::path(CAPMESH_SOURCE_DIR) / "examples/models" / name; }
+
+struct Loaded {
+    host::HostServices services;
+    host::PluginRegistry registry{services.table()};
+    std::unique_ptr<host::LoadedModel> model;
+    explicit Loaded(const char* name) {
+        registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
+        model = host::load_model(registry, model_path(name).string(), "", "");
+    }
+    KernelView view() const { return KernelView(model->k(), model->model()); }
+};
+
+double min_angle(const FaceMesh& m) {
+    double worst = 180;
+    for (int t = 0; t < m.uv.triangle_slots(); ++t) {
+        if (!m.uv.alive(t)) continue;
+        const auto& x = m.uv.tri(t);
+        worst = std::min(worst, min_angle_deg(m.xyz[static_cast<size_t>(x.v[0])], m.xyz[static_cast<size_t>(x.v[1])],
+                                              m.xyz[static_cast<size_t>(x.v[2])]));
+    }
+    return worst;
+}
+
+}  // namespace
+
+TEST_CASE("optimization repairs a vertex dragged into a needle, and keeps the mesh valid and facing out", "[smoke][mesher]") {
+    Loaded loaded("plane.json");
+    const KernelView k = loaded.view();
+    SizeOptions o;
+    o.h = 0.1;
+    const SizeField sizes(o, 1);
+    Gradation gradation(o.gradation, sizes.h());
+    NodeTable nodes;
+    const auto edges = discretize_edges(k, sizes, gradation, nodes);
+    const FaceBoundary boundary = unfold_face_boundary(
+        k, 0, edges, nodes, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, 0, uv); });
+    FaceMesh m = initial_face_mesh(k, 0, boundary, nodes, sizes, gradation, true);
+    optimize_face_mesh(k, m, 4);
+    const double smoothed = min_angle(m);
+    // Drag an interior vertex most of the way to a neighbour: its ring gets
+    // a needle, still valid in uv.
+    int moved = -1;
+    for (int v = 0; v < m.uv.vertex_count() && moved < 0; ++v) {
+        if (m.node[static_cast<size_t>(v)] >= 0 || m.uv.vertex_triangle(v) == TriMesh::kNone) continue;
+        const auto& x = m.uv.tri(m.uv.ring(v).front());
+        const int n = x.v[0] == v ? x.v[1] : x.v[0];
+        const double u0 = m.uv.uv(v)[0], w0 = m.uv.uv(v)[1];
+        const double u = u0 + 0.6 * (m.uv.uv(n)[0] - u0), w = w0 + 0.6 * (m.uv.uv(n)[1] - w0);
+        m.uv.move_vertex(v, u, w);
+        bool valid = true;
+        for (int s : m.uv.ring(v)) {
+            const auto& y = m.uv.tri(s);
+            valid = valid && orient2d(m.uv.uv(y.v[0]), m.uv.uv(y.v[1]), m.uv.uv(y.v[2])) > 0;
+        }
+        if (!valid) {
+            m.uv.move_vertex(v, u0, w0);
+            continue;
+        }
+        capmesh_surface_eval e{};
+        const double at[2] = {u, w};
+        REQUIRE(k.kernel().eval_face(k.model(), 0, at, 0, &e) == CAPMESH_OK);
+        m.xyz[static_cast<size_t>(v)] = {e.p[0], e.p[1], e.p[2]};
+        moved = v;
+    }
+    REQUIRE(moved >= 0);
+    const double dragged = min_angle(m);
+    REQUIRE(dragged < 25);
+    optimize_face_mesh(k, m, 4);
+    // Back to what the optimizer reached before the drag, give or take a degree.
+    CHECK(min_angle(m) > dragged + 5);
+    CHECK(min_angle(m) >= smoothed - 1);
+    CHECK(check_mesh(m.uv).empty());
+    for (int t = 0; t < m.uv.triangle_slots(); ++t)
+        if (m.uv.alive(t)) CHECK(agrees_with_surface(k, m, m.uv.tri(t).v[0], m.uv.tri(t).v[1], m.uv.tri(t).v[2]));
+}
+
+TEST_CASE("edge discretization gives the same nodes on one thread and on two", "[smoke][mesher]") {
+    Loaded loaded("fighter.json");
+    const KernelView k = loaded.view();
+    const auto info = k.info();
+    const double diag = std::sqrt(std::pow(info.bbox[3] - info.bbox[0], 2) + std::pow(info.bbox[4] - info.bbox[1], 2) +
+                                  std::pow(info.bbox[5] - info.bbox[2], 2));
+    const SizeField sizes(SizeOptions{}, diag);
+    Gradation g1(sizes.options().gradation, sizes.h()), g2(sizes.options().gradation, sizes.h());
+    NodeTable n1, n2;
+    const auto e1 = discretize_edges(k, sizes, g1, n1, 1);
+    const auto e2 = discretize_edges(k, sizes, g2, n2, 2);
+    REQUIRE(e1.size() == e2.size());
+    REQUIRE(e1.size() > 10);
+    for (size_t e = 0; e < e1.size(); ++e) {
+        CHECK(e1[e].t == e2[e].t);
+        CHECK(e1[e].nodes == e2[e].nodes);
+        CHECK(e1[e].size == e2[e].size);
+    }
+    CHECK(n1.p == n2.p);
+}
