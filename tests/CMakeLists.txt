@@ -411,7 +411,7 @@ add_test(NAME cli_log_file COMMAND sh -c
   "rm -f '${CMAKE_BINARY_DIR}/tests/capmesh.log' && $<TARGET_FILE:capmesh> -v --log-file '${CMAKE_BINARY_DIR}/tests/capmesh.log' plugins > /dev/null && grep -q 'scanning plugin folder' '${CMAKE_BINARY_DIR}/tests/capmesh.log'")
 set_tests_properties(cli_log_file PROPERTIES LABELS "smoke;cli")
 add_test(NAME mesh_interrupted_cleanly COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/cmake/interrupt.sh"
-  $<TARGET_FILE:capmesh> "${_models}/sphere.json" "${CMAKE_BINARY_DIR}/tests/interrupted.msh" 0.03)
+  $<TARGET_FILE:capmesh> "${_models}/sphere.json" "${CMAKE_BINARY_DIR}/tests/interrupted.msh" 0.01)
 set_tests_properties(mesh_interrupted_cleanly PROPERTIES LABELS "cli")
 add_cli_test(mesh_quiet_when_not_a_terminal ARGS mesh "${_models}/sphere.json" -o "${CMAKE_BINARY_DIR}/tests/sphere_quiet.msh"
   STDERR "^$")
