@@ -26,6 +26,8 @@ PRIMITIVES = ["plane", "cylinder", "torus", "cone", "sphere", "octant", "triangl
 
 def corpus(geometry, wanted):
     models = [(name, ROOT / "examples" / "models" / f"{name}.json", True) for name in PRIMITIVES]
+    if not Path(geometry).is_dir():
+        raise SystemExit(f"bench: the geometry corpus is missing: expected CAD files in {geometry} (give --geometry)")
     files = sorted(p for p in Path(geometry).iterdir() if p.suffix.lower() in (".step", ".stp", ".iges", ".igs", ".brep"))
     if not files:
         raise SystemExit(f"bench: no CAD files in {geometry} (give --geometry)")
