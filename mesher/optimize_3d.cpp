@@ -173,6 +173,8 @@ int open_small_angles(const KernelView& k, FaceMesh& m, CornerNormals& corners) 
         P3 t1 = std::abs(n[0]) < 0.9 ? cross(n, P3{1, 0, 0}) : cross(n, P3{0, 1, 0});
         t1 = {t1[0] / norm(t1), t1[1] / norm(t1), t1[2] / norm(t1)};
         const P3 t2 = cross(n, t1);
+        const P3 start_p = at(m, v);
+        const double start_uv[2] = {t.uv(v)[0], t.uv(v)[1]};
         bool moved = false;
         int tries = 0;  // bounded: each try costs eight projections
         for (double step = 0.2 * shortest; step > 0.04 * shortest && tries < 16; ++tries) {
@@ -212,6 +214,21 @@ int open_small_angles(const KernelView& k, FaceMesh& m, CornerNormals& corners) 
             moved = moved || improved;
             if (!improved) step /= 2;
         }
+        // The search checks triangles against the surface at their uv
+        // centroid and corners; the finished mesh is judged at their 3D
+        // centroid's foot point, which differs on a strongly curved patch.
+        // The final position must pass that check too, or the vertex goes
+        // back (once per vertex moved: a projection per ring triangle).
+        if (moved)
+            for (int s : ring) {
+                const auto& x = t.tri(s);
+                if (agrees_at_closest_point(k, m, x.v[0], x.v[1], x.v[2])) continue;
+                t.move_vertex(v, start_uv[0], start_uv[1]);
+                m.xyz[static_cast<size_t>(v)] = start_p;
+                corners.forget(v);
+                moved = false;
+                break;
+            }
         moves += moved;
     }
     return moves;
