@@ -234,6 +234,38 @@ int open_small_angles(const KernelView& k, FaceMesh& m, CornerNormals& corners) 
     return moves;
 }
 
+// Triangles the finished mesh's check finds against the surface (at the 3D
+// centroid's foot point) get one chance to be swapped away: an edge swap is
+// kept when both new triangles pass every check.
+int swap_out_inverted(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
+    TriMesh& t = m.uv;
+    int swaps = 0;
+    for (int s = 0; s < t.triangle_slots(); ++s) {
+        if (!t.alive(s)) continue;
+        {
+            const auto& x = t.tri(s);
+            if (agrees_at_closest_point(k, m, x.v[0], x.v[1], x.v[2])) continue;
+        }
+        for (int i = 0; i < 3; ++i) {
+            const auto x = t.tri(s);
+            const int n = x.nb[static_cast<size_t>(i)];
+            if (n == TriMesh::kNone) continue;
+            const int c = x.v[static_cast<size_t>(i)], a = x.v[static_cast<size_t>((i + 1) % 3)],
+                      b = x.v[static_cast<size_t>((i + 2) % 3)];
+            if (t.constrained(a, b)) continue;
+            const int d = t.tri(n).v[static_cast<size_t>(t.edge_index(n, b, a))];
+            if (orient2d(t.uv(c), t.uv(a), t.uv(d)) <= 0 || orient2d(t.uv(c), t.uv(d), t.uv(b)) <= 0) continue;
+            if (!agrees(k, m, c, a, d, corners) || !agrees(k, m, c, d, b, corners)) continue;
+            if (!agrees_at_closest_point(k, m, c, a, d) || !agrees_at_closest_point(k, m, c, d, b)) continue;
+            if (t.swap(s, i)) {
+                ++swaps;
+                break;
+            }
+        }
+    }
+    return swaps;
+}
+
 }  // namespace
 
 OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
@@ -330,6 +362,7 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
             stats.moves += moved;
             if (moved == 0) break;
         }
+    if (passes > 0) stats.swaps += swap_out_inverted(k, m, corners);
     return stats;
 }
 

@@ -110,11 +110,14 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
             }
         }
         if (front) {
-            const FaceScore a = score(k, fm);
+            // Strict: the finished mesh is judged at its triangles' 3D
+            // centroids, which on a strongly curved patch can disagree with
+            // the front's own check.
+            const FaceScore a = score(k, fm, true);
             if (a.against > 0 || a.worst < 0.2) {
                 const auto front_singular = singular;
                 FaceMesh alt = build(false);
-                const FaceScore b = score(k, alt);
+                const FaceScore b = score(k, alt, true);
                 if (b.against < a.against || (b.against == a.against && b.worst > a.worst)) {
                     fm = std::move(alt);
                     for (auto& s : singular) s.layers = 0;  // the fallback has none
