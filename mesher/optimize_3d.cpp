@@ -108,128 +108,186 @@ namespace {
 // Smoothing towards the centroid evens the ring's shapes on average; the few
 // triangles it leaves under 40 degrees are what a solver sees as the worst.
 constexpr double kAngleTargetDeg = 40;
+// Below this gamma, a triangle's free vertices are moved to even it.
+constexpr double kGammaTarget = 0.9;
 
-double ring_min_angle(const FaceMesh& m, const std::vector<int>& ring) {
-    double worst = 180;
+// What a ring of triangles around a vertex is judged by.
+struct RingScore {
+    double min_angle = 180, min_gamma = 1, sum_gamma = 0;
+};
+
+RingScore ring_score(const FaceMesh& m, const std::vector<int>& ring) {
+    RingScore r;
     for (int s : ring) {
         const auto& x = m.uv.tri(s);
-        worst = std::min(worst, min_angle_deg(at(m, x.v[0]), at(m, x.v[1]), at(m, x.v[2])));
+        const P3 a = at(m, x.v[0]), b = at(m, x.v[1]), c = at(m, x.v[2]);
+        r.min_angle = std::min(r.min_angle, min_angle_deg(a, b, c));
+        const double q = gamma_quality(a, b, c);
+        r.min_gamma = std::min(r.min_gamma, q);
+        r.sum_gamma += q;
     }
-    return worst;
+    return r;
 }
 
-// Moves the interior vertices of triangles under kAngleTargetDeg by a
-// pattern search in the tangent plane (eight directions, steps from a fifth
-// of the shortest ring edge down to a twentieth), each position projected on
-// the surface: a move is kept when the ring's smallest angle grows and
-// neither its worst gamma nor its gamma sum falls (a larger angle bought with
-// a lower mean lowered the blade's tip below its goal).
-int open_small_angles(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
+// Moves interior vertex v by a pattern search in the tangent plane (eight
+// directions, steps from a fifth of the shortest ring edge down to a
+// twentieth), each position projected on the surface, keeping a position
+// when `better(candidate, best so far)` holds. True when v moved.
+template <class Better>
+bool pattern_search(const KernelView& k, FaceMesh& m, CornerNormals& corners, int v, Better better) {
     TriMesh& t = m.uv;
+    if (t.vertex_triangle(v) == TriMesh::kNone) return false;
+    const auto ring = t.ring(v);
+    bool closed = true;
+    double shortest = 1e300;
+    P3 normal{0, 0, 0};
+    for (int s : ring) {
+        const auto& x = t.tri(s);
+        for (int i = 0; i < 3; ++i) {
+            if (x.v[static_cast<size_t>(i)] != v) continue;
+            closed = closed && x.nb[static_cast<size_t>((i + 1) % 3)] != TriMesh::kNone &&
+                     x.nb[static_cast<size_t>((i + 2) % 3)] != TriMesh::kNone;
+            shortest = std::min(shortest, norm(sub(at(m, x.v[static_cast<size_t>((i + 1) % 3)]), at(m, v))));
+        }
+        const P3 n = cross(sub(at(m, x.v[1]), at(m, x.v[0])), sub(at(m, x.v[2]), at(m, x.v[0])));
+        for (int c = 0; c < 3; ++c) normal[static_cast<size_t>(c)] += n[static_cast<size_t>(c)];
+    }
+    if (!closed || !(norm(normal) > 0) || !(shortest < 1e300)) return false;
+    RingScore best = ring_score(m, ring);
+    // Tangent directions: any unit vector across the ring's mean normal.
+    const P3 n = {normal[0] / norm(normal), normal[1] / norm(normal), normal[2] / norm(normal)};
+    P3 t1 = std::abs(n[0]) < 0.9 ? cross(n, P3{1, 0, 0}) : cross(n, P3{0, 1, 0});
+    t1 = {t1[0] / norm(t1), t1[1] / norm(t1), t1[2] / norm(t1)};
+    const P3 t2 = cross(n, t1);
+    const P3 start_p = at(m, v);
+    const double start_uv[2] = {t.uv(v)[0], t.uv(v)[1]};
+    auto place = [&](const double uv[2], const P3& p) {
+        t.move_vertex(v, uv[0], uv[1]);
+        m.xyz[static_cast<size_t>(v)] = p;
+        corners.forget(v);
+    };
+    bool moved = false;
+    int tries = 0;  // bounded: each try costs eight evaluations
+    for (double step = 0.2 * shortest; step > 0.04 * shortest && tries < 16; ++tries) {
+        const P3 from = at(m, v);
+        const double from_uv[2] = {t.uv(v)[0], t.uv(v)[1]};
+        double best_uv[2] = {from_uv[0], from_uv[1]};
+        P3 best_p = from;
+        bool improved = false;
+        // Where the surface is regular, a tangent step maps to uv through the
+        // first fundamental form and one evaluation lands on the surface, at a
+        // fraction of a projection's cost; elsewhere the step is projected.
+        capmesh_surface_eval here{};
+        double E = 0, F = 0, G = 0, det = 0;
+        if (CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, from_uv, 1, &here))) {
+            const P3 du{here.du[0], here.du[1], here.du[2]}, dv{here.dv[0], here.dv[1], here.dv[2]};
+            E = dot(du, du), F = dot(du, dv), G = dot(dv, dv), det = E * G - F * F;
+            if (!(det > 1e-6 * (E + G) * (E + G))) det = 0;
+        }
+        for (int d = 0; d < 8; ++d) {
+            const double a = d * M_PI / 4, cu = std::cos(a) * step, cv = std::sin(a) * step;
+            const P3 w{cu * t1[0] + cv * t2[0], cu * t1[1] + cv * t2[1], cu * t1[2] + cv * t2[2]};
+            capmesh_face_projection pr{};
+            if (det > 0) {
+                const double wu = w[0] * here.du[0] + w[1] * here.du[1] + w[2] * here.du[2];
+                const double wv = w[0] * here.dv[0] + w[1] * here.dv[1] + w[2] * here.dv[2];
+                pr.uv[0] = from_uv[0] + (G * wu - F * wv) / det;
+                pr.uv[1] = from_uv[1] + (E * wv - F * wu) / det;
+                capmesh_surface_eval there{};
+                if (!CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, pr.uv, 0, &there))) continue;
+                pr.p[0] = there.p[0], pr.p[1] = there.p[1], pr.p[2] = there.p[2];
+            } else {
+                const double target[3] = {from[0] + w[0], from[1] + w[1], from[2] + w[2]};
+                if (!CAPMESH_SUCCEEDED(k.project_near(m.face, target, from_uv, &pr))) continue;
+            }
+            const P3 p{pr.p[0], pr.p[1], pr.p[2]};
+            place(pr.uv, p);
+            // The 3D score first: it needs no evaluation of the surface.
+            const RingScore score = ring_score(m, ring);
+            if (!better(score, best)) continue;
+            bool valid = true;
+            for (int s : ring) {
+                const auto& x = t.tri(s);
+                valid = valid && orient2d(t.uv(x.v[0]), t.uv(x.v[1]), t.uv(x.v[2])) > 0 &&
+                        agrees(k, m, x.v[0], x.v[1], x.v[2], corners);
+            }
+            if (valid) {
+                best = score;
+                best_uv[0] = pr.uv[0], best_uv[1] = pr.uv[1];
+                best_p = p;
+                improved = true;
+            }
+        }
+        place(best_uv, best_p);
+        moved = moved || improved;
+        if (!improved) step /= 2;
+    }
+    // The search checks triangles against the surface at their uv centroid
+    // and corners; the finished mesh is judged at their 3D centroid's foot
+    // point, which differs on a strongly curved patch. The final position
+    // must pass that check too, or the vertex goes back (once per vertex
+    // moved: a projection per ring triangle).
+    if (moved)
+        for (int s : ring) {
+            const auto& x = t.tri(s);
+            if (agrees_at_closest_point(k, m, x.v[0], x.v[1], x.v[2])) continue;
+            place(start_uv, start_p);
+            return false;
+        }
+    return moved;
+}
+
+// The interior vertices of the triangles that fail `weak`, each once.
+template <class Weak>
+std::vector<int> vertices_of_weak_triangles(const FaceMesh& m, Weak weak) {
+    const TriMesh& t = m.uv;
     std::vector<int> candidates;
     for (int s = 0; s < t.triangle_slots(); ++s) {
         if (!t.alive(s)) continue;
         const auto& x = t.tri(s);
-        if (min_angle_deg(at(m, x.v[0]), at(m, x.v[1]), at(m, x.v[2])) >= kAngleTargetDeg) continue;
+        if (!weak(at(m, x.v[0]), at(m, x.v[1]), at(m, x.v[2]))) continue;
         for (int v : x.v)
             if (m.node[static_cast<size_t>(v)] < 0) candidates.push_back(v);
     }
     std::sort(candidates.begin(), candidates.end());
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    return candidates;
+}
+
+// Opens the triangles under kAngleTargetDeg: a move is kept when the ring's
+// smallest angle grows and neither its worst gamma nor its gamma sum falls
+// (a larger angle bought with a lower mean lowered the blade's tip below its
+// goal).
+int open_small_angles(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
     int moves = 0;
-    for (int v : candidates) {
-        if (t.vertex_triangle(v) == TriMesh::kNone) continue;
-        const auto ring = t.ring(v);
-        bool closed = true;
-        double shortest = 1e300;
-        P3 normal{0, 0, 0};
-        for (int s : ring) {
-            const auto& x = t.tri(s);
-            for (int i = 0; i < 3; ++i) {
-                if (x.v[static_cast<size_t>(i)] != v) continue;
-                closed = closed && x.nb[static_cast<size_t>((i + 1) % 3)] != TriMesh::kNone &&
-                         x.nb[static_cast<size_t>((i + 2) % 3)] != TriMesh::kNone;
-                shortest = std::min(shortest, norm(sub(at(m, x.v[static_cast<size_t>((i + 1) % 3)]), at(m, v))));
-            }
-            const P3 n = cross(sub(at(m, x.v[1]), at(m, x.v[0])), sub(at(m, x.v[2]), at(m, x.v[0])));
-            for (int c = 0; c < 3; ++c) normal[static_cast<size_t>(c)] += n[static_cast<size_t>(c)];
-        }
-        if (!closed || !(norm(normal) > 0) || !(shortest < 1e300)) continue;
-        // The ring's worst gamma and the sum of its gammas.
-        auto ring_gamma = [&] {
-            std::pair<double, double> r{1, 0};
-            for (int s : ring) {
-                const double q = tri_quality(m, t.tri(s).v[0], t.tri(s).v[1], t.tri(s).v[2]);
-                r.first = std::min(r.first, q);
-                r.second += q;
-            }
-            return r;
-        };
-        double best_angle = ring_min_angle(m, ring);
-        if (best_angle >= kAngleTargetDeg) continue;
-        const auto floor_gamma = ring_gamma();
-        // Tangent directions: any unit vector across the ring's mean normal.
-        const P3 n = {normal[0] / norm(normal), normal[1] / norm(normal), normal[2] / norm(normal)};
-        P3 t1 = std::abs(n[0]) < 0.9 ? cross(n, P3{1, 0, 0}) : cross(n, P3{0, 1, 0});
-        t1 = {t1[0] / norm(t1), t1[1] / norm(t1), t1[2] / norm(t1)};
-        const P3 t2 = cross(n, t1);
-        const P3 start_p = at(m, v);
-        const double start_uv[2] = {t.uv(v)[0], t.uv(v)[1]};
-        bool moved = false;
-        int tries = 0;  // bounded: each try costs eight projections
-        for (double step = 0.2 * shortest; step > 0.04 * shortest && tries < 16; ++tries) {
-            const P3 from = at(m, v);
-            const double from_uv[2] = {t.uv(v)[0], t.uv(v)[1]};
-            double best_uv[2] = {from_uv[0], from_uv[1]};
-            P3 best_p = from;
-            bool improved = false;
-            for (int d = 0; d < 8; ++d) {
-                const double a = d * M_PI / 4, cu = std::cos(a) * step, cv = std::sin(a) * step;
-                const double target[3] = {from[0] + cu * t1[0] + cv * t2[0], from[1] + cu * t1[1] + cv * t2[1],
-                                          from[2] + cu * t1[2] + cv * t2[2]};
-                capmesh_face_projection pr{};
-                if (!CAPMESH_SUCCEEDED(k.project_near(m.face, target, from_uv, &pr))) continue;
-                t.move_vertex(v, pr.uv[0], pr.uv[1]);
-                m.xyz[static_cast<size_t>(v)] = {pr.p[0], pr.p[1], pr.p[2]};
-                corners.forget(v);
-                bool valid = true;
-                for (int s : ring) {
-                    const auto& x = t.tri(s);
-                    valid = valid && orient2d(t.uv(x.v[0]), t.uv(x.v[1]), t.uv(x.v[2])) > 0 &&
-                            agrees(k, m, x.v[0], x.v[1], x.v[2], corners);
-                }
-                const double angle = valid ? ring_min_angle(m, ring) : 0;
-                const auto gamma = valid ? ring_gamma() : std::pair<double, double>{0, 0};
-                if (valid && angle > best_angle + 0.01 && gamma.first >= floor_gamma.first &&
-                    gamma.second >= floor_gamma.second) {
-                    best_angle = angle;
-                    best_uv[0] = pr.uv[0], best_uv[1] = pr.uv[1];
-                    best_p = {pr.p[0], pr.p[1], pr.p[2]};
-                    improved = true;
-                }
-            }
-            t.move_vertex(v, best_uv[0], best_uv[1]);
-            m.xyz[static_cast<size_t>(v)] = best_p;
-            corners.forget(v);
-            moved = moved || improved;
-            if (!improved) step /= 2;
-        }
-        // The search checks triangles against the surface at their uv
-        // centroid and corners; the finished mesh is judged at their 3D
-        // centroid's foot point, which differs on a strongly curved patch.
-        // The final position must pass that check too, or the vertex goes
-        // back (once per vertex moved: a projection per ring triangle).
-        if (moved)
-            for (int s : ring) {
-                const auto& x = t.tri(s);
-                if (agrees_at_closest_point(k, m, x.v[0], x.v[1], x.v[2])) continue;
-                t.move_vertex(v, start_uv[0], start_uv[1]);
-                m.xyz[static_cast<size_t>(v)] = start_p;
-                corners.forget(v);
-                moved = false;
-                break;
-            }
-        moves += moved;
+    const auto weak = [](const P3& a, const P3& b, const P3& c) { return min_angle_deg(a, b, c) < kAngleTargetDeg; };
+    for (int v : vertices_of_weak_triangles(m, weak)) {
+        const auto ring = m.uv.ring(v);
+        const RingScore floor = ring_score(m, ring);
+        if (floor.min_angle >= kAngleTargetDeg) continue;
+        moves += pattern_search(k, m, corners, v, [&](const RingScore& s, const RingScore& best) {
+            return s.min_angle > best.min_angle + 0.01 && s.min_gamma >= floor.min_gamma &&
+                   s.sum_gamma >= floor.sum_gamma;
+        });
+    }
+    return moves;
+}
+
+// Raises the gamma of the triangles under kGammaTarget: a move is kept when
+// the ring's gamma sum grows, its worst gamma does not fall, and its smallest
+// angle does not fall below the lesser of what it was and kAngleTargetDeg.
+// Centroid smoothing stops where the ring's mean shape is even, which on a
+// face a few triangles across leaves the triangles at its boundary uneven.
+int raise_low_gamma(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
+    int moves = 0;
+    const auto weak = [](const P3& a, const P3& b, const P3& c) { return gamma_quality(a, b, c) < kGammaTarget; };
+    for (int v : vertices_of_weak_triangles(m, weak)) {
+        const RingScore floor = ring_score(m, m.uv.ring(v));
+        const double angle_floor = std::min(floor.min_angle, kAngleTargetDeg);
+        moves += pattern_search(k, m, corners, v, [&](const RingScore& s, const RingScore& best) {
+            return s.sum_gamma > best.sum_gamma + 1e-4 && s.min_gamma >= floor.min_gamma &&
+                   s.min_angle >= angle_floor;
+        });
     }
     return moves;
 }
@@ -359,6 +417,12 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
     if (passes > 0)
         for (int sweep = 0; sweep < 3; ++sweep) {
             const int moved = open_small_angles(k, m, corners);
+            stats.moves += moved;
+            if (moved == 0) break;
+        }
+    if (passes > 0)
+        for (int sweep = 0; sweep < 3; ++sweep) {
+            const int moved = raise_low_gamma(k, m, corners);
             stats.moves += moved;
             if (moved == 0) break;
         }

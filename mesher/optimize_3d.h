@@ -3,7 +3,8 @@
 // interior vertex towards the 3D centroid of its neighbours, projected back
 // onto the surface; then the vertices of triangles under 40 degrees are moved
 // by a small pattern search that opens the smallest angle without lowering
-// the ring's gamma. All keep the parametric mesh valid (the operators check
+// the ring's gamma, and those of triangles under gamma 0.9 by one that raises
+// the ring's gamma without closing its angles. All keep the parametric mesh valid (the operators check
 // orient2d) and never turn a triangle against the surface normal.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The 3D optimization's angle pass, and edge discretization's independence
+// The 3D optimization's angle and gamma passes, and edge discretization's independence
 // of the thread count, on the analytic NURBS models.
 #include "edge_discretization.h"
 #include "face_boundary.h"
@@ -119,4 +119,56 @@ TEST_CASE("edge discretization gives the same nodes on one thread and on two", "
         CHECK(e1[e].size == e2[e].size);
     }
     CHECK(n1.p == n2.p);
+}
+
+namespace {
+
+struct GammaStats {
+    double mean = 0, worst = 1, min_angle = 180;
+    int weak = 0;  // triangles under gamma 0.9
+};
+
+GammaStats gamma_stats(const FaceMesh& m) {
+    GammaStats s;
+    int n = 0;
+    for (int t = 0; t < m.uv.triangle_slots(); ++t) {
+        if (!m.uv.alive(t)) continue;
+        const auto& x = m.uv.tri(t);
+        const auto& a = m.xyz[static_cast<size_t>(x.v[0])];
+        const auto& b = m.xyz[static_cast<size_t>(x.v[1])];
+        const auto& c = m.xyz[static_cast<size_t>(x.v[2])];
+        const double q = gamma_quality(a, b, c);
+        s.mean += q, s.worst = std::min(s.worst, q), s.weak += q < 0.9, ++n;
+        s.min_angle = std::min(s.min_angle, min_angle_deg(a, b, c));
+    }
+    s.mean /= std::max(n, 1);
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("optimization on a curved face raises its weak triangles without lowering its worst", "[smoke][mesher]") {
+    Loaded loaded("torus.json");
+    const KernelView k = loaded.view();
+    SizeOptions o;
+    o.h = 0.5;
+    const SizeField sizes(o, 1);
+    Gradation gradation(o.gradation, sizes.h());
+    NodeTable nodes;
+    const auto edges = discretize_edges(k, sizes, gradation, nodes);
+    const FaceBoundary boundary = unfold_face_boundary(
+        k, 0, edges, nodes, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, 0, uv); });
+    FaceMesh m = initial_face_mesh(k, 0, boundary, nodes, sizes, gradation, true);
+    const GammaStats before = gamma_stats(m);
+    optimize_face_mesh(k, m, 4);
+    const GammaStats after = gamma_stats(m);
+    // The refined initial mesh of the torus's face at h = 0.5: mean 0.82,
+    // worst 0.03, 93 triangles under 0.9; optimized: 0.93, 0.52, 34.
+    CHECK(after.worst >= before.worst);
+    CHECK(after.mean > before.mean + 0.05);
+    CHECK(after.weak * 2 < before.weak);
+    CHECK(after.min_angle > 25);
+    CHECK(check_mesh(m.uv).empty());
+    for (int t = 0; t < m.uv.triangle_slots(); ++t)
+        if (m.uv.alive(t)) CHECK(agrees_at_closest_point(k, m, m.uv.tri(t).v[0], m.uv.tri(t).v[1], m.uv.tri(t).v[2]));
 }
