@@ -78,6 +78,23 @@ double arc_to_shared_vertex(const EdgeSamples& a, size_t i, const EdgeSamples& b
     return arc;
 }
 
+// Two curves sharing a vertex are close near it by construction: a corner,
+// and grading into it gains nothing (its angle bounds the elements there;
+// grading into t20_data's cusps multiplied their slivers). Two open curves
+// sharing both ends bound a lens, such as a wing's root or tip section: away
+// from its ends (the arc to the nearer end over kLensEndArc times their
+// distance) and where it is not thinner than kLensMinWidth of the size, the
+// gap between them is a strip like any other.
+const double kLensEndArc = 5, kLensMinWidth = 0.1;
+
+bool in_corner(const EdgeSamples& a, size_t i, const EdgeSamples& b, double d, double h) {
+    const double arc = arc_to_shared_vertex(a, i, b);
+    if (!(arc < 1e300)) return false;
+    auto shared = [&](int v) { return v >= 0 && (v == b.v0 || v == b.v1); };
+    const bool lens = a.v0 != a.v1 && shared(a.v0) && shared(a.v1);
+    return !lens || arc <= kLensEndArc * d || d < kLensMinWidth * h;
+}
+
 }  // namespace
 
 FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, Gradation& gradation) {
@@ -142,15 +159,12 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
                                 const auto& s2 = edges[static_cast<size_t>(e2)];
                                 const double d = distance(p, s2.p[static_cast<size_t>(j)]);
                                 if (d >= nearest) continue;
-                                // Curves meeting at a vertex are close near it
-                                // by construction, and do not count (grading
-                                // into a sharp corner gains nothing: the
-                                // corner's angle bounds the elements there).
-                                // The same curve counts where it folds back
-                                // (the arc between is much longer than the
-                                // chord: a small hole).
+                                // Curves meeting at a vertex count only as a
+                                // lens (in_corner). The same curve counts
+                                // where it folds back (the arc between is
+                                // much longer than the chord: a small hole).
                                 if (e2 == e ? s.arc(i, static_cast<size_t>(j)) <= 1.5 * d
-                                            : arc_to_shared_vertex(s, i, s2) < 1e300)
+                                            : in_corner(s, i, s2, d, h))
                                     continue;
                                 nearest = d;
                             }

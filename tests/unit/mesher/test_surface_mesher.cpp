@@ -147,3 +147,67 @@ TEST_CASE("a sharp wedge is graded towards its apex, so only the apex triangle k
     }
     nurbs->kernel->release_model(m);
 }
+
+TEST_CASE("a lens between two curves sharing both ends is meshed at its width, not at the size", "[smoke][mesher]") {
+    using namespace capmesh::nurbs;
+    // A wing section's half: a straight chord 10 long and a parabolic arc
+    // over it, 0.6 thick in the middle, meeting at both ends. At h = 1 the
+    // section is thinner than the size along most of its chord.
+    const KnotVector linear(1, {0, 0, 1, 1}, 2, false);
+    const KnotVector quadratic(2, {0, 0, 0, 1, 1, 1}, 3, false);
+    const NurbsSurface plane(linear, linear, {Vec3{{0, 0, 0}}, Vec3{{0, 2, 0}}, Vec3{{10, 0, 0}}, Vec3{{10, 2, 0}}});
+    const Vec3 lead{{0, 0, 0}}, trail{{10, 0, 0}}, crest{{5, 1.2, 0}};
+    ModelBuilder builder;
+    const int chord = builder.edge(Curve3(linear, {lead, trail}), "chord");
+    const int arc = builder.edge(Curve3(quadratic, {trail, crest, lead}), "arc");
+    const Vec2 uv_lead{{0, 0}}, uv_trail{{1, 0}}, uv_crest{{0.5, 0.6}};
+    builder.face(plane, 1,
+                 {{{chord, 1, line_pcurve(uv_lead, uv_trail, 0, 1)},
+                   {arc, 1, Curve2(quadratic, {uv_trail, uv_crest, uv_lead})}}},
+                 "section");
+    const std::string text = write_model(builder.finish()).dump();
+    host::HostServices services;
+    host::PluginRegistry registry(services.table());
+    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
+    const auto* nurbs = registry.find("nurbs", CAPMESH_PLUGIN_KERNEL);
+    REQUIRE(nurbs);
+    capmesh_model* m = nullptr;
+    REQUIRE(nurbs->kernel->load_memory(text.data(), text.size(), "lens", nullptr, &m) == CAPMESH_OK);
+    {
+        const KernelView k(*nurbs->kernel, m);
+        MeshOptions o;
+        o.sizes.h = 1;
+        const SurfaceMesh mesh = mesh_surface(k, o);
+        REQUIRE(mesh.faces.size() == 1);
+        REQUIRE(mesh.faces[0].ok);
+        // Mid-chord, where the section is 0.5-0.6 thick, the chord's segments
+        // follow the width (0.6 / (sqrt 3 / 2) = 0.69), not h.
+        int middle = 0;
+        double longest = 0;
+        for (size_t s = 0; s < mesh.segments.size(); ++s) {
+            if (mesh.segment_edge[s] != chord) continue;
+            const auto &p = mesh.nodes.p[static_cast<size_t>(mesh.segments[s][0])],
+                       &q = mesh.nodes.p[static_cast<size_t>(mesh.segments[s][1])];
+            if (std::abs(0.5 * (p[0] + q[0]) - 5) > 1.5) continue;
+            ++middle;
+            longest = std::max(longest, std::hypot(p[0] - q[0], p[1] - q[1]));
+        }
+        // The triangles there are better shaped for it: mean gamma 0.82,
+        // against 0.78 with the chord split at the size.
+        double gamma = 0;
+        int count = 0;
+        for (const auto& t : mesh.triangles) {
+            P3 p[3];
+            for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
+            if (std::abs((p[0][0] + p[1][0] + p[2][0]) / 3 - 5) > 1.5) continue;
+            gamma += gamma_quality(p[0], p[1], p[2]);
+            ++count;
+        }
+        gamma /= std::max(count, 1);
+        CHECK(middle >= 4);
+        CHECK(longest < 0.8);
+        CHECK(count >= 6);
+        CHECK(gamma > 0.8);
+    }
+    nurbs->kernel->release_model(m);
+}
