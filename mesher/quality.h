@@ -25,15 +25,19 @@ inline double gamma_quality(const P3& p, const P3& q, const P3& r) {
     return denom > 0 ? 4 * area2 * area2 / denom : 0;
 }
 
-// The smallest angle of the triangle, in degrees.
+// The smallest angle of the triangle, in degrees: the one facing the
+// shortest side (law of sines), from one atan2 (the optimizer asks for it
+// on every trial position of every ring).
 inline double min_angle_deg(const P3& p, const P3& q, const P3& r) {
-    auto angle = [](const P3& o, const P3& x, const P3& y) {
-        const P3 u = sub(x, o), v = sub(y, o);
-        const double nu = norm(u), nv = norm(v);
-        if (nu == 0 || nv == 0) return 0.0;
-        return std::acos(std::clamp(dot(u, v) / (nu * nv), -1.0, 1.0)) * 180 / M_PI;
-    };
-    return std::min({angle(p, q, r), angle(q, r, p), angle(r, p, q)});
+    const P3 pq = sub(q, p), qr = sub(r, q), rp = sub(p, r);
+    const double a = dot(qr, qr), b = dot(rp, rp), c = dot(pq, pq);  // squared sides facing p, q, r
+    if (a == 0 || b == 0 || c == 0) return 0;
+    // The corner facing the shortest side, between its two other sides.
+    P3 u, v;
+    if (a <= b && a <= c) u = pq, v = sub(r, p);        // at p
+    else if (b <= c) u = qr, v = sub(p, q);             // at q
+    else u = rp, v = sub(q, r);                         // at r
+    return std::atan2(norm(cross(u, v)), dot(u, v)) * 180 / M_PI;
 }
 
 }  // namespace capmesh::mesher

@@ -67,6 +67,7 @@ add_executable(capmesh_tests
   unit/nurbs/test_model_io.cpp
   unit/nurbs/test_nurbs_plugin.cpp
   unit/mesher/test_predicates.cpp
+  unit/mesher/test_quality.cpp
   unit/mesher/test_tri_mesh.cpp
   unit/mesher/test_initial_meshes.cpp
   unit/mesher/test_singularity_detection.cpp
