@@ -111,6 +111,43 @@ constexpr double kAngleTargetDeg = 40;
 // Below this gamma, a triangle's free vertices are moved to even it.
 constexpr double kGammaTarget = 0.9;
 
+// A move by a 3D vector w tangent at uv, landed on the surface: where the
+// surface is regular, w maps to uv through the first fundamental form and
+// one evaluation gives the point, at a fraction of a projection's cost;
+// where it is singular (a pole, an apex), from + w is projected instead.
+class TangentStep {
+public:
+    TangentStep(const KernelView& k, int face, const double uv[2], const P3& p) : k_(k), face_(face), p_(p) {
+        uv_[0] = uv[0], uv_[1] = uv[1];
+        if (!CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), face, uv, 1, &here_))) return;
+        const P3 du{here_.du[0], here_.du[1], here_.du[2]}, dv{here_.dv[0], here_.dv[1], here_.dv[2]};
+        E_ = dot(du, du), F_ = dot(du, dv), G_ = dot(dv, dv), det_ = E_ * G_ - F_ * F_;
+        if (!(det_ > 1e-6 * (E_ + G_) * (E_ + G_))) det_ = 0;
+    }
+    bool to(const P3& w, capmesh_face_projection& out) const {
+        if (det_ > 0) {
+            const double wu = w[0] * here_.du[0] + w[1] * here_.du[1] + w[2] * here_.du[2];
+            const double wv = w[0] * here_.dv[0] + w[1] * here_.dv[1] + w[2] * here_.dv[2];
+            out.uv[0] = uv_[0] + (G_ * wu - F_ * wv) / det_;
+            out.uv[1] = uv_[1] + (E_ * wv - F_ * wu) / det_;
+            capmesh_surface_eval there{};
+            if (!CAPMESH_SUCCEEDED(k_.kernel().eval_face(k_.model(), face_, out.uv, 0, &there))) return false;
+            out.p[0] = there.p[0], out.p[1] = there.p[1], out.p[2] = there.p[2];
+            return true;
+        }
+        const double target[3] = {p_[0] + w[0], p_[1] + w[1], p_[2] + w[2]};
+        return CAPMESH_SUCCEEDED(k_.project_near(face_, target, uv_, &out));
+    }
+
+private:
+    const KernelView& k_;
+    int face_;
+    double uv_[2];
+    P3 p_;
+    capmesh_surface_eval here_{};
+    double E_ = 0, F_ = 0, G_ = 0, det_ = 0;
+};
+
 // What a ring of triangles around a vertex is judged by.
 struct RingScore {
     double min_angle = 180, min_gamma = 1, sum_gamma = 0;
@@ -174,32 +211,12 @@ bool pattern_search(const KernelView& k, FaceMesh& m, CornerNormals& corners, in
         double best_uv[2] = {from_uv[0], from_uv[1]};
         P3 best_p = from;
         bool improved = false;
-        // Where the surface is regular, a tangent step maps to uv through the
-        // first fundamental form and one evaluation lands on the surface, at a
-        // fraction of a projection's cost; elsewhere the step is projected.
-        capmesh_surface_eval here{};
-        double E = 0, F = 0, G = 0, det = 0;
-        if (CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, from_uv, 1, &here))) {
-            const P3 du{here.du[0], here.du[1], here.du[2]}, dv{here.dv[0], here.dv[1], here.dv[2]};
-            E = dot(du, du), F = dot(du, dv), G = dot(dv, dv), det = E * G - F * F;
-            if (!(det > 1e-6 * (E + G) * (E + G))) det = 0;
-        }
+        const TangentStep from_here(k, m.face, from_uv, from);
         for (int d = 0; d < 8; ++d) {
             const double a = d * M_PI / 4, cu = std::cos(a) * step, cv = std::sin(a) * step;
             const P3 w{cu * t1[0] + cv * t2[0], cu * t1[1] + cv * t2[1], cu * t1[2] + cv * t2[2]};
             capmesh_face_projection pr{};
-            if (det > 0) {
-                const double wu = w[0] * here.du[0] + w[1] * here.du[1] + w[2] * here.du[2];
-                const double wv = w[0] * here.dv[0] + w[1] * here.dv[1] + w[2] * here.dv[2];
-                pr.uv[0] = from_uv[0] + (G * wu - F * wv) / det;
-                pr.uv[1] = from_uv[1] + (E * wv - F * wu) / det;
-                capmesh_surface_eval there{};
-                if (!CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, pr.uv, 0, &there))) continue;
-                pr.p[0] = there.p[0], pr.p[1] = there.p[1], pr.p[2] = there.p[2];
-            } else {
-                const double target[3] = {from[0] + w[0], from[1] + w[1], from[2] + w[2]};
-                if (!CAPMESH_SUCCEEDED(k.project_near(m.face, target, from_uv, &pr))) continue;
-            }
+            if (!from_here.to(w, pr)) continue;
             const P3 p{pr.p[0], pr.p[1], pr.p[2]};
             place(pr.uv, p);
             // The 3D score first: it needs no evaluation of the surface.
