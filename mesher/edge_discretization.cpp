@@ -152,7 +152,80 @@ struct EdgeSamples {
 // gradation along it) and arc lengths.
 struct RawSamples {
     std::vector<double> t, h, s;
+    std::vector<std::array<double, 3>> p;
 };
+
+// Near a small size source (a refinement box at a vertex, a short edge or a
+// thin strip beside a long edge) the size can fall far below the even
+// sampling step, and n(t) interpolated across the step would spread the
+// nodes evenly there (a box at a cone's apex gave its seam evenly spaced
+// nodes). An interval longer than kStepPerSize of the smaller size at its
+// ends is halved where the size changes across it by more than kSizeJump
+// (at most kMostExtraSamples per edge). Where the size is about even, the
+// interpolation is exact enough, and those edges keep their nodes.
+constexpr double kStepPerSize = 0.25, kSizeJump = 1.5;
+constexpr int kMostExtraSamples = 4096;
+
+void refine_where_sizes_fall(const KernelView& k, const SizeField& sizes, const Gradation& gradation, int e,
+                             RawSamples& r) {
+    struct Sample {
+        double t;
+        std::array<double, 3> p;
+        double h;  // the size field's (what sample_edge then grades)
+        double g;  // h graded along the edge: what the interval is judged by
+    };
+    const double slope = std::max(sizes.options().gradation - 1, 0.0);
+    auto chord = [](const Sample& a, const Sample& b) {
+        return std::sqrt(std::pow(a.p[0] - b.p[0], 2) + std::pow(a.p[1] - b.p[1], 2) + std::pow(a.p[2] - b.p[2], 2));
+    };
+    auto between = [&](const Sample& a, const Sample& b) {
+        capmesh_curve_eval c{};
+        const double t = 0.5 * (a.t + b.t);
+        k.kernel().eval_edge(k.model(), e, t, 0, &c);
+        Sample m{t, {c.p[0], c.p[1], c.p[2]}, edge_point_size(k, sizes, e, t), 0};
+        if (sizes.options().gradation > 1) m.h = gradation.apply(m.p.data(), m.h);
+        m.g = m.h;
+        if (slope > 0) m.g = std::min({m.g, a.g + slope * chord(a, m), b.g + slope * chord(m, b)});
+        return m;
+    };
+    auto coarse = [&](const Sample& a, const Sample& b) {
+        const double lo = std::min(a.g, b.g), hi = std::max(a.g, b.g), length = chord(a, b);
+        return length > kStepPerSize * lo && hi > kSizeJump * lo;
+    };
+    std::vector<Sample> in(r.t.size());
+    for (size_t i = 0; i < r.t.size(); ++i) in[i] = Sample{r.t[i], r.p[i], r.h[i], r.h[i]};
+    if (slope > 0) {
+        for (size_t i = 1; i < in.size(); ++i) in[i].g = std::min(in[i].g, in[i - 1].g + slope * (r.s[i] - r.s[i - 1]));
+        for (size_t i = in.size() - 1; i-- > 0;) in[i].g = std::min(in[i].g, in[i + 1].g + slope * (r.s[i + 1] - r.s[i]));
+    }
+    bool any = false;
+    for (size_t i = 1; i < in.size() && !any; ++i) any = coarse(in[i - 1], in[i]);
+    if (!any) return;
+    std::vector<Sample> out{in.front()};
+    int extra = 0;
+    // Emits the samples after a up to b, halving [a, b] while it is coarse.
+    auto split = [&](auto&& self, const Sample& a, const Sample& b, int depth) -> void {
+        if (depth < 30 && extra < kMostExtraSamples && coarse(a, b)) {
+            const Sample m = between(a, b);
+            ++extra;
+            self(self, a, m, depth + 1);
+            self(self, m, b, depth + 1);
+            return;
+        }
+        out.push_back(b);
+    };
+    for (size_t i = 1; i < in.size(); ++i) split(split, in[i - 1], in[i], 0);
+    r.t.resize(out.size());
+    r.h.resize(out.size());
+    r.p.resize(out.size());
+    r.s.assign(out.size(), 0.0);
+    for (size_t i = 0; i < out.size(); ++i) {
+        r.t[i] = out[i].t;
+        r.h[i] = out[i].h;
+        r.p[i] = out[i].p;
+        if (i > 0) r.s[i] = r.s[i - 1] + chord(out[i - 1], out[i]);
+    }
+}
 
 RawSamples raw_samples(const KernelView& k, const SizeField& sizes, const Gradation& gradation, int e,
                        const capmesh_edge_info& ei, int count) {
@@ -161,6 +234,7 @@ RawSamples raw_samples(const KernelView& k, const SizeField& sizes, const Gradat
     r.t.resize(static_cast<size_t>(count) + 1);
     r.h.resize(static_cast<size_t>(count) + 1);
     r.s.assign(static_cast<size_t>(count) + 1, 0.0);
+    r.p.resize(static_cast<size_t>(count) + 1);
     std::array<double, 3> previous{};
     const double t0 = ei.t_range[0], t1 = ei.t_range[1];
     for (size_t i = 0; i <= static_cast<size_t>(count); ++i) {
@@ -168,6 +242,7 @@ RawSamples raw_samples(const KernelView& k, const SizeField& sizes, const Gradat
         capmesh_curve_eval c{};
         K.eval_edge(k.model(), e, r.t[i], 0, &c);
         const std::array<double, 3> p{c.p[0], c.p[1], c.p[2]};
+        r.p[i] = p;
         r.h[i] = edge_point_size(k, sizes, e, r.t[i]);
         if (sizes.options().gradation > 1) r.h[i] = gradation.apply(p.data(), r.h[i]);
         if (i > 0)
@@ -196,6 +271,7 @@ EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, const Grada
     const double wanted = wedges.empty() ? std::ceil(kSamplesPerSize * raw.s.back() / smallest) : kMostSamples;
     if (wanted > kFewestSamples)
         raw = raw_samples(k, sizes, gradation, e, ei, static_cast<int>(std::min<double>(wanted, kMostSamples)));
+    refine_where_sizes_fall(k, sizes, gradation, e, raw);
     EdgeSamples out;
     out.t = std::move(raw.t);
     out.h = std::move(raw.h);

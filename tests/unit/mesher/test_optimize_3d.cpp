@@ -172,3 +172,55 @@ TEST_CASE("optimization on a curved face raises its weak triangles without lower
     for (int t = 0; t < m.uv.triangle_slots(); ++t)
         if (m.uv.alive(t)) CHECK(agrees_at_closest_point(k, m, m.uv.tri(t).v[0], m.uv.tri(t).v[1], m.uv.tri(t).v[2]));
 }
+
+TEST_CASE("edges follow a refinement box at a vertex, graded away from it", "[smoke][mesher]") {
+    // The plane is 2 x 1 with a corner at the origin. A box of size 0.002
+    // around that corner, h = 0.1, gradation 1.3: along both edges from the
+    // corner the segments keep the box's size inside it and then grow,
+    // although the edge's even samples (1 / 200 of it apart)
+    // are several box sizes long. (Interpolated across those samples, one
+    // edge got three equal segments of 0.0029 after the box, the other left
+    // the box's size after two segments.)
+    Loaded loaded("plane.json");
+    const KernelView k = loaded.view();
+    SizeOptions o;
+    o.h = 0.1;
+    o.h_min = 0.001;
+    o.gradation = 1.3;
+    MetricBox box{{-0.01, -0.01, -1}, {0.01, 0.01, 1}, isotropic(0.002)};
+    o.boxes.push_back(box);
+    const SizeField sizes(o, 1);
+    Gradation gradation(o.gradation, sizes.h());
+    NodeTable nodes;
+    const auto edges = discretize_edges(k, sizes, gradation, nodes);
+    int checked = 0;
+    for (const EdgeMesh& e : edges) {
+        if (e.degenerate || e.nodes.size() < 8) continue;
+        const auto& first = nodes.p[static_cast<size_t>(e.nodes.front())];
+        const auto& last = nodes.p[static_cast<size_t>(e.nodes.back())];
+        const bool from_start = std::hypot(first[0], first[1]) < 1e-9, from_end = std::hypot(last[0], last[1]) < 1e-9;
+        if (!from_start && !from_end) continue;
+        std::vector<double> length;  // segments from the corner outwards
+        for (size_t i = 0; i + 1 < e.nodes.size(); ++i) {
+            const auto& p = nodes.p[static_cast<size_t>(e.nodes[i])];
+            const auto& q = nodes.p[static_cast<size_t>(e.nodes[i + 1])];
+            length.push_back(std::hypot(p[0] - q[0], p[1] - q[1]));
+        }
+        if (from_end) std::reverse(length.begin(), length.end());
+        ++checked;
+        // Inside the box (0.01 from the corner): its size. Measured: five
+        // segments of 0.00197, then 0.00234, 0.00306, 0.00417.
+        REQUIRE(length.size() > 14);
+        for (size_t i = 0; i < 4; ++i) CHECK(std::abs(length[i] - 0.002) < 0.0003);
+        // Then growing, by at most about the gradation and never flat for
+        // two segments running. Measured: 0.0023 0.0030 0.0041 0.0054 0.0076
+        // ... 0.024 on one edge, 0.0026 0.0026 0.0042 0.0054 0.0074 on the other.
+        for (size_t i = 5; i < 14; ++i) {
+            CHECK(length[i] > 0.95 * length[i - 1]);
+            CHECK(length[i] < 1.65 * length[i - 1]);
+            if (i + 1 < 14) CHECK_FALSE((length[i] < 1.02 * length[i - 1] && length[i + 1] < 1.02 * length[i]));
+        }
+        CHECK(length[13] > 8 * length[0]);
+    }
+    CHECK(checked == 2);
+}
