@@ -3,6 +3,8 @@
 #include "initial_mesh.h"
 #include "singular_layers.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace capmesh::mesher::front_detail {
@@ -22,7 +24,7 @@ LayerPoint boundary_point(const Front& f, int v, double key) {
 // ordered by key from the B side to the C side, starting from the front edge
 // in[0] -> out[0]. Points with the same key are joined (level matching);
 // between two matches, a 1D front picks each next triangle, advancing on the
-// inner or the outer stripe, by its quality in 3D.
+// inner or the outer stripe, in key order (the better triangle in 3D on a tie).
 bool connect_stripes(Front& f, const std::vector<LayerPoint>& in, const std::vector<LayerPoint>& out, int layer) {
     std::vector<std::pair<size_t, size_t>> matches;
     for (size_t i = 0, j = 0; i < in.size() && j < out.size();) {
@@ -54,7 +56,16 @@ bool connect_stripes(Front& f, const std::vector<LayerPoint>& in, const std::vec
         for (Move& m : moves) {
             m.quality = orient2d(f.fm.uv.uv(a), f.fm.uv.uv(b), f.fm.uv.uv(m.c)) > 0 ? gamma_quality(f.p(a), f.p(b), f.p(m.c)) : -1;
         }
-        std::sort(moves.begin(), moves.end(), [](const Move& x, const Move& y) { return x.quality > y.quality; });
+        // The stripe whose next point comes first by key advances first, the
+        // better triangle on a tie: chosen by quality alone, the outer stripe
+        // of a graded apex ran three points ahead of the inner one, and the
+        // triangle that had to close the gap folded.
+        auto next_key = [&](const Move& m) { return m.outer ? out[j + 1].key : in[i + 1].key; };
+        std::sort(moves.begin(), moves.end(), [&](const Move& x, const Move& y) {
+            const double kx = next_key(x), ky = next_key(y);
+            if (std::abs(kx - ky) > 1e-12) return kx < ky;
+            return x.quality > y.quality;
+        });
         bool built = false;
         for (const Move& m : moves) {
             if (m.quality < 0 || !f.build(a, b, m.c, layer, true)) continue;
