@@ -4,6 +4,8 @@ find_package(CLI11 2 REQUIRED)
 find_package(ZLIB REQUIRED)
 
 configure_file(build_info.h.in "${CMAKE_CURRENT_BINARY_DIR}/build_info.h" @ONLY)
+# Embedded at configure time: an edit of the schema re-runs the configure.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/schemas/job.schema.json")
 file(READ "${PROJECT_SOURCE_DIR}/schemas/job.schema.json" CAPMESH_JOB_SCHEMA)
 configure_file(job_schema.h.in "${CMAKE_CURRENT_BINARY_DIR}/job_schema.h" @ONLY)
 

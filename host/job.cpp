@@ -160,7 +160,8 @@ Job load_job_text(const std::string& text, const std::string& path, const Plugin
             fail(path, e->pointer, e->message + " (as " + mesher->descriptor->name + "'s parameter schema says)");
     if (j.contains("sizes")) merge_sizes(path, j["sizes"], r.parameters);
     if (j.contains("singularities"))
-        for (const auto& [from, key] : {std::pair{"layers", "singular_layers"}, std::pair{"max_layers", "max_singular_layers"}})
+        for (const auto& [from, key] : {std::pair{"layers", "singular_layers"}, std::pair{"max_layers", "max_singular_layers"},
+                                        std::pair{"when", "singular_layers_when"}})
             if (j["singularities"].contains(from)) {
                 if (r.parameters.contains(key))
                     fail(path, std::string("/singularities/") + from, std::string("also given as /mesher/parameters/") + key + "; give it once");

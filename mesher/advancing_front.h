@@ -27,6 +27,10 @@ struct SingularLayers {
 struct LayerOptions {
     bool enabled = true;  // off: the front alone meshes up to the singular points
     int max_layers = 20;  // at most this many at each collapsed side
+    // false: a face is layered only where the front alone leaves an unusable
+    // triangle or a poor worst element; true: at every collapsed side, as
+    // the paper does (the better of the two meshes is not sought).
+    bool always = false;
 };
 
 struct FrontStats {

@@ -97,9 +97,9 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
         // check, layers on a tie. Where the front alone does well (cones,
         // spheres), the layers' second meshing is not paid for.
         LayerOptions recorded_only = layers;
-        if (layers.enabled) recorded_only.max_layers = 0;
+        if (layers.enabled && !layers.always) recorded_only.max_layers = 0;
         FaceMesh fm = build_with(front, front ? recorded_only : layers);
-        if (front && layers.enabled && !singular.empty()) {
+        if (front && layers.enabled && !layers.always && !singular.empty()) {
             const FaceScore without = score(k, fm, true);
             if (without.unusable() > 0 || without.worst < kPlainGoodEnough) {
                 const auto plain_singular = singular;

@@ -42,7 +42,8 @@ const char* const kSchema = R"({
     "front_order": {"enum": ["layers", "shortest"], "default": "layers", "description": "layers from the boundary (paper section 3.2), or the shortest 3D front edge first"},
     "algorithm": {"enum": ["front", "refined-delaunay"], "default": "front", "description": "the advancing front with the refined initial mesh as per-face fallback, or the refined initial mesh alone"},
     "singular_layers": {"type": "boolean", "default": true, "description": "build semi-structured layers at collapsed sides (paper section 4.2) before the front"},
-    "max_singular_layers": {"type": "integer", "minimum": 1, "maximum": 200, "default": 20, "description": "at most this many layers at each collapsed side"}
+    "max_singular_layers": {"type": "integer", "minimum": 1, "maximum": 200, "default": 20, "description": "at most this many layers at each collapsed side"},
+    "singular_layers_when": {"enum": ["needed", "always"], "default": "needed", "description": "needed: only on faces where the front alone leaves a triangle against the surface, under 10 degrees or under gamma 0.5; always: at every collapsed side, as the paper does"}
   }
 })";
 
@@ -78,6 +79,11 @@ MeshOptions parse(const char* text) {
             if (!value.is_number_integer() || value.get<int>() < 1)
                 throw std::invalid_argument("parameter 'max_singular_layers' must be a positive integer");
             o.layers.max_layers = value.get<int>();
+        } else if (key == "singular_layers_when") {
+            const std::string v = value.is_string() ? value.get<std::string>() : "";
+            if (v != "needed" && v != "always")
+                throw std::invalid_argument("parameter 'singular_layers_when' must be \"needed\" or \"always\"");
+            o.layers.always = v == "always";
         }
         else if (key == "front_order" || key == "algorithm") {
             const std::string v = value.is_string() ? value.get<std::string>() : "";
