@@ -125,7 +125,7 @@ std::vector<SingularLayers> build_singular_layers(Front& f, const std::vector<st
         for (size_t c = chain.size(); c-- > 0;)
             inner.push_back(boundary_point(f, chain[c], 1.0 - double(c) / double(chain.size() - 1)));
         int b = a0, c = a1;
-        double inner_length = 0;
+        double inner_length = 0, inner_size = 0;
         for (int layer = 1; layer <= std::min(max_layers, reach); ++layer) {
             b = next[b];
             c = prev[c];
@@ -138,7 +138,10 @@ std::vector<SingularLayers> build_singular_layers(Front& f, const std::vector<st
             }
             if (!stripe) break;
             const double outer_length = stripe_length(*stripe);
-            if (layer > 1 && !(outer_length > kLayerGrowthStop * inner_length)) break;
+            const double outer_size = stripe_mean_size(request, *stripe);
+            if (layer > 1 && !(outer_length > kLayerGrowthStop * inner_length &&
+                               (outer_size > kLayerSizeGrowth * inner_size || stripe_folds_within(inner, inner_size))))
+                break;
             bool inserted = true;
             for (size_t p = 1; p + 1 < stripe->size() && inserted; ++p) {
                 (*stripe)[p].vertex = f.insert_point((*stripe)[p].uv, (*stripe)[p].xyz, (*stripe)[p - 1].vertex);
@@ -150,6 +153,7 @@ std::vector<SingularLayers> build_singular_layers(Front& f, const std::vector<st
             record.layers = layer;
             inner = std::move(*stripe);
             inner_length = outer_length;
+            inner_size = outer_size;
         }
         result.push_back(record);
     }

@@ -312,4 +312,28 @@ double stripe_length(const std::vector<LayerPoint>& stripe) {
     return length;
 }
 
+double stripe_mean_size(const StripeRequest& request, const std::vector<LayerPoint>& stripe) {
+    double sum = 0;
+    for (const LayerPoint& p : stripe) sum += request.size(p.uv);
+    return stripe.empty() ? 0 : sum / double(stripe.size());
+}
+
+bool stripe_folds_within(const std::vector<LayerPoint>& stripe, double size) {
+    const size_t n = stripe.size();
+    if (n < 3) return false;
+    std::vector<double> arc(n, 0);
+    for (size_t i = 1; i < n; ++i) arc[i] = arc[i - 1] + norm(sub(stripe[i].xyz, stripe[i - 1].xyz));
+    const double length = arc.back();
+    // A stripe whose ends meet in 3D (around a cone's apex) is a closed ring.
+    const bool closed = norm(sub(stripe.front().xyz, stripe.back().xyz)) < 1e-9 * length;
+    for (size_t i = 0; i < n; ++i)
+        for (size_t j = i + 2; j < n; ++j) {
+            double along = arc[j] - arc[i];
+            if (closed) along = std::min(along, length - along);
+            const double across = norm(sub(stripe[j].xyz, stripe[i].xyz));
+            if (across < size && across < kFoldedStripe * along) return true;
+        }
+    return false;
+}
+
 }  // namespace capmesh::mesher

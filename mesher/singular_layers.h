@@ -52,13 +52,33 @@ std::optional<std::vector<LayerPoint>> make_stripe(const KernelView& k, const St
 // The 3D length of a stripe's polyline.
 double stripe_length(const std::vector<LayerPoint>& stripe);
 
-// Why layering stops (written down, as the paper leaves it open): around a
-// collapsed side the mapping is polar-like, the stripes growing in length
-// with their distance to the singular point. Layers are added while a stripe
-// is more than kLayerGrowthStop times as long as the one inside it; once it
-// grows less, the tangential stretch changes by less than that across one
-// layer of elements, the mapping is close to a regular one at the scale of
-// the elements, and the advancing front takes over.
+// Why layering stops (written down, as the paper leaves it open). The first
+// layer, the fan on the singular point, is always built: every edge of it
+// abuts the collapsed side, where the front cannot work. A further layer is
+// built only while both hold:
+// - the mapping is still distorted at the scale of the elements: the new
+//   stripe is more than kLayerGrowthStop times as long as the one inside it
+//   (around a polar-like point the stripes grow with their distance to it);
+// - and the front could not take that distortion on: either the size grows
+//   from the inner stripe to the new one by more than kLayerSizeGrowth (then
+//   an element spans the same polar stretch, 1 + h/d, at every distance and
+//   the distortion never decays), or the inner stripe folds within its size
+//   (a thin pointed tip, whose two sides the front would bridge).
+// At an even size on an open cone or sphere the stretch 1 + h/d decays from
+// the first layer on, and one layer is enough, as the paper finds on its
+// cone; a graded apex or a thin tip keeps them going.
 constexpr double kLayerGrowthStop = 1.25;
+constexpr double kLayerSizeGrowth = 1.1;
+
+// The mean target size at a stripe's points.
+double stripe_mean_size(const StripeRequest& request, const std::vector<LayerPoint>& stripe);
+
+// Whether a stripe comes back on itself within `size`: two of its points
+// closer than `size` in 3D and than kFoldedStripe times the stripe's length
+// between them (around a closed ring, the shorter way). A circle never
+// folds (its chords are at least 2/pi of their arcs); a thin pointed tip
+// does, its upper and lower points facing each other across the thickness.
+constexpr double kFoldedStripe = 0.5;
+bool stripe_folds_within(const std::vector<LayerPoint>& stripe, double size);
 
 }  // namespace capmesh::mesher

@@ -71,6 +71,7 @@ add_executable(capmesh_tests
   unit/mesher/test_tri_mesh.cpp
   unit/mesher/test_initial_meshes.cpp
   unit/mesher/test_singularity_detection.cpp
+  unit/mesher/test_layer_stopping.cpp
   unit/mesher/test_size_field.cpp
   unit/mesher/test_surface_mesher.cpp
   unit/mesher/test_optimize_3d.cpp)
@@ -317,9 +318,10 @@ foreach(row IN LISTS _singular_rows)
   list(GET fields 2 gamma)
   list(GET fields 3 close)
   list(GET fields 4 inverted)
+  list(GET fields 5 layers)
   add_test(NAME singular_${job}
     COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/cmake/singular_case.py" $<TARGET_FILE:capmesh>
-            "${_tree}/examples/singularities/${job}" ${angle} ${gamma} ${close} ${inverted})
+            "${_tree}/examples/singularities/${job}" ${angle} ${gamma} ${close} ${inverted} ${layers})
   set_tests_properties(singular_${job} PROPERTIES LABELS "singular" TIMEOUT 1800)
   if(job MATCHES "^occ_" AND NOT EXISTS "${GEOMETRY_CORPUS}")
     set_tests_properties(singular_${job} PROPERTIES ENVIRONMENT "CAPMESH_MISSING=${GEOMETRY_CORPUS}")

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""singular_case.py CAPMESH JOB MIN_ANGLE GAMMA_MEAN MAX_CLOSE_PAIRS MAX_INVERTED[/MAX_INVERTED_WITHOUT_LAYERS]
+"""singular_case.py CAPMESH JOB MIN_ANGLE GAMMA_MEAN MAX_CLOSE_PAIRS MAX_INVERTED[/MAX_INVERTED_WITHOUT_LAYERS] LAYERS
 
 Runs a singularity example job twice, with its layering as given and with
 layering off, and checks the first: around every singular point (the
@@ -8,7 +8,8 @@ triangle (at most MAX_INVERTED where the TSV row says why), a minimum angle of a
 least GAMMA_MEAN, and at most MAX_CLOSE_PAIRS pairs of nodes closer than h/4.
 The run without layers must mesh too, with no more inverted triangles (or at
 most MAX_INVERTED_WITHOUT_LAYERS where the row gives it: the plain front's
-failure the layers exist to fix); both are printed side by side."""
+failure the layers exist to fix); both are printed side by side. Every
+singular place must get a number of layers within LAYERS ("LO-HI")."""
 import json
 import os
 import subprocess
@@ -22,6 +23,7 @@ capmesh, job_path, min_angle, gamma_mean, max_close = (sys.argv[1], sys.argv[2],
 max_inverted, _, max_inverted_off = sys.argv[6].partition("/")
 max_inverted = int(max_inverted)
 max_inverted_off = int(max_inverted_off) if max_inverted_off else None
+min_layers, max_layers = (int(x) for x in sys.argv[7].split("-"))
 job_dir = os.path.dirname(os.path.abspath(job_path))
 job = json.load(open(job_path))
 
@@ -66,6 +68,7 @@ for r in table(on):
     if r[5] < min_angle: problems.append(f"{where}: min angle {r[5]:.2f} < {min_angle}")
     if r[6] < gamma_mean: problems.append(f"{where}: gamma mean {r[6]:.4f} < {gamma_mean}")
     if r[7] > max_close: problems.append(f"{where}: {r[7]} node pairs closer than h/4 > {max_close}")
+    if not min_layers <= r[2] <= max_layers: problems.append(f"{where}: {r[2]} layers, not in {min_layers}-{max_layers}")
 if on["overall"]["inverted"] > max_inverted:
     problems.append(f"{on['overall']['inverted']} inverted triangles in the mesh")
 if max_inverted_off is not None:
