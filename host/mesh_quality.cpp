@@ -106,8 +106,9 @@ std::vector<char> inversion_flags(const MeshData& m, const capmesh_kernel& K, co
 }  // namespace
 
 MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_model* model, double h, int threads) {
-    const std::vector<char> inverted = inversion_flags(m, K, model, threads);
     MeshQuality q;
+    q.inverted_flags = inversion_flags(m, K, model, threads);
+    const std::vector<char>& inverted = q.inverted_flags;
     q.triangles = m.triangles.size();
     q.nodes = m.nodes.size();
     // Sharp corners of the model, by (face, vertex): the best angle a mesh

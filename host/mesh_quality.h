@@ -40,6 +40,7 @@ struct MeshQuality : QualityStats {
     size_t small_angle_forced = 0;       // of which the small angle sits in a model corner that sharp
     double sharpest_corner_deg = 360;    // the model's sharpest face corner
     std::map<int, QualityStats> faces;   // per face
+    std::vector<char> inverted_flags;    // per triangle of the mesh, in its order: inverted (1) or not (0)
 };
 
 // `h` is the global target size (for band_share_global, and band_share when

@@ -146,7 +146,7 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
     info.status = status == CAPMESH_DEGRADED ? "degraded" : "ok";
     info.message = message;
     nlohmann::json singular = singularities_json(view);
-    const NearSingularity near = add_near_quality(singular, data, model->k(), model->model(), h);
+    const NearSingularity near = add_near_quality(singular, data, q.inverted_flags, h);
     if (!r.report.empty()) out.report_text = make_report(info, q, data, singular).dump(2) + "\n";
     std::string text;
     char line[1024];

@@ -1,6 +1,5 @@
 #include "singular_quality.h"
 
-#include "mesh_quality.h"
 #include "quality.h"
 
 #include <algorithm>
@@ -13,8 +12,8 @@ namespace capmesh::host {
 
 using mesher::P3;
 
-NearSingularity measure_near(const MeshData& m, const capmesh_kernel& K, const capmesh_model* model, const P3& point,
-                             double h, double radius) {
+NearSingularity measure_near(const MeshData& m, const std::vector<char>& inverted, const P3& point, double h,
+                             double radius) {
     NearSingularity out;
     auto at = [&](int64_t n) {
         const auto& p = m.nodes[static_cast<size_t>(n)].p;
@@ -35,7 +34,8 @@ NearSingularity measure_near(const MeshData& m, const capmesh_kernel& K, const c
     double gamma_sum = 0;
     out.min_angle_deg = 180;
     out.gamma_min = 1;
-    for (const auto& t : m.triangles) {
+    for (size_t ti = 0; ti < m.triangles.size(); ++ti) {
+        const auto& t = m.triangles[ti];
         const P3 p[3] = {at(t.nodes[0]), at(t.nodes[1]), at(t.nodes[2])};
         if (std::none_of(p, p + 3, [&](const P3& q) { return mesher::norm(mesher::sub(q, point)) <= radius; })) continue;
         ++out.triangles;
@@ -43,7 +43,7 @@ NearSingularity measure_near(const MeshData& m, const capmesh_kernel& K, const c
         gamma_sum += g;
         out.gamma_min = std::min(out.gamma_min, g);
         out.min_angle_deg = std::min(out.min_angle_deg, mesher::min_angle_deg(p[0], p[1], p[2]));
-        out.inverted += triangle_inverted(m, K, model, t, p[0], p[1], p[2]);
+        out.inverted += ti < inverted.size() && inverted[ti] != 0;
         nodes.insert(t.nodes, t.nodes + 3);
     }
     if (out.triangles == 0) {
@@ -74,8 +74,8 @@ nlohmann::json near_json(const NearSingularity& n) {
             {"close_pairs", n.close_pairs}};
 }
 
-NearSingularity add_near_quality(nlohmann::json& singularities, const MeshData& mesh, const capmesh_kernel& kernel,
-                                 const capmesh_model* model, double h) {
+NearSingularity add_near_quality(nlohmann::json& singularities, const MeshData& mesh, const std::vector<char>& inverted,
+                                 double h) {
     NearSingularity worst;
     worst.min_angle_deg = 180;
     worst.gamma_mean = worst.gamma_min = 1;
@@ -84,7 +84,7 @@ NearSingularity add_near_quality(nlohmann::json& singularities, const MeshData& 
     for (auto& s : singularities) {
         const auto& p = s.value("point", nlohmann::json::array());
         if (p.size() != 3) continue;
-        const NearSingularity n = measure_near(mesh, kernel, model, {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()}, h, 3 * h);
+        const NearSingularity n = measure_near(mesh, inverted, {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()}, h, 3 * h);
         s["near"] = near_json(n);
         worst.triangles += n.triangles;
         worst.inverted += n.inverted;

@@ -5,11 +5,11 @@
 
 #include "mesh_data.h"
 
-#include <capmesh/kernel.h>
 #include <nlohmann/json.hpp>
 
 #include <array>
 #include <cstddef>
+#include <vector>
 
 namespace capmesh::host {
 
@@ -22,7 +22,11 @@ struct NearSingularity {
     size_t close_pairs = 0;    // pairs of their nodes closer than a quarter of the local size
 };
 
-NearSingularity measure_near(const MeshData& mesh, const capmesh_kernel& kernel, const capmesh_model* model,
+// `inverted` flags the mesh's triangles facing against the surface, in the
+// mesh's order (MeshQuality::inverted_flags): measured once for the whole
+// mesh, where every singular point's neighbourhood would repeat the
+// projections.
+NearSingularity measure_near(const MeshData& mesh, const std::vector<char>& inverted,
                              const std::array<double, 3>& point, double h, double radius);
 
 nlohmann::json near_json(const NearSingularity& n);
@@ -30,7 +34,7 @@ nlohmann::json near_json(const NearSingularity& n);
 // Adds "near" (measure_near within 3 h) to every entry of a singularity list
 // (singularity_list.h) and returns the worst over all of them, or nothing
 // measured when the list is empty.
-NearSingularity add_near_quality(nlohmann::json& singularities, const MeshData& mesh, const capmesh_kernel& kernel,
-                                 const capmesh_model* model, double h);
+NearSingularity add_near_quality(nlohmann::json& singularities, const MeshData& mesh, const std::vector<char>& inverted,
+                                 double h);
 
 }  // namespace capmesh::host
