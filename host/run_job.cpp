@@ -20,6 +20,7 @@
 #include <condition_variable>
 #include <mutex>
 #include <thread>
+#include <spdlog/spdlog.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -71,8 +72,14 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
             return failed(kExitBadInput);
         }
     std::unique_ptr<LoadedModel> model;
+    // Where a run's time goes, phase by phase, at -vv.
+    const auto load_start = std::chrono::steady_clock::now();
+    auto since = [](std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    };
     try {
         model = load_model(registry, r.model, r.kernel, r.kernel_options);
+        spdlog::debug("{}: loaded in {:.3f} s", r.model, since(load_start));
     } catch (const LoadError& e) {
         std::cerr << "capmesh: " << e.what() << "\n";
         return failed(e.exit_code);
@@ -135,6 +142,8 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
     }
     out.counts = {view.count(CAPMESH_VERTEX), view.count(CAPMESH_EDGE), view.count(CAPMESH_FACE)};
     for (int f = 0; f < out.counts.faces; ++f) out.face_names.push_back(view.name(CAPMESH_FACE, f));
+    spdlog::debug("{}: meshed in {:.3f} s", r.model, seconds);
+    const auto measure_start = std::chrono::steady_clock::now();
     const MeshQuality q = measure(data, model->k(), model->model(), h, std::max(1, r.threads));
     RunInfo info;
     info.model = r.model;
@@ -147,6 +156,7 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
     info.message = message;
     nlohmann::json singular = singularities_json(view);
     const NearSingularity near = add_near_quality(singular, data, q.inverted_flags, h);
+    spdlog::debug("{}: measured in {:.3f} s", r.model, since(measure_start));
     if (!r.report.empty()) out.report_text = make_report(info, q, data, singular).dump(2) + "\n";
     std::string text;
     char line[1024];
@@ -217,6 +227,7 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServi
                   : compute_mesh_run(registry, r, services);
     if (outcome.exit_code != kExitOk && outcome.exit_code != kExitDegraded) return outcome.exit_code;
     MeshOutput output{outcome.mesh, outcome.counts, outcome.face_names};
+    const auto write_start = std::chrono::steady_clock::now();
     try {
         // Pictures first: a focus that shows nothing fails before any file is written.
         std::vector<std::string> pictures;
@@ -228,6 +239,8 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServi
             });
         if (!r.report.empty()) write_file_atomically(r.report, outcome.report_text);
         for (size_t i = 0; i < r.pictures.size(); ++i) write_file_atomically(r.pictures[i], pictures[i]);
+        spdlog::debug("{}: written in {:.3f} s",  r.model,
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count());
     } catch (const std::exception& e) {
         std::cerr << where << e.what() << "\n";
         return kExitBadInput;

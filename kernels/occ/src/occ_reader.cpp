@@ -161,8 +161,9 @@ ReadOptions parse_options(const std::string& path, const char* options_json) {
     if (j.is_discarded() || !j.is_object()) fail(path, "kernel options are not a JSON object");
     for (const auto& [key, value] : j.items()) {
         if (key == "heal") {
-            if (!value.is_boolean()) fail(path, "option heal must be true or false");
-            o.heal = value.get<bool>();
+            if (value.is_boolean()) o.heal = value.get<bool>() ? ReadOptions::Heal::always : ReadOptions::Heal::never;
+            else if (value == "auto") o.heal = ReadOptions::Heal::automatic;
+            else fail(path, "option heal must be true, false or \"auto\"");
         } else if (key == "sew") {
             if (value.is_boolean()) o.sew = value.get<bool>() ? ReadOptions::Sew::always : ReadOptions::Sew::never;
             else if (value == "auto") o.sew = ReadOptions::Sew::automatic;
@@ -223,7 +224,9 @@ ReadResult read_shape(const std::string& path, const ReadOptions& options) {
         sewing.Perform();
         if (!sewing.SewedShape().IsNull()) result.shape = sewing.SewedShape();
     }
-    if (options.heal) {
+    const bool healed_by_translator = result.format != "brep" && !sew;
+    if (options.heal == ReadOptions::Heal::always ||
+        (options.heal == ReadOptions::Heal::automatic && !healed_by_translator)) {
         ShapeFix_Shape fix(result.shape);
         fix.Perform();
         if (!fix.Shape().IsNull() && face_count(fix.Shape()) > 0) result.shape = fix.Shape();

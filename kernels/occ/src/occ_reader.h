@@ -10,7 +10,12 @@
 namespace capmesh::occ {
 
 struct ReadOptions {
-    bool heal = true;                 // ShapeFix_Shape after reading
+    // ShapeFix_Shape after reading. OpenCASCADE's STEP and IGES translators
+    // run it themselves (FixShape in XSTEPResource/STEP and IGES), so
+    // automatic heals only what they did not: a BREP file, or a shape sewn
+    // after translation. A second pass changed no corpus mesh and took a
+    // quarter of loading Kurbelwelle or t20_data (STEP, not sewn).
+    enum class Heal { automatic, always, never } heal = Heal::automatic;
     // Sewing with BRepBuilderAPI_Sewing joins faces that a file stores apart
     // (IGES always, STEP often), so that a closed model meshes watertight.
     enum class Sew { automatic, always, never } sew = Sew::automatic;  // automatic: when the shape has free edges
@@ -18,7 +23,7 @@ struct ReadOptions {
     std::vector<int> step_roots;      // 1-based STEP roots to transfer; empty: all
 };
 
-// Parses the kernel options JSON ({"heal": bool, "sew": true|false|"auto",
+// Parses the kernel options JSON ({"heal": true|false|"auto", "sew": true|false|"auto",
 // "sewing_tolerance": number, "step_roots": [int...]}). Throws ReadError
 // naming the option.
 ReadOptions parse_options(const std::string& path, const char* options_json);

@@ -95,10 +95,18 @@ TEST_CASE("inspect counts agree with OpenCASCADE's TopExp on every corpus file",
         ShapeFix_Shape fix(raw);
         fix.Perform();
         const Counts healed = reference_counts(fix.Shape());
-        const auto got_healed = inspect(entry.path(), "{\"sew\": false}")["counts"];
+        const auto got_healed = inspect(entry.path(), "{\"heal\": true, \"sew\": false}")["counts"];
         CHECK(got_healed["faces"] == healed.faces);
         CHECK(got_healed["edges"] == healed.edges);
         CHECK(got_healed["degenerate_edges"] == healed.degenerate);
+        // By default only a BREP file is healed: the STEP and IGES
+        // translators have run ShapeFix already, and a second pass changes
+        // nothing.
+        const auto by_default = inspect(entry.path(), "{\"sew\": false}")["counts"];
+        const Counts& expected = ext == ".brep" ? healed : want;
+        CHECK(by_default["faces"] == expected.faces);
+        CHECK(by_default["edges"] == expected.edges);
+        if (ext != ".brep") CHECK(healed.edges == want.edges);
         // By default, faces stored apart are sewn: sewing never adds free
         // edges, and never loses a face.
         const auto sewn = inspect(entry.path(), "{}");
