@@ -108,6 +108,14 @@ namespace {
 // Smoothing towards the centroid evens the ring's shapes on average; the few
 // triangles it leaves under 40 degrees are what a solver sees as the worst.
 constexpr double kAngleTargetDeg = 40;
+// A ring whose smallest angle is within a few degrees of the target (from
+// kAngleAllowanceFromDeg) may give a little of its gamma sum and of its
+// worst gamma (not below kAngleGammaFloor) for a larger smallest angle: at a
+// cylinder's corners the last degree cost 0.007 of a ring's sum, where
+// Gmsh's front ends above 40. Further below, the shapes are set by the
+// boundary (a blade's tip) and the trade would cost its mean quality.
+constexpr double kAngleAllowanceFromDeg = 35;
+constexpr double kAngleSumAllowance = 0.01, kAngleWorstAllowance = 0.03, kAngleGammaFloor = 0.8;
 // Below this gamma, a triangle's free vertices are moved to even it.
 constexpr double kGammaTarget = 0.9;
 
@@ -282,10 +290,15 @@ int open_small_angles(const KernelView& k, FaceMesh& m, CornerNormals& corners) 
         const auto ring = m.uv.ring(v);
         const RingScore floor = ring_score(m, ring);
         if (floor.min_angle >= kAngleTargetDeg) continue;
-        moves += pattern_search(k, m, corners, v, [&](const RingScore& s, const RingScore& best) {
-            return s.min_angle > best.min_angle + 0.01 && s.min_gamma >= floor.min_gamma &&
-                   s.sum_gamma >= floor.sum_gamma;
+        const bool near_target = floor.min_angle >= kAngleAllowanceFromDeg;
+        const double gamma_floor =
+            near_target ? std::min(floor.min_gamma, std::max(floor.min_gamma - kAngleWorstAllowance, kAngleGammaFloor))
+                        : floor.min_gamma;
+        const double sum_floor = floor.sum_gamma - (near_target ? kAngleSumAllowance : 0);
+        const bool mv = pattern_search(k, m, corners, v, [&](const RingScore& s, const RingScore& best) {
+            return s.min_angle > best.min_angle + 0.01 && s.min_gamma >= gamma_floor && s.sum_gamma >= sum_floor;
         });
+        moves += mv;
     }
     return moves;
 }

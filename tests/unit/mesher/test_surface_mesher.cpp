@@ -211,3 +211,30 @@ TEST_CASE("a lens between two curves sharing both ends is meshed at its width, n
     }
     nurbs->kernel->release_model(m);
 }
+
+TEST_CASE("the cylinder at a fiftieth of its diagonal keeps every angle above 40 degrees, its corners too", "[smoke][mesher]") {
+    // Next to each corner where the seam meets a rim, the ring of the
+    // interior node gives a little of its gamma for the last degree: at
+    // gamma's optimum that triangle opens 39.4 degrees (Gmsh's front 40.4).
+    host::HostServices services;
+    host::PluginRegistry registry(services.table());
+    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
+    auto model = host::load_model(registry, (fs::path(CAPMESH_SOURCE_DIR) / "examples/models/cylinder.json").string(), "", "");
+    const KernelView k(model->k(), model->model());
+    const auto info = k.info();
+    const double diag = std::sqrt(std::pow(info.bbox[3] - info.bbox[0], 2) + std::pow(info.bbox[4] - info.bbox[1], 2) +
+                                  std::pow(info.bbox[5] - info.bbox[2], 2));
+    MeshOptions o;
+    o.sizes.h = diag / 50;
+    const SurfaceMesh m = mesh_surface(k, o);
+    REQUIRE(m.triangles.size() > 3000);
+    double worst = 180, gamma_sum = 0;
+    for (const auto& t : m.triangles) {
+        const P3 a = m.nodes.p[static_cast<size_t>(t[0])], b = m.nodes.p[static_cast<size_t>(t[1])],
+                 c = m.nodes.p[static_cast<size_t>(t[2])];
+        worst = std::min(worst, min_angle_deg(a, b, c));
+        gamma_sum += gamma_quality(a, b, c);
+    }
+    CHECK(worst >= 40);
+    CHECK(gamma_sum / static_cast<double>(m.triangles.size()) >= 0.99);
+}
