@@ -20,11 +20,12 @@
 #include <condition_variable>
 #include <mutex>
 #include <thread>
-#include <spdlog/spdlog.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+
+#include <spdlog/spdlog.h>
 
 namespace capmesh::host {
 
@@ -239,7 +240,7 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServi
             });
         if (!r.report.empty()) write_file_atomically(r.report, outcome.report_text);
         for (size_t i = 0; i < r.pictures.size(); ++i) write_file_atomically(r.pictures[i], pictures[i]);
-        spdlog::debug("{}: written in {:.3f} s",  r.model,
+        spdlog::debug("{}: written in {:.3f} s", r.model,
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count());
     } catch (const std::exception& e) {
         std::cerr << where << e.what() << "\n";

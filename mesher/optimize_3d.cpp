@@ -295,10 +295,9 @@ int open_small_angles(const KernelView& k, FaceMesh& m, CornerNormals& corners) 
             near_target ? std::min(floor.min_gamma, std::max(floor.min_gamma - kAngleWorstAllowance, kAngleGammaFloor))
                         : floor.min_gamma;
         const double sum_floor = floor.sum_gamma - (near_target ? kAngleSumAllowance : 0);
-        const bool mv = pattern_search(k, m, corners, v, [&](const RingScore& s, const RingScore& best) {
+        moves += pattern_search(k, m, corners, v, [&](const RingScore& s, const RingScore& best) {
             return s.min_angle > best.min_angle + 0.01 && s.min_gamma >= gamma_floor && s.sum_gamma >= sum_floor;
         });
-        moves += mv;
     }
     return moves;
 }
