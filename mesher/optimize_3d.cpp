@@ -116,6 +116,8 @@ constexpr double kAngleTargetDeg = 40;
 // boundary (a blade's tip) and the trade would cost its mean quality.
 constexpr double kAngleAllowanceFromDeg = 35;
 constexpr double kAngleSumAllowance = 0.01, kAngleWorstAllowance = 0.03, kAngleGammaFloor = 0.8;
+// Below this smallest angle, a ring may lose its interior vertex.
+constexpr double kNeedleDeg = 15;
 // Below this gamma, a triangle's free vertices are moved to even it.
 constexpr double kGammaTarget = 0.9;
 
@@ -161,11 +163,16 @@ struct RingScore {
     double min_angle = 180, min_gamma = 1, sum_gamma = 0;
 };
 
+// Whether a triangle has two copies of one point (a uv sliver along a
+// collapsed side): no area in 3D, and not part of the surface mesh.
+bool collapsed_triangle(const P3& a, const P3& b, const P3& c) { return a == b || b == c || c == a; }
+
 RingScore ring_score(const FaceMesh& m, const std::vector<int>& ring) {
     RingScore r;
     for (int s : ring) {
         const auto& x = m.uv.tri(s);
         const P3 a = at(m, x.v[0]), b = at(m, x.v[1]), c = at(m, x.v[2]);
+        if (collapsed_triangle(a, b, c)) continue;
         r.min_angle = std::min(r.min_angle, min_angle_deg(a, b, c));
         const double q = gamma_quality(a, b, c);
         r.min_gamma = std::min(r.min_gamma, q);
@@ -353,6 +360,57 @@ int swap_out_inverted(const KernelView& k, FaceMesh& m, CornerNormals& corners) 
     return swaps;
 }
 
+// Removes the interior vertices that smoothing cannot take out of a needle:
+// a vertex the front left almost on the line between two of its neighbours
+// (a 171 degree triangle on propeller_and_shaft) has no position that opens
+// its ring. The ring is re-made around one of its neighbours
+// (TriMesh::collapse) when every new triangle passes the front's checks
+// (positive in uv, facing the surface's way at its uv centroid, its corners
+// and its 3D centroid's foot point) and the smallest angle grows by a degree
+// at least without the worst gamma falling.
+int collapse_needles(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
+    TriMesh& t = m.uv;
+    const auto weak = [](const P3& a, const P3& b, const P3& c) { return min_angle_deg(a, b, c) < kNeedleDeg; };
+    int collapses = 0;
+    for (int v : vertices_of_weak_triangles(m, weak)) {
+        if (t.vertex_triangle(v) == TriMesh::kNone) continue;
+        const auto ring = t.ring(v);
+        const RingScore before = ring_score(m, ring);
+        if (before.min_angle >= kNeedleDeg) continue;
+        int best_tri = -1, best_edge = -1;
+        double best_angle = before.min_angle + 1;
+        std::vector<int> neighbours;
+        for (int s : ring)
+            for (int w : t.tri(s).v)
+                if (w != v && std::find(neighbours.begin(), neighbours.end(), w) == neighbours.end()) neighbours.push_back(w);
+        for (int a : neighbours) {
+            double angle = 180, worst_gamma = 1;
+            bool valid = true;
+            for (size_t r = 0; r < ring.size() && valid; ++r) {
+                std::array<int, 3> w = t.tri(ring[r]).v;
+                if (std::find(w.begin(), w.end(), a) != w.end()) continue;
+                for (int& q : w)
+                    if (q == v) q = a;
+                valid = orient2d(t.uv(w[0]), t.uv(w[1]), t.uv(w[2])) > 0;
+                // A uv sliver along a collapsed side keeps its two copies of
+                // the point: nothing to orient, nothing to measure.
+                if (!valid || collapsed_triangle(at(m, w[0]), at(m, w[1]), at(m, w[2]))) continue;
+                valid = agrees(k, m, w[0], w[1], w[2], corners) && agrees_at_closest_point(k, m, w[0], w[1], w[2]);
+                angle = std::min(angle, min_angle_deg(at(m, w[0]), at(m, w[1]), at(m, w[2])));
+                worst_gamma = std::min(worst_gamma, tri_quality(m, w[0], w[1], w[2]));
+            }
+            if (!valid || !(angle > best_angle) || worst_gamma < before.min_gamma) continue;
+            for (int s : ring)
+                for (int i = 0; i < 3; ++i)
+                    if (t.tri(s).v[static_cast<size_t>((i + 1) % 3)] == a && t.tri(s).v[static_cast<size_t>((i + 2) % 3)] == v)
+                        best_tri = s, best_edge = i;
+            best_angle = angle;
+        }
+        if (best_tri >= 0 && t.collapse(best_tri, best_edge)) ++collapses;
+    }
+    return collapses;
+}
+
 }  // namespace
 
 OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
@@ -455,6 +513,7 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
             stats.moves += moved;
             if (moved == 0) break;
         }
+    if (passes > 0) stats.moves += collapse_needles(k, m, corners);
     if (passes > 0) stats.swaps += swap_out_inverted(k, m, corners);
     return stats;
 }
