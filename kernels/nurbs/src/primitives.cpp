@@ -236,11 +236,24 @@ Model make_blade(const Params& p) {
 
 // One lifting surface of the fighter: an upper and a lower face sharing the
 // leading and trailing edges, both collapsing to the tip point. The root is an
-// open boundary (it is not trimmed into the fuselage).
+// open boundary (it is not trimmed into the fuselage). Spanwise the surface
+// is one cubic span: root, mid-span, a small tip section, and the tip point.
+// The tip section stands a little inboard of the tip and straddles it
+// chordwise, so the leading and trailing edges close on the tip at about
+// 120 degrees in plan: a rounded tip whose v = 1 side collapses to a point
+// with a tangent plane (as a real tip), not a planform needle that no mesh
+// can cover without a triangle as sharp as its corner.
 void add_wing(ModelBuilder& b, const std::string& name, const Vec3& root_le, const Vec3& tip, double root_chord,
               double tip_chord_fraction, const Vec3& thickness_dir, double thickness) {
     const int nv = 4;
     const Vec3 span = tip - root_le;
+    const Vec3 along = span * (1 / norm(span));
+    const Vec3 chord{{1, 0, 0}};
+    const double tip_chord = tip_chord_fraction * root_chord;
+    // Where each spanwise station's leading edge is, and its chord.
+    const Vec3 station_le[nv] = {root_le, root_le + span * 0.45,
+                                 tip - chord * (0.5 * tip_chord) - along * (0.5 * tip_chord * std::tan(M_PI / 6)), tip};
+    const double station_chord[nv] = {root_chord, 0.55 * root_chord, tip_chord, 0};
     const double upper[4][2] = {{0, 0}, {0, 0.8}, {0.35, 1.0}, {1, 0}};
     NurbsSurface faces[2];
     for (int side = 0; side < 2; ++side) {
@@ -248,12 +261,8 @@ void add_wing(ModelBuilder& b, const std::string& name, const Vec3& root_le, con
         const double sign = side == 0 ? 1 : -1;
         for (int i = 0; i < 4; ++i)
             for (int j = 0; j < nv; ++j) {
-                const double s = j / double(nv - 1);
-                // Chord shrinks from the root chord to zero at the tip.
-                const double c = root_chord * (1 - s) * (1 - s * (1 - tip_chord_fraction)) * (j == nv - 1 ? 0 : 1);
-                const Vec3 le = root_le + span * s;
-                Vec3 q = le + Vec3{{upper[i][0] * c, 0, 0}} + thickness_dir * (sign * upper[i][1] * thickness * c);
-                poles.push_back(q);
+                const double c = station_chord[j];
+                poles.push_back(station_le[j] + chord * (upper[i][0] * c) + thickness_dir * (sign * upper[i][1] * thickness * c));
             }
         faces[side] = NurbsSurface(clamped_uniform(3, 4), clamped_uniform(3, nv), poles);
     }
@@ -286,11 +295,11 @@ Model make_fighter(const Params& p) {
     // Wings, horizontal stabilizers and the fin, each with a singular tip.
     const Vec3 up{{0, 0, 1}}, side{{0, 1, 0}};
     const double half = 0.5 * span;
-    add_wing(b, "wing_right", {{0.4 * L, 0.8 * R, 0}}, {{0.72 * L, half, 0}}, 0.35 * L, 0.1, up, 0.06);
-    add_wing(b, "wing_left", {{0.4 * L, -0.8 * R, 0}}, {{0.72 * L, -half, 0}}, 0.35 * L, 0.1, up, 0.06);
-    add_wing(b, "stabilizer_right", {{0.82 * L, 0.5 * R, 0}}, {{0.97 * L, 0.38 * half, 0}}, 0.12 * L, 0.1, up, 0.05);
-    add_wing(b, "stabilizer_left", {{0.82 * L, -0.5 * R, 0}}, {{0.97 * L, -0.38 * half, 0}}, 0.12 * L, 0.1, up, 0.05);
-    add_wing(b, "fin", {{0.78 * L, 0, 0.8 * R}}, {{0.98 * L, 0, 0.8 * R + 0.25 * span}}, 0.16 * L, 0.1, side, 0.05);
+    add_wing(b, "wing_right", {{0.4 * L, 0.8 * R, 0}}, {{0.72 * L, half, 0}}, 0.35 * L, 0.4, up, 0.06);
+    add_wing(b, "wing_left", {{0.4 * L, -0.8 * R, 0}}, {{0.72 * L, -half, 0}}, 0.35 * L, 0.4, up, 0.06);
+    add_wing(b, "stabilizer_right", {{0.82 * L, 0.5 * R, 0}}, {{0.97 * L, 0.38 * half, 0}}, 0.12 * L, 0.4, up, 0.05);
+    add_wing(b, "stabilizer_left", {{0.82 * L, -0.5 * R, 0}}, {{0.97 * L, -0.38 * half, 0}}, 0.12 * L, 0.4, up, 0.05);
+    add_wing(b, "fin", {{0.78 * L, 0, 0.8 * R}}, {{0.98 * L, 0, 0.8 * R + 0.25 * span}}, 0.16 * L, 0.4, side, 0.05);
     return b.finish();
 }
 
