@@ -1,6 +1,6 @@
 #!/bin/sh
-# Draws the close-ups of docs/singularities.md: the blade's collapsed tip,
-# meshed with the singularity layers and without, in 3D (--zoom) and in the
+# Draws the close-ups of docs/singularities.md: the blade's collapsed tip and
+# the fighter's fin tip, meshed with the singularity layers and without, in 3D (--zoom) and in the
 # parametric plane (picture-uv --window).
 #   sh docs/make_singularity_pictures.sh [BUILD_DIR]
 set -e
@@ -16,4 +16,14 @@ for layers in true false; do
     -o "$work/blade.msh" --picture "$here/blade_tip_$tag.png" --zoom 0,0,1.15,0.014
   "$capmesh" picture-uv "$models/blade.json" --face 0 --size 0.004 --param singular_layers=$layers \
     --window 0,1,0.97,1 -o "$here/blade_tip_uv_$tag.svg"
+done
+for layers in true false; do
+  tag=$([ $layers = true ] && echo layers || echo plain)
+  when=$([ $layers = true ] && echo always || echo needed)
+  # The fighter at h = 0.2, as examples/singularities/paper_fighter.job.json;
+  # the fin's tip is at (9.8, 0, 2.23), on faces 10 and 11.
+  "$capmesh" mesh "$models/fighter.json" --size 0.2 --param singular_layers=$layers --param singular_layers_when=$when -q \
+    -o "$work/fighter.msh" --picture "$here/fighter_fin_tip_$tag.png" --zoom 9.8,0,2.23,0.6
+  "$capmesh" picture-uv "$models/fighter.json" --face 10 --size 0.2 --param singular_layers=$layers \
+    --param singular_layers_when=$when --window 0,1,0.6,1 -o "$here/fighter_fin_tip_uv_$tag.svg"
 done
