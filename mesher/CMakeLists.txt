@@ -21,6 +21,7 @@ add_library(capmesh_mesher STATIC
   singular_layers.cpp
   singular_layer_builder.cpp
   shared_chords.cpp
+  edge_node_sliding.cpp
   surface_mesher.cpp)
 target_include_directories(capmesh_mesher PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -1,6 +1,7 @@
 #include "surface_mesher.h"
 
 #include "advancing_front.h"
+#include "edge_node_sliding.h"
 #include "face_boundary.h"
 #include "feature_size.h"
 #include "initial_mesh.h"
@@ -188,7 +189,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     out.h = sizes.h();
     if (cb.progress) cb.progress(0.0, "meshing edges");
     add_feature_sizes(k, sizes, gradation);
-    const auto edges = discretize_edges(k, sizes, gradation, out.nodes, o.threads);
+    auto edges = discretize_edges(k, sizes, gradation, out.nodes, o.threads);
     for (size_t e = 0; e < edges.size(); ++e)
         for (size_t i = 0; i + 1 < edges[e].nodes.size(); ++i) {
             if (edges[e].degenerate) break;
@@ -252,6 +253,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
         }
         out.faces.push_back(r.result);
     }
+    if (o.slide_edge_nodes && o.optimize_passes > 0) slide_edge_nodes(k, edges, out);
     split_shared_chords(k, out);
     if (cb.progress) cb.progress(1.0, "done");
     return out;

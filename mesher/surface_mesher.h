@@ -20,6 +20,7 @@ struct MeshOptions {
     SizeOptions sizes;
     int threads = 1;
     int optimize_passes = 4;
+    bool slide_edge_nodes = true;  // after the faces: edge nodes slide along their edges (edge_node_sliding.h)
     bool advancing_front = true;  // false: the refined initial mesh, optimized
     FrontOrder front_order = FrontOrder::layers;
     LayerOptions layers;             // the layers of §4.2 at collapsed sides

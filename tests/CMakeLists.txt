@@ -75,7 +75,8 @@ add_executable(capmesh_tests
   unit/mesher/test_layer_stopping.cpp
   unit/mesher/test_size_field.cpp
   unit/mesher/test_surface_mesher.cpp
-  unit/mesher/test_optimize_3d.cpp)
+  unit/mesher/test_optimize_3d.cpp
+  unit/mesher/test_edge_node_sliding.cpp)
 target_link_libraries(capmesh_tests PRIVATE capmesh_host capmesh_nurbs_core capmesh_mesher Catch2::Catch2 capmesh_warnings)
 target_compile_definitions(capmesh_tests PRIVATE
   CAPMESH_TEST_PLUGIN_ROOT="${TEST_PLUGIN_ROOT}"

@@ -109,6 +109,7 @@ TEST_CASE("a sharp wedge is graded towards its apex, so only the apex triangle k
         const KernelView k(*nurbs->kernel, m);
         MeshOptions o;
         o.sizes.h = 1;
+        o.slide_edge_nodes = false;  // the edges as discretized
         const SurfaceMesh mesh = mesh_surface(k, o);
         REQUIRE(mesh.faces.size() == 1);
         REQUIRE(mesh.faces[0].ok);
@@ -178,6 +179,7 @@ TEST_CASE("a lens between two curves sharing both ends is meshed at its width, n
         const KernelView k(*nurbs->kernel, m);
         MeshOptions o;
         o.sizes.h = 1;
+        o.slide_edge_nodes = false;  // the edges as discretized
         const SurfaceMesh mesh = mesh_surface(k, o);
         REQUIRE(mesh.faces.size() == 1);
         REQUIRE(mesh.faces[0].ok);

@@ -1,0 +1,29 @@
+// Sliding the nodes inside model edges along their curves, once every face
+// is meshed. Each face's optimizer moves only its own interior vertices: the
+// edge nodes, shared by the faces on both sides, stay where the edge's
+// discretization put them, and on a face a few triangles across they set
+// most of its shapes. Here each edge node may move along its edge, by up to
+// 0.3 of a neighbouring segment, where that raises the gamma of the
+// triangles around it on every face that uses the edge:
+//   - the worst gamma of the ring does not fall and its sum grows, and its
+//     smallest angle stays above the lesser of what it was and 40 degrees;
+//   - no triangle turns by more than 30 degrees, and each still faces the
+//     way its face's outward normal does at its nodes (the host's test);
+//   - the two segments along the edge stay within [h/sqrt2, h sqrt2] of
+//     their target, or no further out than they were.
+#pragma once
+
+#include "edge_discretization.h"
+#include "kernel_view.h"
+#include "surface_mesher.h"
+
+#include <vector>
+
+namespace capmesh::mesher {
+
+// Moves edge nodes of `mesh` (positions, params and uv (t, 0)) and the
+// matching entries of `edges`; returns how many moves were kept. Serial and
+// in edge order, so the result does not depend on the meshing threads.
+int slide_edge_nodes(const KernelView& k, std::vector<EdgeMesh>& edges, SurfaceMesh& mesh, int passes = 2);
+
+}  // namespace capmesh::mesher

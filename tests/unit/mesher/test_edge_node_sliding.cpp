@@ -1,0 +1,81 @@
+#include "host_services.h"
+#include "model_loader.h"
+#include "plugin_registry.h"
+#include "quality.h"
+#include "surface_mesher.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+using namespace capmesh;
+using namespace capmesh::mesher;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Summary {
+    double mean = 0, worst = 1, smallest_angle = 180;
+};
+
+Summary summarize(const SurfaceMesh& m) {
+    Summary s;
+    for (const auto& t : m.triangles) {
+        const P3 &a = m.nodes.p[static_cast<size_t>(t[0])], &b = m.nodes.p[static_cast<size_t>(t[1])],
+                 &c = m.nodes.p[static_cast<size_t>(t[2])];
+        const double g = gamma_quality(a, b, c);
+        s.mean += g;
+        s.worst = std::min(s.worst, g);
+        s.smallest_angle = std::min(s.smallest_angle, min_angle_deg(a, b, c));
+    }
+    s.mean /= static_cast<double>(m.triangles.size());
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("edge nodes slide along their edges, in order, to better triangles on both sides", "[smoke][mesher]") {
+    host::HostServices services;
+    host::PluginRegistry registry(services.table());
+    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
+    // The trimmed plate with a hole, a few triangles across at this size:
+    // its boundary nodes set most of its shapes.
+    auto model = host::load_model(registry, (fs::path(CAPMESH_SOURCE_DIR) / "examples/models/plane.json").string(), "", "");
+    const KernelView k(model->k(), model->model());
+    MeshOptions fixed;
+    fixed.sizes.h = 0.25;
+    fixed.slide_edge_nodes = false;
+    MeshOptions sliding = fixed;
+    sliding.slide_edge_nodes = true;
+    const SurfaceMesh before = mesh_surface(k, fixed), after = mesh_surface(k, sliding);
+
+    // The same mesh but for where edge nodes sit.
+    REQUIRE(before.triangles.size() > 40);
+    CHECK(after.triangles == before.triangles);
+    CHECK(after.segments == before.segments);
+    int moved = 0;
+    for (size_t n = 0; n < after.nodes.p.size(); ++n) {
+        if (after.nodes.p[n] == before.nodes.p[n]) continue;
+        ++moved;
+        // Only edge nodes move, and they stay on their edge at their parameter.
+        REQUIRE(after.nodes.dim[n] == CAPMESH_EDGE);
+        capmesh_curve_eval c{};
+        REQUIRE(k.kernel().eval_edge(k.model(), after.nodes.entity[n], after.nodes.param[n], 0, &c) == CAPMESH_OK);
+        CHECK(std::hypot(c.p[0] - after.nodes.p[n][0], c.p[1] - after.nodes.p[n][1], c.p[2] - after.nodes.p[n][2]) < 1e-12);
+        CHECK(after.node_uv[2 * n] == after.nodes.param[n]);
+    }
+    CHECK(moved > 5);
+    // Along every edge the nodes keep their order.
+    for (size_t s = 0; s < after.segments.size(); ++s) {
+        const auto a = static_cast<size_t>(after.segments[s][0]), b = static_cast<size_t>(after.segments[s][1]);
+        if (after.nodes.dim[a] == CAPMESH_EDGE && after.nodes.dim[b] == CAPMESH_EDGE)
+            CHECK(after.nodes.param[a] < after.nodes.param[b]);
+    }
+    // Better on average, and never worse at the worst triangle or angle.
+    const Summary x = summarize(before), y = summarize(after);
+    CHECK(y.mean > x.mean + 0.005);
+    CHECK(y.worst >= x.worst);
+    CHECK(y.smallest_angle >= x.smallest_angle);
+}
