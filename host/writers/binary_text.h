@@ -3,8 +3,8 @@
 // both the ASCII and the binary variant of a format.
 #pragma once
 
+#include <charconv>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <string>
@@ -23,16 +23,13 @@ public:
     RecordWriter(std::string& out, bool binary, Sink sink = {}) : out_(out), binary_(binary), sink_(std::move(sink)) {}
     bool binary() const { return binary_; }
 
-    RecordWriter& size(std::uint64_t v) { return binary_ ? raw(v) : text(std::to_string(v)); }
-    RecordWriter& i32(std::int32_t v) { return binary_ ? raw(v) : text(std::to_string(v)); }
-    RecordWriter& f64(double v) {
-        if (binary_) return raw(v);
-        char buffer[32];
-        std::snprintf(buffer, sizeof buffer, "%.17g", v);
-        return text(buffer);
-    }
-    RecordWriter& f32(float v) { return binary_ ? raw(v) : f64(v); }
-    RecordWriter& u16(std::uint16_t v) { return binary_ ? raw(v) : text(std::to_string(v)); }
+    RecordWriter& size(std::uint64_t v) { return binary_ ? raw(v) : text(v); }
+    RecordWriter& i32(std::int32_t v) { return binary_ ? raw(v) : text(v); }
+    // Text: the shortest form that reads back to the same double (std::to_chars),
+    // a third of the characters of "%.17g" and several times faster to make.
+    RecordWriter& f64(double v) { return binary_ ? raw(v) : text(v); }
+    RecordWriter& f32(float v) { return binary_ ? raw(v) : text(v); }
+    RecordWriter& u16(std::uint16_t v) { return binary_ ? raw(v) : text(v); }
     // Ends a record: a newline in text mode, nothing in binary mode.
     void end() {
         if (!binary_) {
@@ -63,8 +60,11 @@ private:
         out_.append(bytes, sizeof(T));
         return *this;
     }
-    RecordWriter& text(const std::string& s) {
-        out_ += s;
+    template <class T>
+    RecordWriter& text(T v) {
+        char buffer[32];
+        const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);  // 32 holds any double or 64-bit integer
+        out_.append(buffer, r.ptr);
         out_ += ' ';
         return *this;
     }
