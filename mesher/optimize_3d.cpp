@@ -478,19 +478,24 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
             m.xyz[static_cast<size_t>(v)] = {pr.p[0], pr.p[1], pr.p[2]};
             corners.forget(v);
             double after = 1, sum_after = 0;
-            bool valid = true;
             for (int s : ring) {
                 const auto& x = t.tri(s);
-                valid = valid && orient2d(t.uv(x.v[0]), t.uv(x.v[1]), t.uv(x.v[2])) > 0 &&
-                        agrees(k, m, x.v[0], x.v[1], x.v[2], corners);
                 const double q = tri_quality(m, x.v[0], x.v[1], x.v[2]);
                 after = std::min(after, q);
                 sum_after += q;
             }
             // Keep the move when the worst triangle does not get worse, or
-            // when the ring gets better on average and its worst stays good.
+            // when the ring gets better on average and its worst stays good;
+            // only such a move is checked against the surface (the check
+            // evaluates the normal at every ring triangle).
             const bool better = after >= worst || (after >= kGoodEnough && sum_after > sum_before);
-            if (!valid || !better) {
+            bool valid = better;
+            for (size_t r = 0; r < ring.size() && valid; ++r) {
+                const auto& x = t.tri(ring[r]);
+                valid = orient2d(t.uv(x.v[0]), t.uv(x.v[1]), t.uv(x.v[2])) > 0 &&
+                        agrees(k, m, x.v[0], x.v[1], x.v[2], corners);
+            }
+            if (!valid) {
                 t.move_vertex(v, old_uv[0], old_uv[1]);
                 m.xyz[static_cast<size_t>(v)] = old_p;
                 corners.forget(v);
