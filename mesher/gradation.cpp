@@ -45,6 +45,24 @@ void Gradation::add(const double p[3], double h) {
     }
 }
 
+void Gradation::consolidate() {
+    if (trees_.size() <= 1 && pending_.empty()) return;
+    std::vector<Source> all;
+    all.reserve(size());
+    all.insert(all.end(), pending_.begin(), pending_.end());
+    for (const auto& t : trees_) all.insert(all.end(), t.sources.begin(), t.sources.end());
+    pending_.clear();
+    trees_.clear();
+    if (all.empty()) return;
+    // The one tree sits at the level its size would reach, so that later
+    // adds still carry up like a binary counter.
+    size_t level = 0;
+    while ((kPending << level) < all.size()) ++level;
+    trees_.resize(level + 1);
+    trees_[level].sources = std::move(all);
+    trees_[level].build();
+}
+
 double Gradation::apply(const double p[3], double h) const {
     if (!enabled() || h <= smallest_) return h;
     for (const auto& s : pending_) h = std::min(h, bound(s[3], slope_, p, s.data()));

@@ -27,6 +27,10 @@ public:
     bool enabled() const { return slope_ > 0; }
     // Not safe concurrently with apply().
     void add(const double p[3], double h);
+    // Puts every source into one tree: after the last add, a query then
+    // descends one tree, not one per power of two. Not safe concurrently
+    // with apply().
+    void consolidate();
     // h limited by every source. Safe from several threads between adds.
     double apply(const double p[3], double h) const;
     std::size_t size() const;

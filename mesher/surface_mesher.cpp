@@ -189,7 +189,9 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     out.h = sizes.h();
     if (cb.progress) cb.progress(0.0, "meshing edges");
     add_feature_sizes(k, sizes, gradation);
+    gradation.consolidate();  // the edges' sampling only queries it
     auto edges = discretize_edges(k, sizes, gradation, out.nodes, o.threads);
+    gradation.consolidate();  // the faces only query it
     for (size_t e = 0; e < edges.size(); ++e)
         for (size_t i = 0; i + 1 < edges[e].nodes.size(); ++i) {
             if (edges[e].degenerate) break;

@@ -3,7 +3,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 using namespace capmesh::mesher;
 
@@ -74,4 +76,38 @@ TEST_CASE("gradation bounds the growth of the size away from small sizes", "[smo
     Gradation off(1.0, 1);
     off.add(src, 0.1);
     CHECK(off.apply(src, 5.0) == 5.0);
+}
+
+TEST_CASE("gradation answers the same from one tree as from many, and against a scan", "[smoke][mesher]") {
+    // 1000 sources make trees of several sizes plus a pending buffer; the
+    // consolidated index must give the same doubles, and both the brute
+    // minimum of h_i + slope |p - x_i|.
+    Gradation many(1.2, 0.1);
+    std::vector<std::array<double, 4>> sources;
+    unsigned state = 12345;
+    auto next = [&] {
+        state = state * 1103515245u + 12345u;
+        return static_cast<double>((state >> 8) & 0xffff) / 65536.0;
+    };
+    for (int i = 0; i < 1000; ++i) {
+        const std::array<double, 4> s{next() * 10, next() * 10, next(), 0.05 + next()};
+        sources.push_back(s);
+        many.add(s.data(), s[3]);
+    }
+    Gradation one = many;
+    one.consolidate();
+    CHECK(one.size() == many.size());
+    for (int q = 0; q < 500; ++q) {
+        const double p[3] = {next() * 12 - 1, next() * 12 - 1, next() * 2 - 0.5};
+        double scan = 2.0;
+        for (const auto& s : sources)
+            scan = std::min(scan, s[3] + 0.2 * std::sqrt((p[0] - s[0]) * (p[0] - s[0]) + (p[1] - s[1]) * (p[1] - s[1]) +
+                                                         (p[2] - s[2]) * (p[2] - s[2])));
+        CHECK(one.apply(p, 2.0) == many.apply(p, 2.0));
+        CHECK(one.apply(p, 2.0) == Approx(scan).epsilon(1e-14));
+    }
+    // Adds after consolidating still count.
+    const double fine[3] = {5, 5, 0.5};
+    one.add(fine, 0.001);
+    CHECK(one.apply(fine, 2.0) == 0.001);
 }
