@@ -331,15 +331,18 @@ int raise_low_gamma(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
 // Triangles the finished mesh's check finds against the surface (at the 3D
 // centroid's foot point) get one chance to be swapped away: an edge swap is
 // kept when both new triangles pass every check.
-int swap_out_inverted(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
+// `left`: the slots still failing afterwards, sorted.
+int swap_out_inverted(const KernelView& k, FaceMesh& m, CornerNormals& corners, std::vector<int>& left) {
     TriMesh& t = m.uv;
     int swaps = 0;
+    std::vector<int> failed;
     for (int s = 0; s < t.triangle_slots(); ++s) {
         if (!t.alive(s)) continue;
         {
             const auto& x = t.tri(s);
             if (agrees_at_closest_point(k, m, x.v[0], x.v[1], x.v[2])) continue;
         }
+        failed.push_back(s);
         for (int i = 0; i < 3; ++i) {
             const auto x = t.tri(s);
             const int n = x.nb[static_cast<size_t>(i)];
@@ -357,6 +360,16 @@ int swap_out_inverted(const KernelView& k, FaceMesh& m, CornerNormals& corners) 
             }
         }
     }
+    // A swap makes two triangles that pass, in the slots of the two it
+    // removed (either may be listed): those listed are checked again.
+    left.clear();
+    for (int s : failed) {
+        if (!t.alive(s)) continue;
+        const auto& x = t.tri(s);
+        if (!agrees_at_closest_point(k, m, x.v[0], x.v[1], x.v[2])) left.push_back(s);
+    }
+    std::sort(left.begin(), left.end());
+    left.erase(std::unique(left.begin(), left.end()), left.end());
     return swaps;
 }
 
@@ -519,7 +532,10 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
             if (moved == 0) break;
         }
     if (passes > 0) stats.moves += collapse_needles(k, m, corners);
-    if (passes > 0) stats.swaps += swap_out_inverted(k, m, corners);
+    if (passes > 0) {
+        stats.swaps += swap_out_inverted(k, m, corners, stats.against_at_closest);
+        stats.closest_checked = true;
+    }
     return stats;
 }
 

@@ -11,10 +11,18 @@
 #include "initial_mesh.h"
 #include "kernel_view.h"
 
+#include <vector>
+
 namespace capmesh::mesher {
 
 struct OptimizeStats {
     int swaps = 0, moves = 0;
+    // The last sweep checks every triangle as the finished mesh is judged
+    // (agrees_at_closest_point) and swaps away what it can: when it ran
+    // (passes > 0), the slots of the triangles still failing, sorted, so a
+    // caller scoring the mesh as it was left need not check them all again.
+    bool closest_checked = false;
+    std::vector<int> against_at_closest;
 };
 
 OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& mesh, int passes = 4);

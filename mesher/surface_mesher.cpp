@@ -40,8 +40,15 @@ const double kSliverAngleDeg = 10;
 // and no gamma under this keeps it without trying the layers.
 const double kPlainGoodEnough = 0.5;
 
-// `strict`: also the closest-point check, as the finished mesh is judged.
-FaceScore score(const KernelView& k, const FaceMesh& m, bool strict = false) {
+// `strict`: also the closest-point check, as the finished mesh is judged;
+// `optimized`, when given, is what the optimizer found of that check on the
+// mesh as it left it.
+FaceScore score(const KernelView& k, const FaceMesh& m, bool strict = false, const OptimizeStats* optimized = nullptr) {
+    const bool known = optimized && optimized->closest_checked;
+    auto fails_at_closest = [&](int t, const std::array<int, 3>& v) {
+        if (known) return std::binary_search(optimized->against_at_closest.begin(), optimized->against_at_closest.end(), t);
+        return !agrees_at_closest_point(k, m, v[0], v[1], v[2]);
+    };
     FaceScore s;
     for (int t = 0; t < m.uv.triangle_slots(); ++t) {
         if (!m.uv.alive(t)) continue;
@@ -52,8 +59,7 @@ FaceScore score(const KernelView& k, const FaceMesh& m, bool strict = false) {
         if (m.node[static_cast<size_t>(x.v[1])] >= 0 && m.node[static_cast<size_t>(x.v[1])] == m.node[static_cast<size_t>(x.v[2])]) continue;
         if (m.node[static_cast<size_t>(x.v[0])] >= 0 && m.node[static_cast<size_t>(x.v[0])] == m.node[static_cast<size_t>(x.v[2])]) continue;
         s.worst = std::min(s.worst, gamma_quality(a, b, c));
-        const bool against = !agrees_with_surface(k, m, x.v[0], x.v[1], x.v[2]) ||
-                             (strict && !agrees_at_closest_point(k, m, x.v[0], x.v[1], x.v[2]));
+        const bool against = !agrees_with_surface(k, m, x.v[0], x.v[1], x.v[2]) || (strict && fails_at_closest(t, x.v));
         s.against += against;
         s.slivers += !against && min_angle_deg(a, b, c) < kSliverAngleDeg;
     }
@@ -84,11 +90,16 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
         // the face keeps whichever has fewer triangles against the surface
         // normal, then the better worst element.
         std::vector<SingularLayers> singular;
+        struct Built {
+            FaceMesh m;
+            OptimizeStats optimized;
+            FaceScore strict_score(const KernelView& kv) const { return score(kv, m, true, &optimized); }
+        };
         auto build_with = [&](bool use_front, const LayerOptions& layering) {
-            FaceMesh m = initial_face_mesh(k, face, boundary, local, sizes, gradation, !use_front);
-            if (use_front) singular = advance_front(k, m, sizes, gradation, order, layering).singular;
-            optimize_face_mesh(k, m, passes);
-            return m;
+            Built b{initial_face_mesh(k, face, boundary, local, sizes, gradation, !use_front), {}};
+            if (use_front) singular = advance_front(k, b.m, sizes, gradation, order, layering).singular;
+            b.optimized = optimize_face_mesh(k, b.m, passes);
+            return b;
         };
         auto build = [&](bool use_front) { return build_with(use_front, layers); };
         // A face with collapsed sides is first meshed by the front alone
@@ -99,34 +110,35 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
         // spheres), the layers' second meshing is not paid for.
         LayerOptions recorded_only = layers;
         if (layers.enabled && !layers.always) recorded_only.max_layers = 0;
-        FaceMesh fm = build_with(front, front ? recorded_only : layers);
+        Built best = build_with(front, front ? recorded_only : layers);
         if (front && layers.enabled && !layers.always && !singular.empty()) {
-            const FaceScore without = score(k, fm, true);
+            const FaceScore without = best.strict_score(k);
             if (without.unusable() > 0 || without.worst < kPlainGoodEnough) {
                 const auto plain_singular = singular;
-                FaceMesh layered = build(true);
-                const FaceScore with = score(k, layered, true);
+                Built layered = build(true);
+                const FaceScore with = layered.strict_score(k);
                 if (without.better_than(with)) singular = plain_singular;
-                else fm = std::move(layered);
+                else best = std::move(layered);
             }
         }
         if (front) {
             // Strict: the finished mesh is judged at its triangles' 3D
             // centroids, which on a strongly curved patch can disagree with
             // the front's own check.
-            const FaceScore a = score(k, fm, true);
+            const FaceScore a = best.strict_score(k);
             if (a.against > 0 || a.worst < 0.2) {
                 const auto front_singular = singular;
-                FaceMesh alt = build(false);
-                const FaceScore b = score(k, alt, true);
+                Built alt = build(false);
+                const FaceScore b = alt.strict_score(k);
                 if (b.against < a.against || (b.against == a.against && b.worst > a.worst)) {
-                    fm = std::move(alt);
+                    best = std::move(alt);
                     for (auto& s : singular) s.layers = 0;  // the fallback has none
                 } else {
                     singular = front_singular;
                 }
             }
         }
+        FaceMesh& fm = best.m;
         out.result.singular = singular;
         const auto problems = check_mesh(fm.uv);
         if (!problems.empty()) throw std::runtime_error("invalid parametric mesh: " + problems.front());
