@@ -22,6 +22,17 @@ double tri_quality(const FaceMesh& m, int a, int b, int c) { return gamma_qualit
 
 namespace {
 
+// du x dv at vertex v, false where the surface is singular there or cannot
+// be evaluated.
+bool corner_normal(const KernelView& k, const FaceMesh& m, int v, P3& n) {
+    capmesh_surface_eval s{};
+    if (!CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, m.uv.uv(v), 1, &s))) return false;
+    const P3 du{s.du[0], s.du[1], s.du[2]}, dv{s.dv[0], s.dv[1], s.dv[2]};
+    const double scale = norm(du) + norm(dv);
+    n = cross(du, dv);
+    return norm(n) > 1e-6 * scale * scale;
+}
+
 // du x dv at each vertex where the surface is regular, evaluated once per
 // position: the swap and smoothing loops test the same corners many times.
 class CornerNormals {
@@ -40,21 +51,15 @@ public:
     }
 
 private:
-    static bool evaluate(const KernelView& k, const FaceMesh& m, int v, P3& n) {
-        capmesh_surface_eval s{};
-        if (!CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, m.uv.uv(v), 1, &s))) return false;
-        const P3 du{s.du[0], s.du[1], s.du[2]}, dv{s.dv[0], s.dv[1], s.dv[2]};
-        const double scale = norm(du) + norm(dv);
-        n = cross(du, dv);
-        return norm(n) > 1e-6 * scale * scale;
-    }
+    static bool evaluate(const KernelView& k, const FaceMesh& m, int v, P3& n) { return corner_normal(k, m, v, n); }
     enum : char { kUnknown, kRegular, kSingular };
     P3 scratch_{};
     std::vector<P3> n_;
     std::vector<char> state_;
 };
 
-bool agrees(const KernelView& k, const FaceMesh& m, int a, int b, int c, CornerNormals& corners) {
+template <class Corners>
+bool agrees(const KernelView& k, const FaceMesh& m, int a, int b, int c, Corners& corners) {
     const P3 t = cross(sub(at(m, b), at(m, a)), sub(at(m, c), at(m, a)));
     // uv counter-clockwise is du x dv; the outward normal carries the sense.
     const double sense = k.face(m.face).sense;
@@ -78,6 +83,22 @@ bool agrees(const KernelView& k, const FaceMesh& m, int a, int b, int c, CornerN
 bool agrees_with_surface(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
     CornerNormals uncached(0);
     return agrees(k, m, a, b, c, uncached);
+}
+
+const P3* SurfaceAgreement::get(const KernelView& k, const FaceMesh& m, int v) {
+    const auto i = static_cast<size_t>(v);
+    if (i >= corners_.size()) corners_.resize(std::max<size_t>(i + 1, 2 * corners_.size()));
+    Corner& c = corners_[i];
+    const double* uv = m.uv.uv(v);
+    if (c.state == Corner::kUnknown || c.uv[0] != uv[0] || c.uv[1] != uv[1]) {
+        c.state = corner_normal(k, m, v, c.n) ? Corner::kRegular : Corner::kSingular;
+        c.uv[0] = uv[0], c.uv[1] = uv[1];
+    }
+    return c.state == Corner::kRegular ? &c.n : nullptr;
+}
+
+bool SurfaceAgreement::operator()(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
+    return agrees(k, m, a, b, c, *this);
 }
 
 bool agrees_at_closest_point(const KernelView& k, const FaceMesh& m, int a, int b, int c) {

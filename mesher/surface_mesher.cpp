@@ -45,6 +45,7 @@ const double kPlainGoodEnough = 0.5;
 // mesh as it left it.
 FaceScore score(const KernelView& k, const FaceMesh& m, bool strict = false, const OptimizeStats* optimized = nullptr) {
     const bool known = optimized && optimized->closest_checked;
+    SurfaceAgreement agreement;
     auto fails_at_closest = [&](int t, const std::array<int, 3>& v) {
         if (known) return std::binary_search(optimized->against_at_closest.begin(), optimized->against_at_closest.end(), t);
         return !agrees_at_closest_point(k, m, v[0], v[1], v[2]);
@@ -59,7 +60,7 @@ FaceScore score(const KernelView& k, const FaceMesh& m, bool strict = false, con
         if (m.node[static_cast<size_t>(x.v[1])] >= 0 && m.node[static_cast<size_t>(x.v[1])] == m.node[static_cast<size_t>(x.v[2])]) continue;
         if (m.node[static_cast<size_t>(x.v[0])] >= 0 && m.node[static_cast<size_t>(x.v[0])] == m.node[static_cast<size_t>(x.v[2])]) continue;
         s.worst = std::min(s.worst, gamma_quality(a, b, c));
-        const bool against = !agrees_with_surface(k, m, x.v[0], x.v[1], x.v[2]) || (strict && fails_at_closest(t, x.v));
+        const bool against = !agreement(k, m, x.v[0], x.v[1], x.v[2]) || (strict && fails_at_closest(t, x.v));
         s.against += against;
         s.slivers += !against && min_angle_deg(a, b, c) < kSliverAngleDeg;
     }
