@@ -5,6 +5,7 @@
 #include "quality.h"
 
 #include <algorithm>
+#include <atomic>
 #include <array>
 #include <cmath>
 #include <map>
@@ -80,25 +81,28 @@ bool triangle_inverted(const MeshData& m, const capmesh_kernel& K, const capmesh
 namespace {
 
 // Per triangle: inverted against the surface? The projections are most of
-// the measure's time, and independent.
+// the measure's time, and independent. Handed out in chunks as threads free
+// up, since the cost per triangle varies (one without a face node needs the
+// kernel's global search); the calling thread works too, its evaluators
+// already built.
 std::vector<char> inversion_flags(const MeshData& m, const capmesh_kernel& K, const capmesh_model* model, int threads) {
     std::vector<char> inverted(m.triangles.size(), 0);
-    auto run = [&](size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i) {
-            const auto& t = m.triangles[i];
-            inverted[i] = triangle_inverted(m, K, model, t, point(m, t.nodes[0]), point(m, t.nodes[1]), point(m, t.nodes[2]));
-        }
-    };
     const size_t n = m.triangles.size();
+    constexpr size_t kChunk = 256;
+    std::atomic<size_t> next{0};
+    auto run = [&] {
+        for (size_t begin = next.fetch_add(kChunk); begin < n; begin = next.fetch_add(kChunk))
+            for (size_t i = begin; i < std::min(n, begin + kChunk); ++i) {
+                const auto& t = m.triangles[i];
+                inverted[i] = triangle_inverted(m, K, model, t, point(m, t.nodes[0]), point(m, t.nodes[1]), point(m, t.nodes[2]));
+            }
+    };
     const size_t workers = K.thread_safety == CAPMESH_THREAD_CONCURRENT_QUERIES
                                ? std::min<size_t>(static_cast<size_t>(std::max(threads, 1)), n / 1000 + 1)
                                : 1;
-    if (workers <= 1) {
-        run(0, n);
-        return inverted;
-    }
     std::vector<std::thread> pool;
-    for (size_t w = 0; w < workers; ++w) pool.emplace_back(run, n * w / workers, n * (w + 1) / workers);
+    for (size_t w = 1; w < workers; ++w) pool.emplace_back(run);
+    run();
     for (auto& t : pool) t.join();
     return inverted;
 }
