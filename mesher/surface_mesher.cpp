@@ -216,10 +216,27 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     if (faces.empty())
         for (int f = 0; f < k.count(CAPMESH_FACE); ++f) faces.push_back(f);
     std::vector<FaceOutput> results(faces.size());
+    // The threads take the faces largest first, so that no large face is
+    // left to one thread at the end (the longest processing time rule). A
+    // face's size is guessed from its boundary: the square of its edges'
+    // node count. The results go back in face order below.
+    std::vector<size_t> by_size(faces.size());
+    {
+        std::vector<double> guess(faces.size(), 0);
+        for (size_t i = 0; i < faces.size(); ++i) {
+            double boundary = 0;
+            for (int e : k.adjacent(CAPMESH_FACE, faces[i], CAPMESH_EDGE))
+                if (e >= 0 && static_cast<size_t>(e) < edges.size()) boundary += static_cast<double>(edges[static_cast<size_t>(e)].nodes.size());
+            guess[i] = boundary * boundary;
+        }
+        for (size_t i = 0; i < by_size.size(); ++i) by_size[i] = i;
+        std::stable_sort(by_size.begin(), by_size.end(), [&](size_t a, size_t b) { return guess[a] > guess[b]; });
+    }
     std::atomic<size_t> next{0}, done{0};
     std::mutex progress_mutex;
     auto worker = [&] {
-        for (size_t i = next++; i < faces.size(); i = next++) {
+        for (size_t n = next++; n < faces.size(); n = next++) {
+            const size_t i = by_size[n];
             if (cb.cancelled && cb.cancelled()) return;
             results[i] = mesh_face(k, faces[i], edges, out.nodes, sizes, gradation, o.optimize_passes, o.advancing_front,
                                    o.front_order, o.layers);
