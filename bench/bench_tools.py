@@ -6,6 +6,7 @@ Shared by run_bench.py (the corpus table) and scaling.py (the scaling run).
 import json
 import math
 import os
+import re
 import signal
 import subprocess
 import time
@@ -20,6 +21,7 @@ class Run:
     seconds: float = 0.0      # wall time of the whole process (read, mesh, write)
     peak_bytes: int = 0       # peak resident set of the process
     measures: dict = field(default_factory=dict)  # the evaluator's JSON
+    mesh_seconds: float = 0.0  # the tool's own timing of its edge and face meshing (0: not found)
     stderr_tail: str = ""
 
 
@@ -42,6 +44,20 @@ def timed(cmd, limit_s, log_path):
         seconds = time.monotonic() - start
         p.returncode = os.waitstatus_to_exitcode(status)
         return p.returncode, seconds, usage.ru_maxrss * 1024
+
+
+def own_mesh_seconds(tool, log_path):
+    """The seconds a tool says it spent meshing edges and faces, from its
+    log: capmesh's summary line ("... nodes in S s"), Gmsh's "Done meshing
+    1D/2D (Wall S s)". Reading, writing and start-up are left out."""
+    try:
+        text = Path(log_path).read_text(errors="replace")
+    except OSError:
+        return 0.0
+    if tool.startswith("capmesh"):
+        m = re.search(r" nodes in ([0-9.eE+-]+) s", text)
+        return float(m.group(1)) if m else 0.0
+    return sum(float(x) for x in re.findall(r"Done meshing [12]D \(Wall ([0-9.eE+-]+)s", text))
 
 
 def tail(path, lines=2):
@@ -90,6 +106,30 @@ class Bench:
         return [self.gmsh, "-2", "-nt", "1", "-algo", algo, "-clmax", repr(h), "-format", "msh41",
                 "-o", str(out), str(model)]
 
+    def side_by_side(self, model, h, tag, copies=2):
+        """Wall seconds until `copies` independent 1-thread capmesh runs of
+        the same job, started together, have all ended (None if one failed
+        or ran out of time): against one run alone, what the machine gives
+        to parallel work of this kind, whatever the mesher's threading."""
+        procs, start = [], time.monotonic()
+        for c in range(copies):
+            out = self.work / f"{tag}.side_by_side_{c}.msh"
+            log = open(self.work / f"{tag}.side_by_side_{c}.log", "wb")
+            procs.append((subprocess.Popen(self.command("capmesh 1t", model, h, out), stdout=log,
+                                           stderr=subprocess.STDOUT, start_new_session=True), log, out))
+        ok = True
+        for p, log, out in procs:
+            try:
+                ok = p.wait(timeout=max(1.0, start + self.limit - time.monotonic())) == 0 and ok
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+                p.wait()
+                ok = False
+            log.close()
+            out.unlink(missing_ok=True)
+        seconds = time.monotonic() - start
+        return seconds if ok else None
+
     def run(self, tool, model, h, tag, geometry=True):
         slug = f"{tag}.{tool.replace(' ', '_')}"
         out = self.work / f"{slug}.msh"
@@ -108,6 +148,7 @@ class Bench:
             return r
         if code == 1:
             r.status = "degraded"
+        r.mesh_seconds = own_mesh_seconds(tool, log)
         ev = [self.evaluator, str(model), str(out), "--size", repr(h)] + ([] if geometry else ["--no-geometry"])
         e = subprocess.run(ev, capture_output=True, text=True)
         if e.returncode != 0:

@@ -82,7 +82,8 @@ def main():
             r = b.run(tool, model, h, name)
             runs[tool] = r
             print(row(name, r, h), flush=True)
-        results[name] = (runs, faces)
+        pair = b.side_by_side(model, h, name) if faces > 1 else None
+        results[name] = (runs, faces, pair)
     summary(results, tools)
 
 
@@ -93,19 +94,40 @@ def tps(r):
 def summary(results, tools):
     one, many = tools[0], tools[1]
     ratios, gamma_ok, angle_ok, speedups = [], [], [], []
-    for name, (runs, faces) in results.items():
+    mesh_ratios, ceilings, amdahl = [], [], []
+    machine = []
+    for name, (runs, faces, pair) in results.items():
         c, g = runs[one], runs["gmsh front2d"]
         if tps(c) and tps(g):
             ratios.append(tps(c) / tps(g))
+            if c.mesh_seconds > 0 and g.mesh_seconds > 0:
+                mesh_ratios.append(g.mesh_seconds / c.mesh_seconds * c.measures["triangles"] / g.measures["triangles"])
+            outside = c.seconds - c.mesh_seconds
+            if c.mesh_seconds > 0 and outside > 0:
+                # With a mesher taking no time at all, capmesh would still
+                # spend `outside` starting, reading and writing.
+                ceilings.append(g.seconds / outside * c.measures["triangles"] / g.measures["triangles"])
             gamma_ok.append((name, c.measures["gamma_mean"] - g.measures["gamma_mean"]))
             angle_ok.append((name, c.measures["min_angle_deg"] - g.measures["min_angle_deg"]))
         if faces > 1 and tps(c) and tps(runs[many]):
             speedups.append(runs[one].seconds / runs[many].seconds)
+            if pair:
+                machine.append(2 * c.seconds / pair)
+            if c.mesh_seconds > 0:
+                # Amdahl: only the meshing runs on the threads.
+                n = int(many.split()[1].rstrip("t"))
+                amdahl.append(c.seconds / (c.seconds - c.mesh_seconds + c.mesh_seconds / n))
     print("\nTargets (capmesh 1t against gmsh front2d, models both meshed):")
     if ratios:
         med = statistics.median(ratios)
         print(f"- triangles per second, median ratio over {len(ratios)} models: {med:.2f}x "
               f"(target >= 10x: {'met' if med >= 10 else 'missed'})")
+        if mesh_ratios:
+            print(f"  - meshing alone (each tool's own timing of its edge and face meshing; start-up, reading and "
+                  f"writing left out): median {statistics.median(mesh_ratios):.2f}x")
+        if ceilings:
+            print(f"  - the most a mesher taking no time could reach, front2d's whole run over capmesh's time outside "
+                  f"meshing: median {statistics.median(ceilings):.2f}x")
         bad_g = [f"{n} {d:+.4f}" for n, d in gamma_ok if d < -0.01]
         print(f"- mean gamma no worse than front2d - 0.01: {len(gamma_ok) - len(bad_g)}/{len(gamma_ok)} models"
               + (f"; missed on {', '.join(bad_g)}" if bad_g else ""))
@@ -116,7 +138,13 @@ def summary(results, tools):
         med = statistics.median(speedups)
         print(f"- speed-up {many} over {one} on multi-face models, median over {len(speedups)}: {med:.2f}x "
               f"(target >= 1.7x: {'met' if med >= 1.7 else 'missed'})")
-    failed = [f"{n}/{t}: {r.status}" for n, (runs, _) in results.items() for t, r in runs.items() if not r.measures]
+        if amdahl:
+            print(f"  - the most it could be with only the meshing on threads (Amdahl, from the 1t run): "
+                  f"median {statistics.median(amdahl):.2f}x")
+        if machine:
+            print(f"  - what this machine gives to two such runs: two independent 1t runs side by side do "
+                  f"median {statistics.median(machine):.2f}x the work of one in the same time")
+    failed = [f"{n}/{t}: {r.status}" for n, (runs, _, _) in results.items() for t, r in runs.items() if not r.measures]
     print(f"- runs without a measured mesh: {len(failed)}" + (f" ({'; '.join(failed)})" if failed else ""))
 
 
