@@ -87,14 +87,13 @@ bool agrees_with_surface(const KernelView& k, const FaceMesh& m, int a, int b, i
 
 const P3* SurfaceAgreement::get(const KernelView& k, const FaceMesh& m, int v) {
     const auto i = static_cast<size_t>(v);
-    if (i >= corners_.size()) corners_.resize(std::max<size_t>(i + 1, 2 * corners_.size()));
-    Corner& c = corners_[i];
-    const double* uv = m.uv.uv(v);
-    if (c.state == Corner::kUnknown || c.uv[0] != uv[0] || c.uv[1] != uv[1]) {
-        c.state = corner_normal(k, m, v, c.n) ? Corner::kRegular : Corner::kSingular;
-        c.uv[0] = uv[0], c.uv[1] = uv[1];
+    if (i >= state_.size()) {
+        const size_t n = std::max<size_t>(i + 1, 2 * state_.size());
+        state_.resize(n, kUnknown);
+        normal_.resize(n);
     }
-    return c.state == Corner::kRegular ? &c.n : nullptr;
+    if (state_[i] == kUnknown) state_[i] = corner_normal(k, m, v, normal_[i]) ? kRegular : kSingular;
+    return state_[i] == kRegular ? &normal_[i] : nullptr;
 }
 
 bool SurfaceAgreement::operator()(const KernelView& k, const FaceMesh& m, int a, int b, int c) {

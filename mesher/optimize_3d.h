@@ -31,9 +31,10 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& mesh, int passes
 // True when the 3D triangle (a, b, c) of a face, as ordered in uv, faces the
 // same way as the surface's outward normal at its uv centroid.
 bool agrees_with_surface(const KernelView& k, const FaceMesh& mesh, int a, int b, int c);
-// The same check, with each vertex's du x dv kept for as long as the vertex
-// stays where it was evaluated: the front tests every new triangle, and
-// each corner belongs to about six. One per face mesh and thread.
+// The same check, with each vertex's du x dv kept: the front tests every
+// new triangle, and each corner belongs to about six. For a mesh whose
+// vertices do not move while it is used (the front's, a finished one's).
+// One per face mesh and thread; 25 bytes per vertex.
 class SurfaceAgreement {
 public:
     bool operator()(const KernelView& k, const FaceMesh& mesh, int a, int b, int c);
@@ -41,12 +42,9 @@ public:
     const P3* get(const KernelView& k, const FaceMesh& mesh, int v);
 
 private:
-    struct Corner {
-        enum : char { kUnknown, kRegular, kSingular } state = kUnknown;
-        double uv[2] = {0, 0};
-        P3 n{};
-    };
-    std::vector<Corner> corners_;
+    enum : char { kUnknown, kRegular, kSingular };
+    std::vector<P3> normal_;
+    std::vector<char> state_;
 };
 // The check a reader of the finished mesh makes (the host's): the normal at
 // the surface point closest to the triangle's 3D centroid, seeded by its uv
