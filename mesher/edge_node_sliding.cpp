@@ -23,7 +23,6 @@ struct Slider {
     SurfaceMesh& m;
     std::vector<int> ring_start, ring;                      // node -> triangles
     std::vector<std::vector<std::pair<int, int>>> coedges;  // edge -> (face, coedge)
-    std::vector<int> face_sense;
 
     Slider(const KernelView& kv, std::vector<EdgeMesh>& e, SurfaceMesh& mesh) : k(kv), edges(e), m(mesh) {
         const size_t nodes = m.nodes.p.size();
@@ -40,7 +39,6 @@ struct Slider {
             const capmesh_coedge_info ci = k.coedge(c);
             if (ci.edge >= 0 && static_cast<size_t>(ci.edge) < coedges.size()) coedges[static_cast<size_t>(ci.edge)].push_back({ci.face, c});
         }
-        for (int f = 0; f < k.count(CAPMESH_FACE); ++f) face_sense.push_back(k.face(f).sense);
     }
 
     // The outward normal of `face` at a node, with edge node `moved` taken
@@ -66,10 +64,8 @@ struct Slider {
         } else {
             return false;
         }
-        double s[3];
-        if (!CAPMESH_SUCCEEDED(k.kernel().face_normal(k.model(), face, uv, s))) return false;
-        const double sense = face_sense[static_cast<size_t>(face)];
-        n = {sense * s[0], sense * s[1], sense * s[2]};
+        // The kernel's normal has the face's sense applied: it is outward.
+        if (!CAPMESH_SUCCEEDED(k.kernel().face_normal(k.model(), face, uv, n.data()))) return false;
         return std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2]);
     }
 
