@@ -34,7 +34,7 @@ const char* const kSchema = R"({
     "max_angle_deg": {"type": "number", "minimum": 0, "maximum": 180},
     "gradation": {"type": "number", "minimum": 1, "default": 1.2, "description": "sizes grow by at most (ratio - 1) per unit length away from small features and refined places; 1 turns grading off"},
     "optimize_passes": {"type": "integer", "minimum": 0, "maximum": 50},
-    "slide_edge_nodes": {"type": "boolean", "default": true, "description": "once every face is meshed, slide the nodes inside model edges along them where that raises the gamma of the triangles on both sides"},
+    "slide_edge_nodes": {"type": "boolean", "default": true, "description": "once every face is meshed, slide the nodes inside model edges along them where that raises the gamma of the triangles on both sides, and smooth the face nodes beside them again"},
     "size_boxes": {"type": "array", "description": "sizes inside axis-aligned boxes",
                    "items": {"type": "object", "additionalProperties": false, "required": ["min", "max", "size"],
                              "properties": {"min": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},

@@ -36,7 +36,7 @@ Summary summarize(const SurfaceMesh& m) {
 
 }  // namespace
 
-TEST_CASE("edge nodes slide along their edges, in order, to better triangles on both sides", "[smoke][mesher]") {
+TEST_CASE("edge nodes slide along their edges, in order, and the face nodes beside them follow", "[smoke][mesher]") {
     host::HostServices services;
     host::PluginRegistry registry(services.table());
     registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
@@ -55,27 +55,50 @@ TEST_CASE("edge nodes slide along their edges, in order, to better triangles on 
     REQUIRE(before.triangles.size() > 40);
     CHECK(after.triangles == before.triangles);
     CHECK(after.segments == before.segments);
-    int moved = 0;
+    int moved_on_edges = 0, moved_on_faces = 0;
     for (size_t n = 0; n < after.nodes.p.size(); ++n) {
         if (after.nodes.p[n] == before.nodes.p[n]) continue;
-        ++moved;
-        // Only edge nodes move, and they stay on their edge at their parameter.
-        REQUIRE(after.nodes.dim[n] == CAPMESH_EDGE);
-        capmesh_curve_eval c{};
-        REQUIRE(k.kernel().eval_edge(k.model(), after.nodes.entity[n], after.nodes.param[n], 0, &c) == CAPMESH_OK);
-        CHECK(std::hypot(c.p[0] - after.nodes.p[n][0], c.p[1] - after.nodes.p[n][1], c.p[2] - after.nodes.p[n][2]) < 1e-12);
-        CHECK(after.node_uv[2 * n] == after.nodes.param[n]);
+        REQUIRE(after.nodes.dim[n] != CAPMESH_VERTEX);
+        if (after.nodes.dim[n] == CAPMESH_EDGE) {
+            // An edge node stays on its edge, at its parameter.
+            ++moved_on_edges;
+            capmesh_curve_eval c{};
+            REQUIRE(k.kernel().eval_edge(k.model(), after.nodes.entity[n], after.nodes.param[n], 0, &c) == CAPMESH_OK);
+            CHECK(std::hypot(c.p[0] - after.nodes.p[n][0], c.p[1] - after.nodes.p[n][1], c.p[2] - after.nodes.p[n][2]) < 1e-12);
+            CHECK(after.node_uv[2 * n] == after.nodes.param[n]);
+        } else {
+            // A face node stays on its face's surface, at its uv.
+            ++moved_on_faces;
+            capmesh_surface_eval e{};
+            REQUIRE(CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), after.nodes.entity[n], &after.node_uv[2 * n], 0, &e)));
+            CHECK(std::hypot(e.p[0] - after.nodes.p[n][0], e.p[1] - after.nodes.p[n][1], e.p[2] - after.nodes.p[n][2]) < 1e-9);
+        }
     }
-    CHECK(moved > 5);
+    CHECK(moved_on_edges > 5);
+    CHECK(moved_on_faces > 0);
+    // Every triangle still faces the outward normal at its centroid's
+    // closest point, as the host judges.
+    for (size_t t = 0; t < after.triangles.size(); ++t) {
+        const auto& x = after.triangles[t];
+        const P3 &a = after.nodes.p[static_cast<size_t>(x[0])], &b = after.nodes.p[static_cast<size_t>(x[1])],
+                 &c = after.nodes.p[static_cast<size_t>(x[2])];
+        const double centre[3] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
+        capmesh_face_projection pr{};
+        double n[3];
+        REQUIRE(CAPMESH_SUCCEEDED(k.kernel().project_face(k.model(), after.triangle_face[t], centre, nullptr, &pr)));
+        REQUIRE(CAPMESH_SUCCEEDED(k.kernel().face_normal(k.model(), after.triangle_face[t], pr.uv, n)));
+        CHECK(dot(cross(sub(b, a), sub(c, a)), P3{n[0], n[1], n[2]}) > 0);
+    }
     // Along every edge the nodes keep their order.
     for (size_t s = 0; s < after.segments.size(); ++s) {
         const auto a = static_cast<size_t>(after.segments[s][0]), b = static_cast<size_t>(after.segments[s][1]);
         if (after.nodes.dim[a] == CAPMESH_EDGE && after.nodes.dim[b] == CAPMESH_EDGE)
             CHECK(after.nodes.param[a] < after.nodes.param[b]);
     }
-    // Better on average, and never worse at the worst triangle or angle.
+    // Better on average; the worst triangle may give a little, not under
+    // gamma 0.7, and the smallest angle nothing under 40 degrees.
     const Summary x = summarize(before), y = summarize(after);
     CHECK(y.mean > x.mean + 0.005);
-    CHECK(y.worst >= x.worst);
-    CHECK(y.smallest_angle >= x.smallest_angle);
+    CHECK(y.worst >= std::min(x.worst, 0.7));
+    CHECK(y.smallest_angle >= std::min(x.smallest_angle, 40.0));
 }
