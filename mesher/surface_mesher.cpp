@@ -10,6 +10,7 @@
 #include "quality.h"
 #include "shared_chords.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -29,6 +30,9 @@ struct FaceScore {
     int against = 0;
     int slivers = 0;
     double worst = 1;
+    double sum = 0;  // of gamma
+    int count = 0;
+    double mean() const { return count > 0 ? sum / count : 0; }
     int unusable() const { return against + slivers; }
     bool better_than(const FaceScore& o) const {
         return unusable() < o.unusable() || (unusable() == o.unusable() && worst > o.worst);
@@ -39,6 +43,8 @@ const double kSliverAngleDeg = 10;
 // A face with collapsed sides whose plain front mesh has no unusable triangle
 // and no gamma under this keeps it without trying the layers.
 const double kPlainGoodEnough = 0.5;
+// Faces of fewer triangles are meshed in both front orders (mesh_face).
+const int kRetryBelowTriangles = 100;
 
 // `strict`: also the closest-point check, as the finished mesh is judged;
 // `optimized`, when given, is what the optimizer found of that check on the
@@ -59,7 +65,10 @@ FaceScore score(const KernelView& k, const FaceMesh& m, bool strict = false, con
         if (m.node[static_cast<size_t>(x.v[0])] >= 0 && m.node[static_cast<size_t>(x.v[0])] == m.node[static_cast<size_t>(x.v[1])]) continue;
         if (m.node[static_cast<size_t>(x.v[1])] >= 0 && m.node[static_cast<size_t>(x.v[1])] == m.node[static_cast<size_t>(x.v[2])]) continue;
         if (m.node[static_cast<size_t>(x.v[0])] >= 0 && m.node[static_cast<size_t>(x.v[0])] == m.node[static_cast<size_t>(x.v[2])]) continue;
-        s.worst = std::min(s.worst, gamma_quality(a, b, c));
+        const double g = gamma_quality(a, b, c);
+        s.worst = std::min(s.worst, g);
+        s.sum += g;
+        ++s.count;
         const bool against = !agreement(k, m, x.v[0], x.v[1], x.v[2]) || (strict && fails_at_closest(t, x.v));
         s.against += against;
         s.slivers += !against && min_angle_deg(a, b, c) < kSliverAngleDeg;
@@ -96,13 +105,13 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
             OptimizeStats optimized;
             FaceScore strict_score(const KernelView& kv) const { return score(kv, m, true, &optimized); }
         };
-        auto build_with = [&](bool use_front, const LayerOptions& layering) {
+        auto build_with = [&](bool use_front, const LayerOptions& layering, FrontOrder how) {
             Built b{initial_face_mesh(k, face, boundary, local, sizes, gradation, !use_front), {}};
-            if (use_front) singular = advance_front(k, b.m, sizes, gradation, order, layering).singular;
+            if (use_front) singular = advance_front(k, b.m, sizes, gradation, how, layering).singular;
             b.optimized = optimize_face_mesh(k, b.m, passes);
             return b;
         };
-        auto build = [&](bool use_front) { return build_with(use_front, layers); };
+        auto build = [&](bool use_front) { return build_with(use_front, layers, order); };
         // A face with collapsed sides is first meshed by the front alone
         // (its singular points recorded, with no layer). Only when that mesh
         // has unusable triangles or a worst element under kPlainGoodEnough
@@ -111,7 +120,7 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
         // spheres), the layers' second meshing is not paid for.
         LayerOptions recorded_only = layers;
         if (layers.enabled && !layers.always) recorded_only.max_layers = 0;
-        Built best = build_with(front, front ? recorded_only : layers);
+        Built best = build_with(front, front ? recorded_only : layers, order);
         if (front && layers.enabled && !layers.always && !singular.empty()) {
             const FaceScore without = best.strict_score(k);
             if (without.unusable() > 0 || without.worst < kPlainGoodEnough) {
@@ -137,6 +146,21 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
                 } else {
                     singular = front_singular;
                 }
+            }
+        }
+        // A small face is a few triangles across, and which front edge goes
+        // first decides much of its shape: it is meshed shortest edge first
+        // too, and keeps the mesh with fewer unusable triangles, then the
+        // higher mean gamma.
+        const bool layered = std::any_of(singular.begin(), singular.end(), [](const SingularLayers& l) { return l.layers > 0; });
+        if (front && order == FrontOrder::layers && !layered) {
+            const FaceScore a = best.strict_score(k);
+            if (a.count < kRetryBelowTriangles) {
+                const auto kept_singular = singular;
+                Built alt = build_with(true, recorded_only, FrontOrder::shortest);
+                const FaceScore b = alt.strict_score(k);
+                if (b.unusable() < a.unusable() || (b.unusable() == a.unusable() && b.mean() > a.mean())) best = std::move(alt);
+                else singular = kept_singular;
             }
         }
         FaceMesh& fm = best.m;

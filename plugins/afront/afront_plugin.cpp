@@ -40,7 +40,7 @@ const char* const kSchema = R"({
                              "properties": {"min": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
                                             "max": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
                                             "size": {"type": "number", "exclusiveMinimum": 0}}}},
-    "front_order": {"enum": ["layers", "shortest"], "default": "layers", "description": "layers from the boundary (paper section 3.2), or the shortest 3D front edge first"},
+    "front_order": {"enum": ["layers", "shortest"], "default": "layers", "description": "layers from the boundary (paper section 3.2; a face under 100 triangles is meshed shortest edge first too, and keeps the mesh of higher mean gamma), or the shortest 3D front edge first everywhere"},
     "algorithm": {"enum": ["front", "refined-delaunay"], "default": "front", "description": "the advancing front with the refined initial mesh as per-face fallback, or the refined initial mesh alone"},
     "singular_layers": {"type": "boolean", "default": true, "description": "build semi-structured layers at collapsed sides (paper section 4.2) before the front"},
     "max_singular_layers": {"type": "integer", "minimum": 1, "maximum": 200, "default": 20, "description": "at most this many layers at each collapsed side"},

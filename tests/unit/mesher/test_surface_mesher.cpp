@@ -241,3 +241,48 @@ TEST_CASE("the cylinder at a fiftieth of its diagonal keeps every angle above 40
     CHECK(worst >= 40);
     CHECK(gamma_sum / static_cast<double>(m.triangles.size()) >= 0.99);
 }
+
+TEST_CASE("a face under 100 triangles keeps the better of its two front orders' meshes", "[smoke][mesher]") {
+    host::HostServices services;
+    host::PluginRegistry registry(services.table());
+    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
+    auto model = host::load_model(registry, (fs::path(CAPMESH_SOURCE_DIR) / "examples/models/fighter.json").string(), "", "");
+    const KernelView k(model->k(), model->model());
+    MeshOptions layers;
+    layers.sizes.h = 0.4;
+    layers.slide_edge_nodes = false;  // each face's mesh as the face mesher left it
+    MeshOptions shortest = layers;
+    shortest.front_order = FrontOrder::shortest;
+    const SurfaceMesh a = mesh_surface(k, layers), b = mesh_surface(k, shortest);
+    struct FaceStats {
+        int triangles = 0, slivers = 0;
+        double sum = 0;
+    };
+    auto per_face = [](const SurfaceMesh& m) {
+        std::map<int, FaceStats> out;
+        for (size_t t = 0; t < m.triangles.size(); ++t) {
+            const auto& x = m.triangles[t];
+            const P3 &p = m.nodes.p[static_cast<size_t>(x[0])], &q = m.nodes.p[static_cast<size_t>(x[1])],
+                     &r = m.nodes.p[static_cast<size_t>(x[2])];
+            FaceStats& f = out[m.triangle_face[t]];
+            ++f.triangles;
+            f.sum += gamma_quality(p, q, r);
+            f.slivers += min_angle_deg(p, q, r) < 10;
+        }
+        return out;
+    };
+    const auto fa = per_face(a), fb = per_face(b);
+    int small = 0, differ = 0;
+    for (const auto& [face, s] : fa) {
+        if (s.triangles >= 100) continue;
+        ++small;
+        REQUIRE(fb.count(face));
+        const FaceStats& o = fb.at(face);
+        differ += s.triangles != o.triangles || s.sum != o.sum;
+        // The default's mesh has fewer slivers, or as few and a mean gamma
+        // at least as high as the shortest-first mesh.
+        CHECK((s.slivers < o.slivers || (s.slivers == o.slivers && s.sum / s.triangles >= o.sum / o.triangles - 1e-12)));
+    }
+    CHECK(small >= 4);
+    CHECK(differ >= 1);  // layers won somewhere
+}
