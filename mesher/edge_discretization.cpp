@@ -112,6 +112,88 @@ std::vector<std::vector<WedgeEnd>> sharp_wedge_ends(const KernelView& k, int edg
     return out;
 }
 
+// A cusp (a corner under kCuspDeg: two curves leaving a vertex tangent,
+// such as t20_data's thin faces) seen from one of its two edges: how far
+// the other curve is from this one at arc lengths from the vertex. Near the
+// vertex the face is thinner than any triangle of the size can be wide, so
+// every triangle there is a sliver; the corner's own triangle has to be
+// one, and the first segment reaches to where the gap allows the next
+// triangle an angle of kCuspNextDeg (see reach_past_cusps).
+struct CuspEnd {
+    bool at_start = false;
+    std::vector<double> s, gap;  // arc length from the vertex, distance to the other curve
+};
+constexpr double kCuspNextDeg = 15;
+// The first segment is at most this many times the size at the vertex:
+// further on, a face so thin has slivers whatever is done.
+constexpr double kCuspReach = 3;
+constexpr int kCuspSamples = 48;
+
+std::vector<std::vector<CuspEnd>> cusp_ends(const KernelView& k, int edge_count, double h) {
+    std::vector<std::vector<CuspEnd>> out(static_cast<size_t>(edge_count));
+    for (const FaceCorner& c : face_corners(k)) {
+        if (!(c.angle_deg < kCuspDeg) || c.edge_in < 0 || c.edge_out < 0 || c.edge_in >= edge_count ||
+            c.edge_out >= edge_count || c.edge_in == c.edge_out)
+            continue;
+        for (const auto& [e, other] : {std::pair{c.edge_in, c.edge_out}, std::pair{c.edge_out, c.edge_in}}) {
+            const auto ei = k.edge(e);
+            if (ei.closed || ei.start_vertex == ei.end_vertex) continue;  // which end is ambiguous
+            const bool at_start = ei.start_vertex == c.vertex;
+            if (!at_start && ei.end_vertex != c.vertex) continue;
+            auto& ends = out[static_cast<size_t>(e)];
+            if (std::any_of(ends.begin(), ends.end(), [&](const CuspEnd& x) { return x.at_start == at_start; })) continue;
+            // The gap, sampled out to the reach at the global size (the
+            // finest sizes are no larger) or the edge's middle.
+            CuspEnd end;
+            end.at_start = at_start;
+            const double t0 = ei.t_range[0], t1 = ei.t_range[1];
+            std::array<double, 3> previous{};
+            double arc = 0, seed = 0;
+            bool seeded = false;
+            for (int i = 0; i <= kCuspSamples; ++i) {
+                const double f = 0.5 * i / kCuspSamples;
+                capmesh_curve_eval cv{};
+                if (!CAPMESH_SUCCEEDED(k.kernel().eval_edge(k.model(), e, at_start ? t0 + f * (t1 - t0) : t1 - f * (t1 - t0), 0, &cv))) break;
+                if (i > 0) arc += std::sqrt(std::pow(cv.p[0] - previous[0], 2) + std::pow(cv.p[1] - previous[1], 2) + std::pow(cv.p[2] - previous[2], 2));
+                previous = {cv.p[0], cv.p[1], cv.p[2]};
+                double t = 0, closest[3], distance = 0;
+                if (!CAPMESH_SUCCEEDED(k.kernel().project_edge(k.model(), other, cv.p, seeded ? &seed : nullptr, &t, closest, &distance))) break;
+                seed = t;
+                seeded = true;
+                end.s.push_back(arc);
+                end.gap.push_back(distance);
+                if (arc > kCuspReach * h) break;
+            }
+            if (end.s.size() > 1) ends.push_back(std::move(end));
+        }
+    }
+    return out;
+}
+
+// Sizes along an edge out of a cusp: the first segment reaches to where the
+// gap to the other curve is tan(kCuspNextDeg) of the size there (r0, the
+// size at the vertex), so that one sliver, the corner's own, is left
+// instead of a row of them; not further than kCuspReach r0.
+// Returns which ends (start, end) it lengthened.
+std::array<bool, 2> reach_past_cusps(std::vector<double>& h, const std::vector<double>& s, const std::vector<CuspEnd>& ends) {
+    std::array<bool, 2> reached{};
+    const double wanted = std::tan(kCuspNextDeg * std::acos(-1.0) / 180);
+    for (const CuspEnd& c : ends) {
+        const size_t apex = c.at_start ? 0 : h.size() - 1;
+        const double r0 = h[apex];
+        double reach = 0;
+        for (size_t i = 0; i < c.s.size() && reach == 0; ++i)
+            if (c.gap[i] >= wanted * r0) reach = c.s[i];
+        if (!(reach > r0) || reach > kCuspReach * r0) continue;  // already past it, or never
+        for (size_t i = 0; i < h.size(); ++i) {
+            const double d = c.at_start ? s[i] : s.back() - s[i];
+            if (d < reach) h[i] = std::max(h[i], reach);
+        }
+        reached[c.at_start ? 0 : 1] = true;
+    }
+    return reached;
+}
+
 // Sizes along an edge into a sharp wedge: the first segment keeps the size
 // at the apex (r0), and from there to kWedgeReach r0 the size follows the
 // wedge's width, so that each triangle across it is near equilateral: the
@@ -146,6 +228,7 @@ struct EdgeSamples {
     std::vector<double> t, n, h;
     int segments = 1;
     bool forced = false;
+    std::array<bool, 2> cusp_reach{};  // see EdgeMesh
 };
 
 // The edge sampled at `count` + 1 even parameters: sizes (before the
@@ -262,7 +345,7 @@ constexpr int kFewestSamples = 32;
 constexpr int kMostSamples = 200;
 
 EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, const Gradation& gradation, int e,
-                        const capmesh_edge_info& ei, const std::vector<WedgeEnd>& wedges) {
+                        const capmesh_edge_info& ei, const std::vector<WedgeEnd>& wedges, const std::vector<CuspEnd>& cusps) {
     const double ratio = sizes.options().gradation;
     RawSamples raw = raw_samples(k, sizes, gradation, e, ei, kFewestSamples);
     const double smallest = std::max(*std::min_element(raw.h.begin(), raw.h.end()), sizes.h_min());
@@ -284,6 +367,7 @@ EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, const Grada
     }
     // After the gradation pass, which would shrink the apex segment too.
     if (ratio > 1) grade_into_wedges(out.h, s, wedges, sizes.h_min(), ratio);
+    out.cusp_reach = reach_past_cusps(out.h, s, cusps);
     for (size_t i = 1; i < out.n.size(); ++i)
         out.n[i] = out.n[i - 1] + 0.5 * (s[i] - s[i - 1]) * (1 / out.h[i - 1] + 1 / out.h[i]);
     const double total = out.n.back();
@@ -313,6 +397,7 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
     std::vector<EdgeSamples> samples(static_cast<size_t>(ne));
     std::vector<capmesh_edge_info> infos(static_cast<size_t>(ne));
     const auto wedges = sharp_wedge_ends(k, ne, sizes.h());
+    const auto cusps = cusp_ends(k, ne, sizes.h());
     for (int e = 0; e < ne; ++e) infos[static_cast<size_t>(e)] = k.edge(e);
     // Sampling is most of the time here, and each edge's samples depend only
     // on the edge and the gradation sources added before (read-only now).
@@ -324,7 +409,8 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
             if (infos[static_cast<size_t>(e)].degenerate) continue;
             try {
                 samples[static_cast<size_t>(e)] =
-                    sample_edge(k, sizes, gradation, e, infos[static_cast<size_t>(e)], wedges[static_cast<size_t>(e)]);
+                    sample_edge(k, sizes, gradation, e, infos[static_cast<size_t>(e)], wedges[static_cast<size_t>(e)],
+                                cusps[static_cast<size_t>(e)]);
             } catch (...) {
                 failure[static_cast<size_t>(e)] = std::current_exception();
             }
@@ -376,6 +462,7 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
         const EdgeSamples& es = samples[static_cast<size_t>(e)];
         m.forced = es.forced;
         for (const WedgeEnd& w : wedges[static_cast<size_t>(e)]) m.wedge_apex[w.at_start ? 0 : 1] = true;
+        m.cusp_reach = es.cusp_reach;
         const double total = es.n.back();
         m.t.push_back(t0);
         m.nodes.push_back(ei.start_vertex);

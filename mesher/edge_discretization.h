@@ -41,6 +41,9 @@ struct EdgeMesh {
     // The start or end is the apex of a sharp wedge: the segment there keeps
     // the apex's size and the next ones grow with the wedge's width.
     std::array<bool, 2> wedge_apex{};
+    // The start or end is a cusp's tip: the segment there reaches to where
+    // the face is wide enough for the next triangle, beyond the size.
+    std::array<bool, 2> cusp_reach{};
 };
 
 // A chord coarser than this cuts through the model and folds the faces on

@@ -86,6 +86,8 @@ TEST_CASE("edges, boundaries and initial meshes of every model, at h = diagonal 
                 // Into a sharp wedge the size jumps by design: the apex
                 // segment keeps the apex's size, the next follows the width.
                 if ((em.wedge_apex[0] && i < 2) || (em.wedge_apex[1] && i + 2 >= lengths.size())) continue;
+                // Out of a cusp the first segment reaches past the size by design.
+                if ((em.cusp_reach[0] && i == 0) || (em.cusp_reach[1] && i + 1 == lengths.size())) continue;
                 ++segments;
                 const double r = lengths[i] / targets[i];
                 const bool ok = r >= 1 / std::sqrt(2.0) * 0.97 && r <= std::sqrt(2.0) * 1.03;

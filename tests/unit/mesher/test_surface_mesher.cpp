@@ -150,6 +150,69 @@ TEST_CASE("a sharp wedge is graded towards its apex, so only the apex triangle k
     nurbs->kernel->release_model(m);
 }
 
+TEST_CASE("out of a cusp the first segment reaches where the face is wide enough, leaving one sliver", "[smoke][mesher]") {
+    using namespace capmesh::nurbs;
+    // A plane face between y = 0 and y = x^2 / 25 (x in [0, 10]): the two
+    // curves leave the origin tangent, a corner of 0 degrees. At h = 1 the
+    // face is under a tenth of the size wide for its first 1.6.
+    const KnotVector linear(1, {0, 0, 1, 1}, 2, false);
+    const KnotVector quadratic(2, {0, 0, 0, 1, 1, 1}, 3, false);
+    const NurbsSurface plane(linear, linear, {Vec3{{0, 0, 0}}, Vec3{{0, 4, 0}}, Vec3{{10, 0, 0}}, Vec3{{10, 4, 0}}});
+    const Vec3 tip{{0, 0, 0}}, a{{10, 0, 0}}, b{{10, 4, 0}};
+    ModelBuilder builder;
+    const int bottom = builder.edge(Curve3(linear, {tip, a}), "bottom");
+    const int end = builder.edge(Curve3(linear, {a, b}), "end");
+    const int top = builder.edge(Curve3(quadratic, {b, Vec3{{5, 0, 0}}, tip}), "top");
+    builder.face(plane, 1,
+                 {{{bottom, 1, line_pcurve(Vec2{{0, 0}}, Vec2{{1, 0}}, 0, 1)},
+                   {end, 1, line_pcurve(Vec2{{1, 0}}, Vec2{{1, 1}}, 0, 1)},
+                   {top, 1, Curve2(quadratic, {Vec2{{1, 1}}, Vec2{{0.5, 0}}, Vec2{{0, 0}}})}}},
+                 "cusp");
+    const std::string text = write_model(builder.finish()).dump();
+    host::HostServices services;
+    host::PluginRegistry registry(services.table());
+    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
+    const auto* nurbs = registry.find("nurbs", CAPMESH_PLUGIN_KERNEL);
+    REQUIRE(nurbs);
+    capmesh_model* m = nullptr;
+    REQUIRE(nurbs->kernel->load_memory(text.data(), text.size(), "cusp", nullptr, &m) == CAPMESH_OK);
+    {
+        const KernelView k(*nurbs->kernel, m);
+        MeshOptions o;
+        o.sizes.h = 1;
+        const SurfaceMesh mesh = mesh_surface(k, o);
+        REQUIRE(mesh.faces.size() == 1);
+        REQUIRE(mesh.faces[0].ok);
+        // On both curves the node nearest the tip is where the gap is
+        // tan 15 deg of the size: x^2 / 25 = 0.268, x = 2.59 (the chord of
+        // the top curve that far is about as long).
+        for (int e : {bottom, top}) {
+            double nearest = 1e300;
+            for (size_t s = 0; s < mesh.segments.size(); ++s) {
+                if (mesh.segment_edge[s] != e) continue;
+                for (int n : mesh.segments[s]) {
+                    const double d = norm(mesh.nodes.p[static_cast<size_t>(n)]);
+                    if (d > 1e-12) nearest = std::min(nearest, d);
+                }
+            }
+            CHECK(nearest > 2.4);
+            CHECK(nearest < 2.9);
+        }
+        // The one triangle under 10 degrees is the tip's own.
+        int small = 0, at_tip = 0;
+        for (const auto& t : mesh.triangles) {
+            P3 p[3];
+            for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
+            if (min_angle_deg(p[0], p[1], p[2]) >= 10) continue;
+            ++small;
+            for (int i = 0; i < 3; ++i) at_tip += norm(p[i]) < 1e-12;
+        }
+        CHECK(small == 1);
+        CHECK(at_tip == 1);
+    }
+    nurbs->kernel->release_model(m);
+}
+
 TEST_CASE("a lens between two curves sharing both ends is meshed at its width, not at the size", "[smoke][mesher]") {
     using namespace capmesh::nurbs;
     // A wing section's half: a straight chord 10 long and a parabolic arc
