@@ -30,6 +30,7 @@ FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& siz
     for (int v = 0; v < fm.uv.vertex_count(); ++v)
         if (fm.uv.vertex_triangle(v) != TriMesh::kNone) f.grid.add(v, f.p(v));
     if (layers.enabled) f.stats.singular = build_singular_layers(f, boundary_edges, layers.max_layers);
+    f.reaim = f.stats.singular.empty();
     // A guard against a front that never closes, not a budget: it grows with
     // the points the front places (a fixed cap from the boundary's vertex
     // count stopped fronts of 10^5 triangles half-way and left the rest to

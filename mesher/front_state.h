@@ -28,6 +28,11 @@ constexpr double kReuseRatio = 0.5;
 // A vertex closer than this (in units of the ideal side) to the ideal point
 // must be used: a new point there would make a short edge.
 constexpr double kTooClose = 0.6;
+// The ideal point is projected again (at most kPlacementPasses times) while
+// its height over the front edge is under kHeightReached of the one wanted.
+constexpr int kPlacementPasses = 3;
+constexpr double kHeightReached = 0.5;
+constexpr double kRegularSine = 0.1;
 // A vertex is reused only if neither new edge is longer than this many target
 // sizes or than the front edge itself: where two fronts met leaving a wide
 // edge, a far vertex made a longer one, the next step a longer one still, and
@@ -88,6 +93,10 @@ struct Front {
     FrontStats stats;
     FrontOrder order = FrontOrder::layers;
     SurfaceAgreement agreement;  // the check of each new triangle, corners kept
+    // Whether ideal points are aimed again where the surface bends away (see
+    // ideal_point); off on faces with singular points, where the tip's
+    // layers and regularized normals (§4) place the points.
+    bool reaim = true;
 
     Front(const KernelView& kv, FaceMesh& m, const SizeField& s, const Gradation& g)
         : k(kv), fm(m), sizes(s), gradation(g), grid(s.h()) {}
@@ -179,6 +188,37 @@ struct Front {
         const double seed[2] = {mid[0] + left_uv[0] * step, mid[1] + left_uv[1] * step};
         capmesh_face_projection pr{};
         if (!CAPMESH_SUCCEEDED(k.project_near(fm.face, target.data(), seed, &pr))) return false;
+        // Where the surface bends away within the triangle (a skin rounding
+        // into a blade's tip cap), the projection lands far short of the
+        // height: aim again along the surface's own direction, from the
+        // edge's midpoint through the projected point, so that the chord
+        // height is the one wanted.
+        for (int pass = 0; reaim && pass < kPlacementPasses; ++pass) {
+            P3 across = sub(P3{pr.p[0], pr.p[1], pr.p[2]}, m);
+            const double along = dot(across, e) / (ab * ab);
+            for (int c = 0; c < 3; ++c) across[static_cast<size_t>(c)] -= along * e[static_cast<size_t>(c)];
+            const double reached = norm(across);
+            if (!(reached > 0) || reached >= kHeightReached * height) break;
+            const P3 aim{m[0] + across[0] / reached * height, m[1] + across[1] / reached * height,
+                         m[2] + across[2] / reached * height};
+            capmesh_face_projection again{};
+            if (!CAPMESH_SUCCEEDED(k.project_near(fm.face, aim.data(), pr.uv, &again))) break;
+            // Only as far as the triangle still faces the way the surface
+            // does at its three corners (past a bend of 90 degrees it cannot),
+            // and only where the surface is regular there: near a collapsed
+            // side du x dv vanishes and says nothing (§4.2's layers place
+            // the points there).
+            const P3 q{again.p[0], again.p[1], again.p[2]};
+            const P3 t = cross(e, sub(q, pa));
+            auto faces_along = [&](const double* uv) {
+                const capmesh_surface_eval se = eval_surface(k, fm.face, uv, 1);
+                const P3 du{se.du[0], se.du[1], se.du[2]}, dv{se.dv[0], se.dv[1], se.dv[2]};
+                const P3 n = cross(du, dv);
+                return norm(n) > kRegularSine * norm(du) * norm(dv) && dot(t, n) > 0;
+            };
+            if (!faces_along(ua) || !faces_along(ub) || !faces_along(again.uv)) break;
+            pr = again;
+        }
         uv_out[0] = pr.uv[0];
         uv_out[1] = pr.uv[1];
         p_out = {pr.p[0], pr.p[1], pr.p[2]};
