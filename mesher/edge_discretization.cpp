@@ -170,6 +170,122 @@ std::vector<std::vector<CuspEnd>> cusp_ends(const KernelView& k, int edge_count,
     return out;
 }
 
+// A corner whose two curves bend towards each other: a lens's blunt end,
+// such as a blade's rounded tip cap. The corner is wide, but a few sizes
+// from it the face is much narrower than the corner's angle promises, and
+// the triangle at the corner (the vertex and the first node of each curve)
+// is as thin as the chords from the vertex to those nodes make it: the
+// angle at the vertex between the chords to the points of both curves at
+// the same arc length from it.
+struct ClosingEnd {
+    bool at_start = false;
+    std::vector<double> s, chord_angle_deg;  // arc length from the vertex; the angle there
+};
+// The first segment ends before that angle falls under kClosingDeg; corners
+// under kClosingCornerDeg are left alone (their own angle bounds the
+// triangle, and the quality report counts it as forced).
+constexpr double kClosingDeg = 12;
+constexpr double kClosingCornerDeg = 12;
+
+// Points of an edge by arc length from one of its ends, out to its middle
+// or just past `reach`.
+struct ArcSamples {
+    std::vector<double> s;
+    std::vector<std::array<double, 3>> p;
+    // The point at arc length `at` (linear between samples), or false beyond the samples.
+    bool at(double arc, std::array<double, 3>& out) const {
+        if (s.empty() || arc > s.back()) return false;
+        const size_t i = static_cast<size_t>(std::lower_bound(s.begin(), s.end(), arc) - s.begin());
+        if (i == 0) {
+            out = p[0];
+            return true;
+        }
+        const double f = (arc - s[i - 1]) / std::max(s[i] - s[i - 1], 1e-300);
+        for (int d = 0; d < 3; ++d) out[static_cast<size_t>(d)] = p[i - 1][static_cast<size_t>(d)] + f * (p[i][static_cast<size_t>(d)] - p[i - 1][static_cast<size_t>(d)]);
+        return true;
+    }
+};
+
+ArcSamples arc_samples(const KernelView& k, int e, bool from_start, double reach) {
+    ArcSamples out;
+    const auto ei = k.edge(e);
+    const double t0 = ei.t_range[0], t1 = ei.t_range[1];
+    double arc = 0;
+    for (int i = 0; i <= kCuspSamples; ++i) {
+        const double f = 0.5 * i / kCuspSamples;
+        capmesh_curve_eval cv{};
+        if (!CAPMESH_SUCCEEDED(k.kernel().eval_edge(k.model(), e, from_start ? t0 + f * (t1 - t0) : t1 - f * (t1 - t0), 0, &cv))) break;
+        const std::array<double, 3> q{cv.p[0], cv.p[1], cv.p[2]};
+        if (!out.p.empty())
+            arc += std::sqrt(std::pow(q[0] - out.p.back()[0], 2) + std::pow(q[1] - out.p.back()[1], 2) + std::pow(q[2] - out.p.back()[2], 2));
+        out.s.push_back(arc);
+        out.p.push_back(q);
+        if (arc > reach) break;
+    }
+    return out;
+}
+
+std::vector<std::vector<ClosingEnd>> closing_ends(const KernelView& k, int edge_count, double h) {
+    std::vector<std::vector<ClosingEnd>> out(static_cast<size_t>(edge_count));
+    const double pi = std::acos(-1.0);
+    auto end_at = [&](int e, int vertex) {  // 1: starts there, 0: ends there, -1: neither or both
+        const auto ei = k.edge(e);
+        if (ei.closed || ei.start_vertex == ei.end_vertex) return -1;  // which end is ambiguous
+        return ei.start_vertex == vertex ? 1 : ei.end_vertex == vertex ? 0 : -1;
+    };
+    for (const FaceCorner& c : face_corners(k)) {
+        if (!(c.angle_deg >= kClosingCornerDeg) || c.edge_in < 0 || c.edge_out < 0 || c.edge_in >= edge_count ||
+            c.edge_out >= edge_count || c.edge_in == c.edge_out)
+            continue;
+        const int in_end = end_at(c.edge_in, c.vertex), out_end = end_at(c.edge_out, c.vertex);
+        if (in_end < 0 || out_end < 0) continue;
+        // Out to the global size (no first segment is longer) or the edges' middles.
+        const ArcSamples a = arc_samples(k, c.edge_in, in_end == 1, h), b = arc_samples(k, c.edge_out, out_end == 1, h);
+        if (a.s.size() < 2 || b.s.size() < 2) continue;
+        ClosingEnd end;
+        const std::array<double, 3>& apex = a.p[0];
+        for (size_t i = 1; i < a.s.size(); ++i) {
+            std::array<double, 3> q{};
+            if (!b.at(a.s[i], q)) break;
+            double u[3], v[3], uu = 0, vv = 0, uv = 0;
+            for (size_t d = 0; d < 3; ++d) {
+                u[d] = a.p[i][d] - apex[d];
+                v[d] = q[d] - apex[d];
+                uu += u[d] * u[d];
+                vv += v[d] * v[d];
+                uv += u[d] * v[d];
+            }
+            if (!(uu > 0 && vv > 0)) break;
+            end.s.push_back(a.s[i]);
+            end.chord_angle_deg.push_back(std::acos(std::clamp(uv / std::sqrt(uu * vv), -1.0, 1.0)) * 180 / pi);
+        }
+        if (end.s.empty()) continue;
+        // The same chords seen from both edges.
+        end.at_start = in_end == 1;
+        out[static_cast<size_t>(c.edge_in)].push_back(end);
+        end.at_start = out_end == 1;
+        out[static_cast<size_t>(c.edge_out)].push_back(std::move(end));
+    }
+    return out;
+}
+
+// Where the first segment out of a closing corner ends: before the chord
+// angle falls under kClosingDeg, when it does so within r0 (the size at the
+// vertex); 0 when it never does, or does at once (a thin corner).
+double closing_reach(double r0, const std::vector<ClosingEnd>& ends, bool at_start) {
+    double reach = 0;
+    for (const ClosingEnd& c : ends) {
+        if (c.at_start != at_start) continue;
+        for (size_t i = 0; i < c.s.size() && c.s[i] < r0; ++i) {
+            if (c.chord_angle_deg[i] < kClosingDeg) {
+                if (i > 0) reach = reach > 0 ? std::min(reach, c.s[i - 1]) : c.s[i - 1];
+                break;
+            }
+        }
+    }
+    return reach;
+}
+
 // Sizes along an edge out of a cusp: the first segment reaches to where the
 // gap to the other curve is tan(kCuspNextDeg) of the size there (r0, the
 // size at the vertex), so that one sliver, the corner's own, is left
@@ -229,6 +345,7 @@ struct EdgeSamples {
     int segments = 1;
     bool forced = false;
     std::array<bool, 2> cusp_reach{};  // see EdgeMesh
+    std::vector<double> targets;  // n at the interior nodes, when not evenly spaced (closing corners)
 };
 
 // The edge sampled at `count` + 1 even parameters: sizes (before the
@@ -345,7 +462,8 @@ constexpr int kFewestSamples = 32;
 constexpr int kMostSamples = 200;
 
 EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, const Gradation& gradation, int e,
-                        const capmesh_edge_info& ei, const std::vector<WedgeEnd>& wedges, const std::vector<CuspEnd>& cusps) {
+                        const capmesh_edge_info& ei, const std::vector<WedgeEnd>& wedges, const std::vector<CuspEnd>& cusps,
+                        const std::vector<ClosingEnd>& closing) {
     const double ratio = sizes.options().gradation;
     RawSamples raw = raw_samples(k, sizes, gradation, e, ei, kFewestSamples);
     const double smallest = std::max(*std::min_element(raw.h.begin(), raw.h.end()), sizes.h_min());
@@ -375,6 +493,25 @@ EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, const Grada
     out.segments = std::max(1, static_cast<int>(std::lround(total)));
     if (total / out.segments > std::sqrt(2.0)) ++out.segments;
     if (out.segments > 1 && total / out.segments < 1 / std::sqrt(2.0)) --out.segments;
+    // Out of a closing corner the first node sits at the reach, and the
+    // rest of the edge is split evenly (one segment at least).
+    const std::array<double, 2> reach{closing_reach(out.h.front(), closing, true), closing_reach(out.h.back(), closing, false)};
+    if ((reach[0] > 0 || reach[1] > 0) && reach[0] + reach[1] < 0.8 * s.back() && !ei.closed) {
+        auto n_at = [&](double arc) {
+            const size_t i = static_cast<size_t>(std::lower_bound(s.begin(), s.end(), arc) - s.begin());
+            if (i == 0) return out.n.front();
+            if (i >= s.size()) return out.n.back();
+            return out.n[i - 1] + (arc - s[i - 1]) / std::max(s[i] - s[i - 1], 1e-300) * (out.n[i] - out.n[i - 1]);
+        };
+        const double n0 = reach[0] > 0 ? n_at(reach[0]) : 0, n1 = reach[1] > 0 ? n_at(s.back() - reach[1]) : total;
+        // As many segments as the sizes ask for in all: the two curves of a
+        // lens then split alike, whatever their lengths beyond the reaches.
+        const int middle = std::max(1, out.segments - (reach[0] > 0) - (reach[1] > 0));
+        if (reach[0] > 0) out.targets.push_back(n0);
+        for (int q = 1; q < middle; ++q) out.targets.push_back(n0 + (n1 - n0) * q / middle);
+        if (reach[1] > 0) out.targets.push_back(n1);
+        out.segments = static_cast<int>(out.targets.size()) + 1;
+    }
     if (ei.closed && out.segments < 3) {  // a closed edge needs a real polygon
         out.segments = 3;
         out.forced = true;
@@ -398,6 +535,7 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
     std::vector<capmesh_edge_info> infos(static_cast<size_t>(ne));
     const auto wedges = sharp_wedge_ends(k, ne, sizes.h());
     const auto cusps = cusp_ends(k, ne, sizes.h());
+    const auto closing = closing_ends(k, ne, sizes.h());
     for (int e = 0; e < ne; ++e) infos[static_cast<size_t>(e)] = k.edge(e);
     // Sampling is most of the time here, and each edge's samples depend only
     // on the edge and the gradation sources added before (read-only now).
@@ -410,7 +548,7 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
             try {
                 samples[static_cast<size_t>(e)] =
                     sample_edge(k, sizes, gradation, e, infos[static_cast<size_t>(e)], wedges[static_cast<size_t>(e)],
-                                cusps[static_cast<size_t>(e)]);
+                                cusps[static_cast<size_t>(e)], closing[static_cast<size_t>(e)]);
             } catch (...) {
                 failure[static_cast<size_t>(e)] = std::current_exception();
             }
@@ -438,6 +576,7 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
         }
         if (longest >= 0 && count < 3) {
             samples[static_cast<size_t>(longest)].segments += 3 - count;
+            samples[static_cast<size_t>(longest)].targets.clear();
             samples[static_cast<size_t>(longest)].forced = true;
         }
     }
@@ -469,7 +608,7 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
         m.size.push_back(es.h.front());
         size_t j = 1;
         for (int q = 1; q < es.segments; ++q) {
-            const double target = total * q / es.segments;
+            const double target = es.targets.empty() ? total * q / es.segments : es.targets[static_cast<size_t>(q - 1)];
             while (j < es.n.size() - 1 && es.n[j] < target) ++j;
             const double f = (target - es.n[j - 1]) / std::max(es.n[j] - es.n[j - 1], 1e-300);
             const double t = es.t[j - 1] + f * (es.t[j] - es.t[j - 1]);

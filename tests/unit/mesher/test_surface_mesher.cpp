@@ -213,6 +213,78 @@ TEST_CASE("out of a cusp the first segment reaches where the face is wide enough
     nurbs->kernel->release_model(m);
 }
 
+TEST_CASE("out of a lens's blunt end the first segment stops before the curves close in", "[smoke][mesher]") {
+    using namespace capmesh::nurbs;
+    // A blade's rounded tip cap, flattened: two cubic curves leave the blunt
+    // end (the origin) at 143 degrees, turn within 0.5 to run nearly
+    // parallel, at most 0.27 apart, and close in towards the sharp end
+    // (10, 0), both curves shorter than the size. At h = 12 the curvature
+    // spike at the blunt end asks for segments of 3 there (the turn limit's
+    // floor): the chords from the blunt end to the first nodes met at 5.5
+    // degrees; 1 out they meet at 12.
+    const KnotVector linear(1, {0, 0, 1, 1}, 2, false);
+    const KnotVector cubic(3, {0, 0, 0, 0, 1, 1, 1, 1}, 4, false);
+    const NurbsSurface plane(linear, linear, {Vec3{{0, -1, 0}}, Vec3{{0, 1, 0}}, Vec3{{10, -1, 0}}, Vec3{{10, 1, 0}}});
+    auto uv = [](double x, double y) { return Vec2{{x / 10, (y + 1) / 2}}; };
+    const Vec3 blunt{{0, 0, 0}}, sharp{{10, 0, 0}};
+    ModelBuilder builder;
+    const int lower = builder.edge(Curve3(cubic, {blunt, Vec3{{0.05, -0.15, 0}}, Vec3{{3, -0.2, 0}}, sharp}), "lower");
+    const int upper = builder.edge(Curve3(cubic, {sharp, Vec3{{3, 0.2, 0}}, Vec3{{0.05, 0.15, 0}}, blunt}), "upper");
+    builder.face(plane, 1,
+                 {{{lower, 1, Curve2(cubic, {uv(0, 0), uv(0.05, -0.15), uv(3, -0.2), uv(10, 0)})},
+                   {upper, 1, Curve2(cubic, {uv(10, 0), uv(3, 0.2), uv(0.05, 0.15), uv(0, 0)})}}},
+                 "cap");
+    const std::string text = write_model(builder.finish()).dump();
+    host::HostServices services;
+    host::PluginRegistry registry(services.table());
+    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
+    const auto* nurbs = registry.find("nurbs", CAPMESH_PLUGIN_KERNEL);
+    REQUIRE(nurbs);
+    capmesh_model* m = nullptr;
+    REQUIRE(nurbs->kernel->load_memory(text.data(), text.size(), "cap", nullptr, &m) == CAPMESH_OK);
+    {
+        const KernelView k(*nurbs->kernel, m);
+        MeshOptions o;
+        o.sizes.h = 12;
+        o.slide_edge_nodes = false;  // the edges as discretized
+        const SurfaceMesh mesh = mesh_surface(k, o);
+        REQUIRE(mesh.faces.size() == 1);
+        REQUIRE(mesh.faces[0].ok);
+        // On both curves the node nearest the blunt end is where the chords
+        // still meet at 12 degrees or more, the same distance out on both.
+        std::vector<double> nearest;
+        for (int e : {lower, upper}) {
+            double d_min = 1e300;
+            for (size_t s = 0; s < mesh.segments.size(); ++s) {
+                if (mesh.segment_edge[s] != e) continue;
+                for (int n : mesh.segments[s]) {
+                    const double d = norm(mesh.nodes.p[static_cast<size_t>(n)]);
+                    if (d > 1e-12) d_min = std::min(d_min, d);
+                }
+            }
+            nearest.push_back(d_min);
+            CHECK(d_min > 0.6);
+            CHECK(d_min < 1.3);
+        }
+        CHECK(std::abs(nearest[0] - nearest[1]) < 0.05);
+        // The blunt end's triangles keep every angle over 10 degrees.
+        int at_blunt = 0;
+        for (const auto& t : mesh.triangles) {
+            P3 p[3];
+            bool blunt_corner = false;
+            for (int i = 0; i < 3; ++i) {
+                p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
+                blunt_corner = blunt_corner || norm(p[i]) < 1e-12;
+            }
+            if (!blunt_corner) continue;
+            ++at_blunt;
+            CHECK(min_angle_deg(p[0], p[1], p[2]) > 10);
+        }
+        CHECK(at_blunt >= 1);
+    }
+    nurbs->kernel->release_model(m);
+}
+
 TEST_CASE("a lens between two curves sharing both ends is meshed at its width, not at the size", "[smoke][mesher]") {
     using namespace capmesh::nurbs;
     // A wing section's half: a straight chord 10 long and a parabolic arc
