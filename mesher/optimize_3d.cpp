@@ -140,6 +140,10 @@ constexpr double kAngleSumAllowance = 0.01, kAngleWorstAllowance = 0.03, kAngleG
 constexpr double kNeedleDeg = 15;
 // Below this gamma, a triangle's free vertices are moved to even it.
 constexpr double kGammaTarget = 0.9;
+// The smallest angle a quality mesh keeps, and the passes a face holding a
+// triangle under it gets beyond the ones asked for.
+constexpr double kSliverDeg = 10;
+constexpr int kSliverPasses = 2;
 
 // A move by a 3D vector w tangent at uv, landed on the surface: where the
 // surface is regular, w maps to uv through the first fundamental form and
@@ -450,7 +454,17 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
     OptimizeStats stats;
     TriMesh& t = m.uv;
     CornerNormals corners(static_cast<size_t>(t.vertex_count()));
-    for (int pass = 0; pass < passes; ++pass) {
+    // A face still holding a sliver after its passes gets up to
+    // kSliverPasses more: a blade skin's triangle at a tip cap's sharp end
+    // opened from 9.9 to 11 degrees in two more, where running six passes
+    // everywhere cost a tenth more time for the same mean gamma.
+    auto has_sliver = [&] {
+        for (int s = 0; s < t.triangle_slots(); ++s)
+            if (t.alive(s) && min_angle_deg(at(m, t.tri(s).v[0]), at(m, t.tri(s).v[1]), at(m, t.tri(s).v[2])) < kSliverDeg)
+                return true;
+        return false;
+    };
+    for (int pass = 0; pass < passes || (pass < passes + kSliverPasses && has_sliver()); ++pass) {
         int changed = 0;
         // Swaps: improve the worse of the two triangles sharing an edge.
         for (int s = 0; s < t.triangle_slots(); ++s) {

@@ -19,10 +19,7 @@ namespace capmesh::mesher {
 struct MeshOptions {
     SizeOptions sizes;
     int threads = 1;
-    // Swap and smoothing passes per face (each stops early once nothing
-    // changes). Four left a blade skin's triangle at a tip cap's sharp end
-    // at 9.9 degrees; the fifth and sixth open it to 11.
-    int optimize_passes = 6;
+    int optimize_passes = 4;
     bool slide_edge_nodes = true;  // after the faces: edge nodes slide along their edges (edge_node_sliding.h)
     bool advancing_front = true;  // false: the refined initial mesh, optimized
     FrontOrder front_order = FrontOrder::layers;
