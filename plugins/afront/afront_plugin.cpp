@@ -33,7 +33,7 @@ const char* const kSchema = R"({
     "chordal_tolerance": {"type": "number", "minimum": 0},
     "max_angle_deg": {"type": "number", "minimum": 0, "maximum": 180},
     "gradation": {"type": "number", "minimum": 1, "default": 1.2, "description": "sizes grow by at most (ratio - 1) per unit length away from small features and refined places; 1 turns grading off"},
-    "optimize_passes": {"type": "integer", "minimum": 0, "maximum": 50},
+    "optimize_passes": {"type": "integer", "minimum": 0, "maximum": 50, "default": 4, "description": "swap and smoothing passes per face, each stopping early once nothing changes; a face still holding a triangle under 10 degrees gets two more; 0 turns the optimization off"},
     "slide_edge_nodes": {"type": "boolean", "default": true, "description": "once every face is meshed, slide the nodes inside model edges along them where that raises the gamma of the triangles on both sides, and smooth the face nodes beside them again"},
     "size_boxes": {"type": "array", "description": "sizes inside axis-aligned boxes",
                    "items": {"type": "object", "additionalProperties": false, "required": ["min", "max", "size"],
