@@ -464,7 +464,7 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
                 return true;
         return false;
     };
-    for (int pass = 0; pass < passes || (pass < passes + kSliverPasses && has_sliver()); ++pass) {
+    for (int pass = 0; pass < passes || (passes > 0 && pass < passes + kSliverPasses && has_sliver()); ++pass) {
         int changed = 0;
         // Swaps: improve the worse of the two triangles sharing an edge.
         for (int s = 0; s < t.triangle_slots(); ++s) {
