@@ -40,7 +40,7 @@ target_include_directories(capmesh_host PUBLIC
 target_compile_definitions(capmesh_host PRIVATE
   CAPMESH_PLUGIN_DIR_FROM_BIN="${CAPMESH_PLUGIN_DIR_FROM_BIN}")
 target_link_libraries(capmesh_host
-  PUBLIC capmesh_api capmesh_mesher spdlog::spdlog nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+  PUBLIC capmesh_api capmesh_geom spdlog::spdlog nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
   PRIVATE ZLIB::ZLIB
   PRIVATE capmesh_warnings)
 

@@ -4,7 +4,7 @@
 // deviation seen and where it occurred.
 #pragma once
 
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 
 #include <string>
 #include <vector>

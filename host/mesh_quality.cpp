@@ -1,8 +1,8 @@
 #include "mesh_quality.h"
 
-#include "corner_angles.h"
-#include "kernel_view.h"
-#include "quality.h"
+#include "geom/corner_angles.h"
+#include "geom/kernel_view.h"
+#include "geom/quality.h"
 
 #include <algorithm>
 #include <atomic>
@@ -14,7 +14,7 @@
 
 namespace capmesh::host {
 
-using mesher::P3;
+using geom::P3;
 
 namespace {
 
@@ -25,10 +25,10 @@ P3 point(const MeshData& m, int64_t n) {
 
 // The angle at corner c of a triangle.
 double angle_at(const P3& o, const P3& x, const P3& y) {
-    const P3 u = mesher::sub(x, o), v = mesher::sub(y, o);
-    const double nu = mesher::norm(u), nv = mesher::norm(v);
+    const P3 u = geom::sub(x, o), v = geom::sub(y, o);
+    const double nu = geom::norm(u), nv = geom::norm(v);
     if (!(nu > 0 && nv > 0)) return 0;
-    return std::acos(std::clamp(mesher::dot(u, v) / (nu * nv), -1.0, 1.0)) * 180 / M_PI;
+    return std::acos(std::clamp(geom::dot(u, v) / (nu * nv), -1.0, 1.0)) * 180 / M_PI;
 }
 
 
@@ -56,7 +56,7 @@ bool triangle_inverted(const MeshData& m, const capmesh_kernel& K, const capmesh
         const auto& n = m.nodes[static_cast<size_t>(t.nodes[k])];
         if (n.dim == CAPMESH_FACE && n.entity == t.face) seed = n.param;
     }
-    const P3 n = mesher::cross(mesher::sub(b, a), mesher::sub(c, a));
+    const P3 n = geom::cross(geom::sub(b, a), geom::sub(c, a));
     // Against the normal at the projection from `from` (null: the kernel's
     // own search for the closest point); not inverted when there is none.
     auto against = [&](const double* from, bool& known) {
@@ -120,9 +120,9 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
     // edges (the skins of a wing at its tip), one of them must split its
     // corner, or both would join the same two nodes and pinch the mesh: half
     // the corner is then the best.
-    const auto corners = mesher::face_corners(capmesh::KernelView(K, model));
+    const auto corners = geom::face_corners(capmesh::KernelView(K, model));
     std::map<std::array<int, 3>, int> faces_at;  // (vertex, edges) -> faces
-    auto corner_key = [](const mesher::FaceCorner& c) {
+    auto corner_key = [](const geom::FaceCorner& c) {
         return std::array<int, 3>{c.vertex, std::min(c.edge_in, c.edge_out), std::max(c.edge_in, c.edge_out)};
     };
     for (const auto& c : corners) ++faces_at[corner_key(c)];
@@ -168,7 +168,7 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
     for (size_t ti = 0; ti < m.triangles.size(); ++ti) {
         const auto& t = m.triangles[ti];
         const P3 p[3] = {point(m, t.nodes[0]), point(m, t.nodes[1]), point(m, t.nodes[2])};
-        const double g = mesher::gamma_quality(p[0], p[1], p[2]);
+        const double g = geom::gamma_quality(p[0], p[1], p[2]);
         QualityStats& f = q.faces[t.face];
         ++f.triangles;
         const bool inv = inverted[ti] != 0;
@@ -259,7 +259,7 @@ MeshQuality measure(const MeshData& m, const capmesh_kernel& K, const capmesh_mo
         q.cracks += n == 1 && !free_segments.count(edge) && !beside_missing_face;
         q.nonmanifold_edges += n > 2;
         q.orientation_conflicts += n == 2 && (u.forward == 2 || u.backward == 2);
-        const double length = mesher::norm(mesher::sub(point(m, edge.first), point(m, edge.second)));
+        const double length = geom::norm(geom::sub(point(m, edge.first), point(m, edge.second)));
         const double target = q.band_from_size_field
                                   ? 0.5 * (m.node_size[static_cast<size_t>(edge.first)] + m.node_size[static_cast<size_t>(edge.second)])
                                   : h;

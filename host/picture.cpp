@@ -1,6 +1,6 @@
 #include "picture.h"
 
-#include "quality.h"
+#include "geom/quality.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +16,7 @@ namespace capmesh::host {
 
 namespace {
 
-using mesher::P3;
+using geom::P3;
 
 struct Rgb {
     double r, g, b;
@@ -52,14 +52,14 @@ View project(const MeshData& m, const Picture& pic, double margin) {
     dir[b] = std::sin(t2);
     P3 helper{0, 0, 0};
     helper[b] = 1;
-    right = mesher::cross(helper, dir);
-    right = {right[0] / mesher::norm(right), right[1] / mesher::norm(right), right[2] / mesher::norm(right)};
-    up = mesher::cross(dir, right);
+    right = geom::cross(helper, dir);
+    right = {right[0] / geom::norm(right), right[1] / geom::norm(right), right[2] / geom::norm(right)};
+    up = geom::cross(dir, right);
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
     std::vector<P3> raw;
     for (const auto& n : m.nodes) {
         const P3 p{n.p[0], n.p[1], n.p[2]};
-        raw.push_back({mesher::dot(p, right), mesher::dot(p, up), mesher::dot(p, dir)});
+        raw.push_back({geom::dot(p, right), geom::dot(p, up), geom::dot(p, dir)});
         x0 = std::min(x0, raw.back()[0]), x1 = std::max(x1, raw.back()[0]);
         y0 = std::min(y0, raw.back()[1]), y1 = std::max(y1, raw.back()[1]);
     }
@@ -71,10 +71,10 @@ View project(const MeshData& m, const Picture& pic, double margin) {
         const P3 p0{m.nodes[static_cast<size_t>(t.nodes[0])].p[0], m.nodes[static_cast<size_t>(t.nodes[0])].p[1], m.nodes[static_cast<size_t>(t.nodes[0])].p[2]};
         const P3 p1{m.nodes[static_cast<size_t>(t.nodes[1])].p[0], m.nodes[static_cast<size_t>(t.nodes[1])].p[1], m.nodes[static_cast<size_t>(t.nodes[1])].p[2]};
         const P3 p2{m.nodes[static_cast<size_t>(t.nodes[2])].p[0], m.nodes[static_cast<size_t>(t.nodes[2])].p[1], m.nodes[static_cast<size_t>(t.nodes[2])].p[2]};
-        const P3 n = mesher::cross(mesher::sub(p1, p0), mesher::sub(p2, p0));
-        const double len = mesher::norm(n);
-        v.facing.push_back(len > 0 ? std::abs(mesher::dot(n, dir)) / len : 0);
-        v.gamma.push_back(mesher::gamma_quality(p0, p1, p2));
+        const P3 n = geom::cross(geom::sub(p1, p0), geom::sub(p2, p0));
+        const double len = geom::norm(n);
+        v.facing.push_back(len > 0 ? std::abs(geom::dot(n, dir)) / len : 0);
+        v.gamma.push_back(geom::gamma_quality(p0, p1, p2));
     }
     return v;
 }

@@ -4,7 +4,7 @@
 #include "exit_codes.h"
 #include "isolated_run.h"
 #include "json_schema_check.h"
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 #include "mesh_data.h"
 #include "mesh_quality.h"
 #include "model_loader.h"

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "host_services.h"
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 #include "plugin_registry.h"
 #include "writers/mesh_formats.h"
 

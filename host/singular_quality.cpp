@@ -1,6 +1,6 @@
 #include "singular_quality.h"
 
-#include "quality.h"
+#include "geom/quality.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 namespace capmesh::host {
 
-using mesher::P3;
+using geom::P3;
 
 NearSingularity measure_near(const MeshData& m, const std::vector<char>& inverted, const P3& point, double h,
                              double radius) {
@@ -25,7 +25,7 @@ NearSingularity measure_near(const MeshData& m, const std::vector<char>& inverte
         double nearest = std::numeric_limits<double>::infinity();
         double local = h;
         for (size_t n = 0; n < m.nodes.size(); ++n) {
-            const double d = mesher::norm(mesher::sub(at(static_cast<int64_t>(n)), point));
+            const double d = geom::norm(geom::sub(at(static_cast<int64_t>(n)), point));
             if (d < nearest) nearest = d, local = m.node_size[n];
         }
         if (local > 0) radius *= local / h;
@@ -37,12 +37,12 @@ NearSingularity measure_near(const MeshData& m, const std::vector<char>& inverte
     for (size_t ti = 0; ti < m.triangles.size(); ++ti) {
         const auto& t = m.triangles[ti];
         const P3 p[3] = {at(t.nodes[0]), at(t.nodes[1]), at(t.nodes[2])};
-        if (std::none_of(p, p + 3, [&](const P3& q) { return mesher::norm(mesher::sub(q, point)) <= radius; })) continue;
+        if (std::none_of(p, p + 3, [&](const P3& q) { return geom::norm(geom::sub(q, point)) <= radius; })) continue;
         ++out.triangles;
-        const double g = mesher::gamma_quality(p[0], p[1], p[2]);
+        const double g = geom::gamma_quality(p[0], p[1], p[2]);
         gamma_sum += g;
         out.gamma_min = std::min(out.gamma_min, g);
-        out.min_angle_deg = std::min(out.min_angle_deg, mesher::min_angle_deg(p[0], p[1], p[2]));
+        out.min_angle_deg = std::min(out.min_angle_deg, geom::min_angle_deg(p[0], p[1], p[2]));
         out.inverted += ti < inverted.size() && inverted[ti] != 0;
         nodes.insert(t.nodes, t.nodes + 3);
     }
@@ -59,7 +59,7 @@ NearSingularity measure_near(const MeshData& m, const std::vector<char>& inverte
     double closest = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < list.size(); ++i)
         for (size_t j = i + 1; j < list.size(); ++j) {
-            const double d = mesher::norm(mesher::sub(at(list[i]), at(list[j])));
+            const double d = geom::norm(geom::sub(at(list[i]), at(list[j])));
             const double local = sized ? 0.5 * (m.node_size[static_cast<size_t>(list[i])] + m.node_size[static_cast<size_t>(list[j])]) : h;
             closest = std::min(closest, d / local);
             out.close_pairs += d < 0.25 * local;

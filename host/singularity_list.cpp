@@ -1,6 +1,6 @@
 #include "singularity_list.h"
 
-#include "singularity_detection.h"
+#include "geom/singularity_detection.h"
 
 namespace capmesh::host {
 
@@ -8,7 +8,7 @@ nlohmann::json singularities_json(const capmesh::KernelView& k) {
     const bool reported = k.singularities() != nullptr;
     nlohmann::json list = nlohmann::json::array();
     for (int f = 0; f < k.count(CAPMESH_FACE); ++f)
-        for (const auto& s : reported ? k.face_singularities(f) : mesher::detect_singularities(k, f)) {
+        for (const auto& s : reported ? k.face_singularities(f) : geom::detect_singularities(k, f)) {
             nlohmann::json item = {{"face", f},
                                    {"kind", capmesh::singularity_kind_name(s.kind)},
                                    {"uv", {s.uv[0], s.uv[1]}},

@@ -3,7 +3,7 @@
 // kernel's report when it has the extension, numerical detection otherwise.
 #pragma once
 
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 
 #include <nlohmann/json.hpp>
 

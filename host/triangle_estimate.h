@@ -4,7 +4,7 @@
 // triangles per job is checked against this before any work starts.
 #pragma once
 
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,6 @@
 # The advancing-front surface mesher: a C++ library over the kernel C ABI,
 # with no plugin ABI inside (plugins/afront wraps it).
 add_library(capmesh_mesher STATIC
-  kernel_view.cpp
   check.cpp
   predicates.cpp
   tri_mesh.cpp
@@ -11,8 +10,6 @@ add_library(capmesh_mesher STATIC
   size_field.cpp
   gradation.cpp
   feature_size.cpp
-  corner_angles.cpp
-  singularity_detection.cpp
   edge_discretization.cpp
   face_boundary.cpp
   initial_mesh.cpp
@@ -25,4 +22,4 @@ add_library(capmesh_mesher STATIC
   surface_mesher.cpp)
 target_include_directories(capmesh_mesher PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-target_link_libraries(capmesh_mesher PUBLIC capmesh_api PRIVATE Eigen3::Eigen capmesh_warnings)
+target_link_libraries(capmesh_mesher PUBLIC capmesh_api capmesh_geom PRIVATE Eigen3::Eigen capmesh_warnings)

@@ -1,6 +1,6 @@
 #include "edge_discretization.h"
 
-#include "corner_angles.h"
+#include "geom/corner_angles.h"
 
 #include <algorithm>
 #include <array>

@@ -7,13 +7,15 @@
 #pragma once
 
 #include "gradation.h"
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 #include "size_field.h"
 
 #include <array>
 #include <vector>
 
 namespace capmesh::mesher {
+
+using namespace geom;  // the shared geometry vocabulary (P3, quality, kernel view)
 
 // The mesh of the whole model's nodes: one table, shared by all faces.
 struct NodeTable {

@@ -1,6 +1,6 @@
 #include "edge_node_sliding.h"
 
-#include "quality.h"
+#include "geom/quality.h"
 
 #include <algorithm>
 #include <array>

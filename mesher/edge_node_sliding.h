@@ -22,12 +22,14 @@
 #pragma once
 
 #include "edge_discretization.h"
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 #include "surface_mesher.h"
 
 #include <vector>
 
 namespace capmesh::mesher {
+
+using namespace geom;  // the shared geometry vocabulary (P3, quality, kernel view)
 
 // Moves edge nodes of `mesh` (positions, params and uv (t, 0)) and the
 // matching entries of `edges`, and face nodes (positions and uv); returns

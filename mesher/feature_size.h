@@ -8,10 +8,12 @@
 #pragma once
 
 #include "gradation.h"
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 #include "size_field.h"
 
 namespace capmesh::mesher {
+
+using namespace geom;  // the shared geometry vocabulary (P3, quality, kernel view)
 
 struct FeatureSizeStats {
     int sources = 0;        // size sources added

@@ -8,7 +8,7 @@
 #include "constrained_triangulation.h"
 #include "optimize_3d.h"
 #include "predicates.h"
-#include "quality.h"
+#include "geom/quality.h"
 #include "surface_eval.h"
 #include "vector_growth.h"
 

@@ -1,7 +1,7 @@
 #include "optimize_3d.h"
 
 #include "predicates.h"
-#include "quality.h"
+#include "geom/quality.h"
 
 #include <algorithm>
 #include <cmath>

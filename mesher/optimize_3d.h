@@ -9,12 +9,14 @@
 #pragma once
 
 #include "initial_mesh.h"
-#include "kernel_view.h"
-#include "quality.h"
+#include "geom/kernel_view.h"
+#include "geom/quality.h"
 
 #include <vector>
 
 namespace capmesh::mesher {
+
+using namespace geom;  // the shared geometry vocabulary (P3, quality, kernel view)
 
 struct OptimizeStats {
     int swaps = 0, moves = 0;

@@ -1,6 +1,6 @@
 #include "shared_chords.h"
 
-#include "quality.h"
+#include "geom/quality.h"
 
 #include <algorithm>
 #include <map>

@@ -17,14 +17,16 @@
 // stripes matches them.
 #pragma once
 
-#include "kernel_view.h"
-#include "quality.h"
+#include "geom/kernel_view.h"
+#include "geom/quality.h"
 
 #include <functional>
 #include <optional>
 #include <vector>
 
 namespace capmesh::mesher {
+
+using namespace geom;  // the shared geometry vocabulary (P3, quality, kernel view)
 
 struct LayerPoint {
     double uv[2] = {0, 0};

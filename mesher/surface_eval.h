@@ -3,13 +3,15 @@
 // faces still meshed) instead of meshing on zeroed positions.
 #pragma once
 
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 
 #include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace capmesh::mesher {
+
+using namespace geom;  // the shared geometry vocabulary (P3, quality, kernel view)
 
 struct KernelFailure : std::runtime_error {
     using std::runtime_error::runtime_error;

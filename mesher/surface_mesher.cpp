@@ -7,7 +7,7 @@
 #include "initial_mesh.h"
 #include "mesh_checker.h"
 #include "optimize_3d.h"
-#include "quality.h"
+#include "geom/quality.h"
 #include "shared_chords.h"
 
 #include <algorithm>

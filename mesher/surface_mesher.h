@@ -6,7 +6,7 @@
 
 #include "advancing_front.h"
 #include "edge_discretization.h"
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 #include "size_field.h"
 
 #include <array>
@@ -15,6 +15,8 @@
 #include <vector>
 
 namespace capmesh::mesher {
+
+using namespace geom;  // the shared geometry vocabulary (P3, quality, kernel view)
 
 struct MeshOptions {
     SizeOptions sizes;

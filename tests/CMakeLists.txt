@@ -68,10 +68,10 @@ add_executable(capmesh_tests
   unit/nurbs/test_model_io.cpp
   unit/nurbs/test_nurbs_plugin.cpp
   unit/mesher/test_predicates.cpp
-  unit/mesher/test_quality.cpp
+  unit/geom/test_quality.cpp
   unit/mesher/test_tri_mesh.cpp
   unit/mesher/test_initial_meshes.cpp
-  unit/mesher/test_singularity_detection.cpp
+  unit/geom/test_singularity_detection.cpp
   unit/mesher/test_layer_stopping.cpp
   unit/mesher/test_size_field.cpp
   unit/mesher/test_surface_mesher.cpp

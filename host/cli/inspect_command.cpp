@@ -2,7 +2,7 @@
 
 #include "singularity_list.h"
 
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 
 #include <nlohmann/json.hpp>
 

@@ -2,11 +2,11 @@
 
 #include "atomic_file.h"
 #include "exit_codes.h"
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 #include "mesh_data.h"
 #include "model_loader.h"
 #include "picture.h"
-#include "quality.h"
+#include "geom/quality.h"
 
 #include <nlohmann/json.hpp>
 
@@ -110,12 +110,12 @@ int run_picture_uv(const PluginRegistry& registry, const PictureUvOptions& o, co
             uv[static_cast<size_t>(2 * c + 1)] = p[1];
         }
         tris.push_back(uv);
-        mesher::P3 q[3];
+        geom::P3 q[3];
         for (int c = 0; c < 3; ++c) {
             const auto& x = data.nodes[static_cast<size_t>(t.nodes[c])].p;
             q[c] = {x[0], x[1], x[2]};
         }
-        gammas.push_back(mesher::gamma_quality(q[0], q[1], q[2]));
+        gammas.push_back(geom::gamma_quality(q[0], q[1], q[2]));
     }
     const std::string title = o.model + ", face " + std::to_string(o.face) + ": " + std::to_string(tris.size()) +
                               " triangles in the parametric plane";

@@ -1,7 +1,7 @@
 #include "stl_obj_writers.h"
 
 #include "binary_text.h"
-#include "quality.h"
+#include "geom/quality.h"
 
 #include <bit>
 #include <map>
@@ -12,7 +12,7 @@ static_assert(std::endian::native == std::endian::little, "binary STL is little-
 
 namespace {
 
-mesher::P3 point(const MeshData& m, int64_t n) {
+geom::P3 point(const MeshData& m, int64_t n) {
     const auto& p = m.nodes[static_cast<size_t>(n)].p;
     return {p[0], p[1], p[2]};
 }
@@ -33,9 +33,9 @@ std::string write_stl(const MeshOutput& o, bool binary) {
         w.line("solid capmesh");
     }
     for (const auto& t : m.triangles) {
-        const mesher::P3 a = point(m, t.nodes[0]), b = point(m, t.nodes[1]), c = point(m, t.nodes[2]);
-        mesher::P3 n = mesher::cross(mesher::sub(b, a), mesher::sub(c, a));
-        const double len = mesher::norm(n);
+        const geom::P3 a = point(m, t.nodes[0]), b = point(m, t.nodes[1]), c = point(m, t.nodes[2]);
+        geom::P3 n = geom::cross(geom::sub(b, a), geom::sub(c, a));
+        const double len = geom::norm(n);
         if (len > 0)
             for (double& x : n) x /= len;
         if (binary) {

@@ -1,7 +1,7 @@
 #include "vtu_writer.h"
 
 #include "binary_text.h"
-#include "quality.h"
+#include "geom/quality.h"
 
 namespace capmesh::host {
 
@@ -33,12 +33,12 @@ std::string write_vtu(const MeshOutput& o) {
     w.line("<CellData Scalars=\"quality\">");
     w.line("<DataArray type=\"Float64\" Name=\"quality\" format=\"ascii\">");
     for (const auto& t : m.triangles) {
-        mesher::P3 p[3];
+        geom::P3 p[3];
         for (int c = 0; c < 3; ++c) {
             const auto& n = m.nodes[static_cast<size_t>(t.nodes[c])].p;
             p[c] = {n[0], n[1], n[2]};
         }
-        w.f64(mesher::gamma_quality(p[0], p[1], p[2])).end();
+        w.f64(geom::gamma_quality(p[0], p[1], p[2])).end();
     }
     w.line("</DataArray>");
     w.line("<DataArray type=\"Int32\" Name=\"face\" format=\"ascii\">");

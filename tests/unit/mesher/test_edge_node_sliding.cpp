@@ -1,7 +1,7 @@
 #include "host_services.h"
 #include "model_loader.h"
 #include "plugin_registry.h"
-#include "quality.h"
+#include "geom/quality.h"
 #include "surface_mesher.h"
 
 #include <catch2/catch.hpp>
@@ -12,6 +12,7 @@
 
 using namespace capmesh;
 using namespace capmesh::mesher;
+using namespace capmesh::geom;
 namespace fs = std::filesystem;
 
 namespace {

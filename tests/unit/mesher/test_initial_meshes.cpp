@@ -18,6 +18,7 @@
 
 using namespace capmesh;
 using namespace capmesh::mesher;
+using namespace capmesh::geom;
 namespace fs = std::filesystem;
 
 namespace {

@@ -8,6 +8,7 @@
 #include <vector>
 
 using namespace capmesh::mesher;
+using namespace capmesh::geom;
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include "optimize_3d.h"
 #include "predicates.h"
 #include "plugin_registry.h"
-#include "quality.h"
+#include "geom/quality.h"
 
 #include <catch2/catch.hpp>
 
@@ -19,6 +19,7 @@
 
 using namespace capmesh;
 using namespace capmesh::mesher;
+using namespace capmesh::geom;
 namespace fs = std::filesystem;
 
 namespace {

@@ -1,10 +1,10 @@
 #include "host_services.h"
 #include "model_loader.h"
 #include "plugin_registry.h"
-#include "corner_angles.h"
+#include "geom/corner_angles.h"
 #include "model_builder.h"
 #include "model_io.h"
-#include "quality.h"
+#include "geom/quality.h"
 #include "surface_mesher.h"
 
 #include <catch2/catch.hpp>
@@ -19,6 +19,7 @@
 
 using namespace capmesh;
 using namespace capmesh::mesher;
+using namespace capmesh::geom;
 namespace fs = std::filesystem;
 
 TEST_CASE("the mesh does not depend on the number of threads", "[smoke][mesher][threads]") {

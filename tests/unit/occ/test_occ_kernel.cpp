@@ -1,6 +1,6 @@
 // The OpenCASCADE kernel through its C ABI, as the host loads it.
 #include "host_services.h"
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 #include "model_loader.h"
 #include "plugin_registry.h"
 

@@ -1,11 +1,11 @@
-#include "corner_angles.h"
+#include "geom/corner_angles.h"
 
-#include "quality.h"
+#include "geom/quality.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace capmesh::mesher {
+namespace capmesh::geom {
 
 namespace {
 
@@ -100,4 +100,4 @@ std::vector<FaceCorner> face_corners(const KernelView& k) {
     return out;
 }
 
-}  // namespace capmesh::mesher
+}  // namespace capmesh::geom

@@ -5,11 +5,11 @@
 // from one the geometry forces.
 #pragma once
 
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 
 #include <vector>
 
-namespace capmesh::mesher {
+namespace capmesh::geom {
 
 struct FaceCorner {
     int face = -1;
@@ -25,4 +25,4 @@ struct FaceCorner {
 // angle is the one between the two edge curves, taken as convex.
 std::vector<FaceCorner> face_corners(const KernelView& k);
 
-}  // namespace capmesh::mesher
+}  // namespace capmesh::geom

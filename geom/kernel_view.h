@@ -99,3 +99,7 @@ const char* singularity_kind_name(capmesh_singularity_kind k);
 const char* side_name(int32_t side);
 
 }  // namespace capmesh
+
+namespace capmesh::geom {
+using capmesh::KernelView;
+}  // namespace capmesh::geom

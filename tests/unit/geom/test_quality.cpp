@@ -1,5 +1,5 @@
 // Triangle quality measures: gamma and the smallest angle.
-#include "quality.h"
+#include "geom/quality.h"
 
 #include <catch2/catch.hpp>
 
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-using namespace capmesh::mesher;
+using namespace capmesh::geom;
 
 TEST_CASE("gamma and the smallest angle on known triangles", "[smoke][mesher]") {
     const P3 o{0, 0, 0}, x{1, 0, 0}, y{0, 1, 0};

@@ -7,13 +7,13 @@
 // that report singularities (the NURBS kernel) can be compared with this.
 #pragma once
 
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 
 #include <vector>
 
-namespace capmesh::mesher {
+namespace capmesh::geom {
 
 // Same fields as capmesh_singularity (api/capmesh/ext/singularities.h).
 std::vector<capmesh_singularity> detect_singularities(const KernelView& k, int face);
 
-}  // namespace capmesh::mesher
+}  // namespace capmesh::geom

@@ -1,11 +1,11 @@
-#include "singularity_detection.h"
+#include "geom/singularity_detection.h"
 
-#include "quality.h"
+#include "geom/quality.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace capmesh::mesher {
+namespace capmesh::geom {
 
 namespace {
 
@@ -149,4 +149,4 @@ std::vector<capmesh_singularity> detect_singularities(const KernelView& k, int f
     return out;
 }
 
-}  // namespace capmesh::mesher
+}  // namespace capmesh::geom

@@ -4,7 +4,7 @@
 #include "host_services.h"
 #include "model_loader.h"
 #include "plugin_registry.h"
-#include "singularity_detection.h"
+#include "geom/singularity_detection.h"
 
 #include <catch2/catch.hpp>
 
@@ -13,7 +13,7 @@
 #include <filesystem>
 
 using namespace capmesh;
-using namespace capmesh::mesher;
+using namespace capmesh::geom;
 namespace fs = std::filesystem;
 
 namespace {

@@ -5,7 +5,7 @@
 #include <array>
 #include <cmath>
 
-namespace capmesh::mesher {
+namespace capmesh::geom {
 
 using P3 = std::array<double, 3>;
 
@@ -40,4 +40,4 @@ inline double min_angle_deg(const P3& p, const P3& q, const P3& r) {
     return std::atan2(norm(cross(u, v)), dot(u, v)) * 180 / M_PI;
 }
 
-}  // namespace capmesh::mesher
+}  // namespace capmesh::geom

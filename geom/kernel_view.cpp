@@ -1,4 +1,4 @@
-#include "kernel_view.h"
+#include "geom/kernel_view.h"
 
 namespace capmesh {
 

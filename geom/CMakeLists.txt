@@ -1,0 +1,9 @@
+# The geometry library shared by the host, the mesher and the benchmark: the
+# C++ view of the kernel ABI, triangle quality, corner angles, singularity
+# detection and the checks a mesh is judged by. It knows no mesher.
+add_library(capmesh_geom STATIC
+  kernel_view.cpp
+  corner_angles.cpp
+  singularity_detection.cpp)
+target_include_directories(capmesh_geom PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(capmesh_geom PUBLIC capmesh_api PRIVATE capmesh_warnings)
