@@ -4,6 +4,14 @@
 add_library(capmesh_geom STATIC
   kernel_view.cpp
   corner_angles.cpp
-  singularity_detection.cpp)
+  singularity_detection.cpp
+  surface_facing.cpp
+  model_edges.cpp
+  face_area.cpp
+  self_intersections.cpp
+  mesh_judge.cpp)
 target_include_directories(capmesh_geom PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(capmesh_geom PUBLIC capmesh_api PRIVATE capmesh_warnings)
+# CGAL (header-only, with GMP for its exact predicates) for the crossing test.
+find_package(CGAL REQUIRED)
+find_package(Threads REQUIRED)
+target_link_libraries(capmesh_geom PUBLIC capmesh_api PRIVATE CGAL::CGAL Threads::Threads capmesh_warnings)

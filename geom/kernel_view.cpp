@@ -1,6 +1,13 @@
 #include "geom/kernel_view.h"
 
+#include <cmath>
+
 namespace capmesh {
+
+double KernelView::diagonal() const {
+    const auto i = info();
+    return std::sqrt(std::pow(i.bbox[3] - i.bbox[0], 2) + std::pow(i.bbox[4] - i.bbox[1], 2) + std::pow(i.bbox[5] - i.bbox[2], 2));
+}
 
 const char* geometry_type_name(capmesh_geometry_type t) {
     static const char* names[] = {"other",      "plane",     "cylinder", "cone",   "sphere", "torus",   "bspline",

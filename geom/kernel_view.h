@@ -62,6 +62,8 @@ public:
         k_.model_info(m_, &info);
         return info;
     }
+    // The length of the model's bounding-box diagonal.
+    double diagonal() const;
     std::string name(capmesh_kind kind, int32_t index) const {
         if (!k_.entity_name) return {};
         char buffer[256] = "";
