@@ -158,7 +158,10 @@ Job load_job_text(const std::string& text, const std::string& path, const Plugin
     if (!plugin_schema.is_discarded())
         if (auto e = check_against_schema(r.parameters, plugin_schema, "/mesher/parameters"))
             fail(path, e->pointer, e->message + " (as " + mesher->descriptor->name + "'s parameter schema says)");
-    if (j.contains("sizes")) merge_sizes(path, j["sizes"], r.parameters);
+    if (j.contains("sizes")) {
+        merge_sizes(path, j["sizes"], r.parameters);
+        r.min_size = j["sizes"].value("min", 0.0);
+    }
     if (j.contains("singularities"))
         for (const auto& [from, key] : {std::pair{"layers", "singular_layers"}, std::pair{"max_layers", "max_singular_layers"},
                                         std::pair{"when", "singular_layers_when"}})
@@ -206,6 +209,7 @@ Job load_job_text(const std::string& text, const std::string& path, const Plugin
         r.max_triangles = j["limits"].value("max_triangles", r.max_triangles);
         r.time_limit_s = j["limits"].value("time_seconds", 0.0);
         r.isolate = j["limits"].value("isolate", false);
+        r.strict = j["limits"].value("strict", false);
     }
     job.log_level = j.value("log_level", "");
     return job;

@@ -16,8 +16,6 @@ nlohmann::json stats_json(const QualityStats& s) {
             {"band_share", s.band_share}};
 }
 
-// The afront mesher does not build singularity layers yet (paper section
-// 4.2): each singularity reports 0 until it does.
 // Each singularity with the layers the mesher built there: the record of the
 // same face nearest to it in 3D (within a twentieth of the size: a collapsed
 // side and its point coincide), or 0.
@@ -40,41 +38,77 @@ nlohmann::json with_layers(nlohmann::json singularities, const MeshData& mesh, d
 
 }  // namespace
 
+nlohmann::json point_json(const geom::P3& p) { return {p[0], p[1], p[2]}; }
+
+std::string face_label(int face, const std::vector<std::string>& names) {
+    const std::string name = face >= 0 && static_cast<size_t>(face) < names.size() ? names[static_cast<size_t>(face)] : "";
+    return "face " + std::to_string(face) + (name.empty() ? "" : " (" + name + ")");
+}
+
 nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshData& mesh,
                            const nlohmann::json& singularities) {
+    const geom::Judgement& j = q.judged;
     nlohmann::json overall = stats_json(q);
     overall["edges"] = q.edges;
     overall["band_share_global"] = q.band_share_global;
     overall["band_reference"] = q.band_from_size_field ? "size-field" : "global-size";
-    overall["open_edges"] = q.open_edges;
-    overall["cracks"] = q.cracks;
-    overall["missing_faces"] = q.missing_faces;
-    overall["open_edges_at_missing_faces"] = q.open_at_missing_faces;
-    overall["nonmanifold_edges"] = q.nonmanifold_edges;
-    overall["orientation_conflicts"] = q.orientation_conflicts;
+    overall["open_edges"] = j.open_edges;
+    overall["free_edges"] = j.free_edges;
+    overall["cracks"] = j.cracks;
+    overall["missing_faces"] = j.missing_faces;
+    overall["open_edges_at_missing_faces"] = j.open_at_missing_faces;
+    overall["nonmanifold_edges"] = j.nonmanifold_edges;
+    overall["nonmanifold_edges_in_model"] = j.nonmanifold_in_model;
+    overall["orientation_conflicts"] = j.orientation_conflicts;
+    overall["self_intersections"] = j.self_intersections;
+    overall["self_intersections_in_model"] = j.self_intersections_in_model;
+    overall["boundary_edges_off_model_edges"] = j.off_boundary;
+    overall["model_edge_samples_uncovered"] = j.uncovered;
+    overall["faces_area_mismatch"] = j.area_mismatches;
+    overall["faces_area_unchecked"] = j.area_unchecked;
     overall["small_angle_deg"] = kSmallAngleDeg;
-    overall["small_angle_triangles"] = q.small_angle_triangles;
-    overall["small_angle_forced_by_corners"] = q.small_angle_forced;
-    overall["sharpest_model_corner_deg"] = q.sharpest_corner_deg;
+    overall["min_size"] = j.min_size;
+    overall["small_angle_triangles"] = j.small_angle;
+    overall["small_angle_forced_by_corners"] = j.small_forced_by_corners;
+    overall["small_angle_forced_by_width"] = j.small_forced_by_width;
+    overall["sharpest_model_corner_deg"] = j.sharpest_corner_deg;
+    nlohmann::json defects = nlohmann::json::array();
+    for (const auto& d : j.defects)
+        defects.push_back({{"class", d.name},
+                           {"count", d.count},
+                           {"what", d.what},
+                           {"worst", {{"face", d.worst.face},
+                                      {"face_name", d.worst.face >= 0 && static_cast<size_t>(d.worst.face) < run.face_names.size()
+                                                        ? run.face_names[static_cast<size_t>(d.worst.face)] : ""},
+                                      {"point", point_json(d.worst.point)}}}});
+    overall["defects"] = defects;
     nlohmann::json faces = nlohmann::json::array();
     std::map<int, const capmesh_face_result*> results;
     for (const auto& r : mesh.faces) results[r.face] = &r;
     std::map<int, bool> ids;
     for (const auto& [f, s] : q.faces) ids[f] = true;
     for (const auto& [f, r] : results) ids[f] = true;
+    for (int f : j.missing_faces) ids[f] = true;
     for (const auto& [f, unused] : ids) {
         (void)unused;
         const auto it = q.faces.find(f);
-        nlohmann::json j = stats_json(it != q.faces.end() ? it->second : QualityStats{});
-        if (it == q.faces.end()) j["triangles"] = 0;
-        j["face"] = f;
+        // A face with no triangle has no figures: none are made up for it.
+        nlohmann::json e = it != q.faces.end() ? stats_json(it->second) : nlohmann::json{{"triangles", 0}};
+        e["face"] = f;
         const auto r = results.find(f);
         if (r != results.end()) {
-            j["seconds"] = r->second->seconds;
-            j["ok"] = CAPMESH_SUCCEEDED(r->second->status);
-            if (r->second->message[0]) j["message"] = r->second->message;
+            e["seconds"] = r->second->seconds;
+            e["ok"] = CAPMESH_SUCCEEDED(r->second->status);
+            if (r->second->message[0]) e["message"] = r->second->message;
         }
-        faces.push_back(std::move(j));
+        if (it == q.faces.end()) e["ok"] = false;
+        if (const auto c = j.faces.find(f); c != j.faces.end()) {
+            e["mesh_area"] = c->second.mesh_area;
+            e["model_area"] = c->second.model_area ? nlohmann::json(*c->second.model_area) : nlohmann::json();
+            e["boundary_edges_off_model_edges"] = c->second.off_boundary;
+            e["model_edge_samples_uncovered"] = c->second.uncovered;
+        }
+        faces.push_back(std::move(e));
     }
     return {{"capmesh_report", 1},
             {"model", run.model},
@@ -90,6 +124,18 @@ nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshD
             {"singularities", with_layers(singularities, mesh, run.size)}};
 }
 
+std::vector<std::string> defect_lines(const RunInfo& run, const MeshQuality& q) {
+    std::vector<std::string> lines;
+    for (const auto& d : q.judged.defects) {
+        char text[512];
+        std::snprintf(text, sizeof text, "%zu %s, the worst at %s (%.6g, %.6g, %.6g)%s%s", d.count, d.label.c_str(),
+                      face_label(d.worst.face, run.face_names).c_str(), d.worst.point[0], d.worst.point[1],
+                      d.worst.point[2], d.what.empty() ? "" : ": ", d.what.c_str());
+        lines.push_back(text);
+    }
+    return lines;
+}
+
 std::string summary_table(const RunInfo& run, const MeshQuality& q) {
     char buffer[1024];
     std::snprintf(buffer, sizeof buffer,
@@ -97,7 +143,7 @@ std::string summary_table(const RunInfo& run, const MeshQuality& q) {
                   "  %-10zu %-9.3f %-8.4f %-8.4f %-8.2f %-9zu %-8.1f %-9zu %zu/%zu\n",
                   "triangles", "seconds", "gamma", "gmin", "min deg", "inverted", "band %", "cracks", "<10deg (forced)",
                   q.triangles, run.seconds, q.gamma_mean, q.gamma_min, q.min_angle_deg, q.inverted, 100 * q.band_share,
-                  q.cracks, q.small_angle_triangles, q.small_angle_forced);
+                  q.judged.cracks, q.judged.small_angle, q.judged.small_forced_by_corners + q.judged.small_forced_by_width);
     return buffer;
 }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 
 namespace capmesh::host {
 
@@ -18,12 +19,18 @@ struct RunInfo {
     int threads = 1;
     std::string status;     // "ok", "degraded" or "failed"
     std::string message;    // the mesher's summary
+    std::vector<std::string> face_names;  // the kernel's, by face index ("" where it has none)
 };
 
 // `singularities`: what the kernel reports (null when it reports none); each
 // entry gets the number of semi-structured layers the mesher built there.
 nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshData& mesh,
                            const nlohmann::json& singularities = nullptr);
+
+// One line per class of defect: count, name, the worst place (face and
+// point) and its figure, e.g. "3 inverted triangles, the worst at face 2
+// (wing) (1, 0, 0.5): 171.2 deg against the surface normal".
+std::vector<std::string> defect_lines(const RunInfo& run, const MeshQuality& q);
 
 // The short table the CLI prints at the end of a run.
 std::string summary_table(const RunInfo& run, const MeshQuality& q);

@@ -33,9 +33,11 @@ double global_size(const capmesh::KernelView& view, const MeshRun& r) {
     const double h = r.parameters.contains("size") ? r.parameters["size"].get<double>() : 0;
     if (h > 0) return h;
     // The mesher's documented default: 1/50 of the bounding-box diagonal.
-    const auto info = view.info();
-    return std::sqrt(std::pow(info.bbox[3] - info.bbox[0], 2) + std::pow(info.bbox[4] - info.bbox[1], 2) +
-                     std::pow(info.bbox[5] - info.bbox[2], 2)) / 50;
+    return view.diagonal() / 50;
+}
+
+double minimum_size(const capmesh::KernelView& view, const MeshRun& r) {
+    return r.min_size > 0 ? r.min_size : global_size(view, r) / 100;
 }
 
 std::optional<std::string> over_triangle_limit(const capmesh::KernelView& view, const MeshRun& r) {
@@ -145,7 +147,7 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
     for (int f = 0; f < out.counts.faces; ++f) out.face_names.push_back(view.name(CAPMESH_FACE, f));
     spdlog::debug("{}: meshed in {:.3f} s", r.model, seconds);
     const auto measure_start = std::chrono::steady_clock::now();
-    const MeshQuality q = measure(data, model->k(), model->model(), h, std::max(1, r.threads));
+    const MeshQuality q = measure(data, view, h, minimum_size(view, r), std::max(1, r.threads));
     RunInfo info;
     info.model = r.model;
     info.kernel = model->plugin().descriptor->id;
@@ -153,10 +155,14 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
     info.size = h;
     info.seconds = seconds;
     info.threads = std::max(1, r.threads);
-    info.status = status == CAPMESH_DEGRADED ? "degraded" : "ok";
+    // The host's own measure decides, whatever the mesher said.
+    const bool degraded = status == CAPMESH_DEGRADED || !q.judged.defects.empty();
+    info.status = degraded ? "degraded" : "ok";
     info.message = message;
+    info.face_names = out.face_names;
     nlohmann::json singular = singularities_json(view);
-    const NearSingularity near = add_near_quality(singular, data, q.inverted_flags, h);
+    const double same_point = std::max(view.info().tolerance, 1e-9 * view.diagonal());
+    const NearSingularity near = add_near_quality(singular, data, q.judged.inverted, h, same_point);
     spdlog::debug("{}: measured in {:.3f} s", r.model, since(measure_start));
     if (!r.report.empty()) out.report_text = make_report(info, q, data, singular).dump(2) + "\n";
     std::string text;
@@ -165,7 +171,7 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
         std::snprintf(line, sizeof line,
                       "%s: %zu triangles, %zu nodes in %.3f s; min angle %.2f deg, gamma mean %.4f min %.4f; %zu inverted, %zu open edges\n",
                       o.path.c_str(), q.triangles, q.nodes, seconds, q.min_angle_deg, q.gamma_mean, q.gamma_min,
-                      q.inverted, q.open_edges);
+                      q.inverted, q.judged.open_edges);
         text += line;
     }
     out.stdout_text = text + summary_table(info, q);
@@ -175,11 +181,12 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
         std::snprintf(line, sizeof line,
                       "  %zu singular places (layers built: %s); within 3h of them: %zu triangles, min angle %.2f deg, "
                       "gamma mean >= %.4f, %zu inverted, closest nodes %.2f h\n",
-                      singular.size(), layers.empty() ? "none" : layers.c_str(), near.triangles, near.min_angle_deg,
+                      near.places, layers.empty() ? "none" : layers.c_str(), near.triangles, near.min_angle_deg,
                       near.gamma_mean, near.inverted, near.closest_nodes);
         out.stdout_text += line;
     }
-    // One line per face the mesher could not mesh, then the overall verdict.
+    // One line per face the mesher could not mesh, one per class of defect,
+    // then the verdict.
     std::string missing;
     for (const auto& f : data.faces)
         if (!CAPMESH_SUCCEEDED(f.status)) {
@@ -188,10 +195,17 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
                                " is missing from the mesh: " + f.message + "\n";
             missing += (missing.empty() ? "" : ", ") + std::to_string(f.face);
         }
-    if (status == CAPMESH_DEGRADED) {
+    for (const auto& l : defect_lines(info, q)) out.stderr_text += where + r.model + ": " + l + "\n";
+    if (degraded) {
+        if (status == CAPMESH_DEGRADED && q.judged.defects.empty())
+            out.stderr_text += where + r.model + ": the mesher says the mesh is degraded: " + message + "\n";
+        if (r.strict) {
+            std::cerr << out.stderr_text << where << r.model << ": the mesh is degraded and the run is strict; nothing written (exit 4)\n";
+            return failed(kExitMeshingFailed);
+        }
         out.exit_code = kExitDegraded;
-        out.stderr_text += where + (missing.empty() ? "degraded: " + std::string(message)
-                                                    : "the mesh is written without face(s) " + missing + " (exit 1)") + "\n";
+        out.stderr_text += where + r.model + ": the mesh is written, degraded" +
+                           (missing.empty() ? "" : " without face(s) " + missing) + " (exit 1)\n";
     }
     return out;
 }

@@ -39,10 +39,15 @@ struct MeshRun {
     double max_triangles = 50e6;   // refused before meshing when the estimate is above
     double time_limit_s = 0;       // > 0: stop (nothing written, exit 4) after this long
     bool isolate = false;          // plugin work in a child process (a crash: exit 3, host alive)
+    bool strict = false;           // a degraded mesh is a failure: nothing written, exit 4
+    double min_size = 0;           // the run's minimum size (--min-size, sizes.min); 0: global size / 100
 };
 
 // The global size the run asks for (the mesher's default when none).
 double global_size(const capmesh::KernelView& view, const MeshRun& run);
+// The run's minimum size: the one asked for, else the global size / 100.
+// The measure calls a sliver forced where a face is narrower than half of it.
+double minimum_size(const capmesh::KernelView& view, const MeshRun& run);
 // Why the run would make more triangles than its limit, or nothing.
 std::optional<std::string> over_triangle_limit(const capmesh::KernelView& view, const MeshRun& run);
 

@@ -13,7 +13,7 @@ namespace capmesh::host {
 using geom::P3;
 
 NearSingularity measure_near(const MeshData& m, const std::vector<char>& inverted, const P3& point, double h,
-                             double radius) {
+                             double radius, std::vector<char>* near_flags) {
     NearSingularity out;
     auto at = [&](int64_t n) {
         const auto& p = m.nodes[static_cast<size_t>(n)].p;
@@ -39,6 +39,7 @@ NearSingularity measure_near(const MeshData& m, const std::vector<char>& inverte
         const P3 p[3] = {at(t.nodes[0]), at(t.nodes[1]), at(t.nodes[2])};
         if (std::none_of(p, p + 3, [&](const P3& q) { return geom::norm(geom::sub(q, point)) <= radius; })) continue;
         ++out.triangles;
+        if (near_flags) (*near_flags)[ti] = 1;
         const double g = geom::gamma_quality(p[0], p[1], p[2]);
         gamma_sum += g;
         out.gamma_min = std::min(out.gamma_min, g);
@@ -75,19 +76,32 @@ nlohmann::json near_json(const NearSingularity& n) {
 }
 
 NearSingularity add_near_quality(nlohmann::json& singularities, const MeshData& mesh, const std::vector<char>& inverted,
-                                 double h) {
+                                 double h, double same_point) {
     NearSingularity worst;
     worst.min_angle_deg = 180;
     worst.gamma_mean = worst.gamma_min = 1;
     worst.closest_nodes = std::numeric_limits<double>::infinity();
     if (!singularities.is_array() || singularities.empty()) return {};
+    // One place per point: a degenerate edge and the collapsed side it
+    // bounds, or the tip two faces share, are measured once.
+    std::vector<P3> places;
+    std::vector<nlohmann::json> place_near;
+    std::vector<char> near_flags(mesh.triangles.size(), 0);
     for (auto& s : singularities) {
         const auto& p = s.value("point", nlohmann::json::array());
         if (p.size() != 3) continue;
-        const NearSingularity n = measure_near(mesh, inverted, {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()}, h, 3 * h);
-        s["near"] = near_json(n);
-        worst.triangles += n.triangles;
-        worst.inverted += n.inverted;
+        const P3 point{p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
+        size_t place = 0;
+        while (place < places.size() && geom::norm(geom::sub(places[place], point)) > same_point) ++place;
+        s["place"] = place;
+        if (place < places.size()) {
+            s["near"] = place_near[place];
+            continue;
+        }
+        places.push_back(point);
+        const NearSingularity n = measure_near(mesh, inverted, point, h, 3 * h, &near_flags);
+        place_near.push_back(near_json(n));
+        s["near"] = place_near.back();
         worst.close_pairs += n.close_pairs;
         if (n.triangles == 0) continue;
         worst.min_angle_deg = std::min(worst.min_angle_deg, n.min_angle_deg);
@@ -95,7 +109,14 @@ NearSingularity add_near_quality(nlohmann::json& singularities, const MeshData& 
         worst.gamma_min = std::min(worst.gamma_min, n.gamma_min);
         worst.closest_nodes = std::min(worst.closest_nodes, n.closest_nodes);
     }
+    worst.places = places.size();
+    for (size_t t = 0; t < near_flags.size(); ++t)
+        if (near_flags[t]) {
+            ++worst.triangles;
+            worst.inverted += t < inverted.size() && inverted[t] != 0;
+        }
     if (!std::isfinite(worst.closest_nodes)) worst.closest_nodes = 0;
+    if (worst.triangles == 0) worst.min_angle_deg = worst.gamma_mean = worst.gamma_min = 0;
     return worst;
 }
 

@@ -20,21 +20,26 @@ struct NearSingularity {
     double gamma_mean = 0, gamma_min = 0;
     double closest_nodes = 0;  // the smallest distance between two of their nodes, in units of the local size
     size_t close_pairs = 0;    // pairs of their nodes closer than a quarter of the local size
+    size_t places = 0;         // distinct singular points (add_near_quality)
 };
 
 // `inverted` flags the mesh's triangles facing against the surface, in the
-// mesh's order (MeshQuality::inverted_flags): measured once for the whole
+// mesh's order (geom::Judgement::inverted): measured once for the whole
 // mesh, where every singular point's neighbourhood would repeat the
 // projections.
+// `near_flags`, when given (one per triangle), gets a 1 for each triangle counted.
 NearSingularity measure_near(const MeshData& mesh, const std::vector<char>& inverted,
-                             const std::array<double, 3>& point, double h, double radius);
+                             const std::array<double, 3>& point, double h, double radius,
+                             std::vector<char>* near_flags = nullptr);
 
 nlohmann::json near_json(const NearSingularity& n);
 
-// Adds "near" (measure_near within 3 h) to every entry of a singularity list
-// (singularity_list.h) and returns the worst over all of them, or nothing
-// measured when the list is empty.
+// Adds "place" and "near" (measure_near within 3 h) to every entry of a
+// singularity list (singularity_list.h): entries within `same_point` of each
+// other are one place, measured once. Returns the worst over the places, its
+// triangle and inverted counts over the union of their neighbourhoods, or
+// nothing measured when the list is empty.
 NearSingularity add_near_quality(nlohmann::json& singularities, const MeshData& mesh, const std::vector<char>& inverted,
-                                 double h);
+                                 double h, double same_point);
 
 }  // namespace capmesh::host

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config
   libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev libocct-foundation-dev
-  libtbb-dev libeigen3-dev nlohmann-json3-dev libspdlog-dev libcli11-dev catch2 gmsh zlib1g-dev
+  libtbb-dev libeigen3-dev libcgal-dev nlohmann-json3-dev libspdlog-dev libcli11-dev catch2 gmsh zlib1g-dev
   python3 python3-jsonschema
   clang libclang-rt-14-dev  # the "fuzz" preset: libFuzzer
 )

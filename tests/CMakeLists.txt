@@ -453,13 +453,23 @@ add_cli_test(mesh_missing_output_folder ARGS mesh "${_models}/plane.json" -o "${
 
 # ---- quality at 1/50 of the diagonal, per model (tests/data/mesh_thresholds.tsv) ----
 file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/data/mesh_thresholds.tsv" _rows REGEX "^[^#]")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/mesh_thresholds.tsv")
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/data/corpus_known.tsv" _known_rows REGEX "^[^#]")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/mesh_thresholds.tsv"
+             "${CMAKE_CURRENT_SOURCE_DIR}/data/corpus_known.tsv")
 foreach(row IN LISTS _rows)
   string(REPLACE "\t" ";" row "${row}")
   list(GET row 0 _file)
-  list(SUBLIST row 1 5 _limits)
+  list(SUBLIST row 1 2 _limits)
   string(MAKE_C_IDENTIFIER "${_file}" _id)
   set(_limits_${_id} ${_limits})
+endforeach()
+foreach(row IN LISTS _known_rows)
+  string(FIND "${row}" "\t" _tab)
+  string(SUBSTRING "${row}" 0 ${_tab} _file)
+  math(EXPR _tab "${_tab} + 1")
+  string(SUBSTRING "${row}" ${_tab} -1 _reason)
+  string(MAKE_C_IDENTIFIER "${_file}" _id)
+  set(_known_${_id} "${_reason}")
 endforeach()
 function(add_threshold_test file)
   cmake_parse_arguments(T "SINGULAR" "" "" ${ARGN})
@@ -472,13 +482,10 @@ function(add_threshold_test file)
   endif()
   list(GET limits 0 gamma)
   list(GET limits 1 band)
-  list(GET limits 2 small)
-  list(GET limits 3 inverted)
-  list(GET limits 4 pinched)
   add_test(NAME mesh_quality_${name}
     COMMAND "${CMAKE_COMMAND}" -DCAPMESH=$<TARGET_FILE:capmesh> -DMODEL=${file}
-            -DOUT=${CMAKE_BINARY_DIR}/tests/quality -DGAMMA=${gamma} -DBAND=${band} -DSMALL=${small}
-            -DINVERTED=${inverted} -DPINCHED=${pinched} -DSINGULAR=${T_SINGULAR}
+            -DOUT=${CMAKE_BINARY_DIR}/tests/quality -DGAMMA=${gamma} -DBAND=${band} -DSINGULAR=${T_SINGULAR}
+            "-DKNOWN=${_known_${id}}"
             -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/mesh_meets_thresholds.cmake")
   set_tests_properties(mesh_quality_${name} PROPERTIES LABELS "quality;cli")
 endfunction()

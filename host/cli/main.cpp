@@ -7,6 +7,7 @@
 #include "job.h"
 #include "make_model_command.h"
 #include "mesh_command.h"
+#include "option_checks.h"
 #include "picture_uv_command.h"
 #include "plugins_command.h"
 #include "progress_display.h"
@@ -99,21 +100,28 @@ int main(int argc, char** argv) {
     mesh->add_option("-o,--output", mesh_options.output, "The mesh file to write (.msh, .vtu, .stl, .obj)")->required();
     mesh->add_option("--format", mesh_options.format,
                      "msh41, msh41-binary, msh22, vtu, stl, stl-ascii or obj (default: from the extension)");
-    mesh->add_option("--size", mesh_options.size, "Target element size (default: bounding-box diagonal / 50)");
-    mesh->add_option("--threads", mesh_options.threads, "Threads for meshing faces")->capture_default_str();
+    mesh->add_option("--size", mesh_options.size, "Target element size (default: bounding-box diagonal / 50)")
+        ->check(finite_number(0));
+    mesh->add_option("--min-size", mesh_options.min_size, "Smallest element size (default: the size / 100)")->check(finite_number(0));
+    mesh->add_option("--max-size", mesh_options.max_size, "Largest element size")->check(finite_number(0));
+    mesh->add_option("--gradation", mesh_options.gradation, "How fast sizes may grow away from small features (>= 1)")
+        ->check(finite_number(1, true));
+    mesh->add_option("--threads", mesh_options.threads, "Threads for meshing faces")->capture_default_str()->check(whole_number(1, 1024));
+    mesh->add_flag("--strict", mesh_options.strict, "A degraded mesh is a failure: write nothing and exit 4");
     mesh->add_option("--kernel", mesh_options.kernel, "Kernel id or name (default: by the file's extension)");
     mesh->add_option("--kernel-options", mesh_options.kernel_options, "Kernel options as a JSON object");
     mesh->add_option("--mesher", mesh_options.mesher, "Mesher id or name")->capture_default_str();
     mesh->add_option("--mesher-options", mesh_options.mesher_options, "Mesher parameters as a JSON object");
     mesh->add_option("--report", mesh_options.report, "Write the quality report (JSON) to this file");
     mesh->add_option("--max-triangles", mesh_options.max_triangles,
-                     "Refuse before meshing when about more triangles would be made")->capture_default_str()->check(CLI::PositiveNumber);
+                     "Refuse before meshing when about more triangles would be made")->capture_default_str()->check(finite_number(0));
     mesh->add_option("--time-limit", mesh_options.time_limit_s, "Stop after this many seconds (nothing written, exit 4)")
-        ->check(CLI::PositiveNumber);
+        ->check(finite_number(0));
     mesh->add_option("--picture", mesh_options.pictures, "Draw the mesh, coloured by quality, to FILE.svg or FILE.png (repeatable)");
     mesh->add_option("--zoom", mesh_options.zoom, "X,Y,Z,R: the pictures show only the triangles within R of (X, Y, Z)")
         ->delimiter(',')
-        ->expected(4);
+        ->expected(4)
+        ->check(finite_number());
     mesh->add_option("--param", mesh_options.params, "One mesher parameter, KEY=VALUE (repeatable)");
 
     std::string job_path;
@@ -127,14 +135,15 @@ int main(int argc, char** argv) {
     uv->add_option("model", uv_options.model, "The model file")->required();
     uv->add_option("--face", uv_options.face, "The face index")->required();
     uv->add_option("-o,--output", uv_options.output, "The picture to write (.svg)")->required();
-    uv->add_option("--size", uv_options.size, "Target element size (default: bounding-box diagonal / 50)");
+    uv->add_option("--size", uv_options.size, "Target element size (default: bounding-box diagonal / 50)")->check(finite_number(0));
     uv->add_option("--kernel", uv_options.kernel, "Kernel id or name (default: by the file's extension)");
     uv->add_option("--kernel-options", uv_options.kernel_options, "Kernel options as a JSON object");
     uv->add_option("--mesher", uv_options.mesher, "Mesher id or name")->capture_default_str();
     uv->add_option("--param", uv_options.params, "One mesher parameter, KEY=VALUE (repeatable)");
     uv->add_option("--window", uv_options.window, "U0,U1,V0,V1: draw only that part of the parametric plane")
         ->delimiter(',')
-        ->expected(4);
+        ->expected(4)
+        ->check(finite_number());
 
     try {
         app.parse(argc, argv);
@@ -201,8 +210,8 @@ int main(int argc, char** argv) {
                         std::cerr << "capmesh: " << job_path << ": /model: " << e.what() << "\n";
                         return e.exit_code;
                     }
-                    std::cout << job_path << ": valid (" << job.run.outputs.size() + !job.run.report.empty()
-                              << " outputs)\n";
+                    const size_t outputs = job.run.outputs.size() + !job.run.report.empty() + job.run.pictures.size();
+                    std::cout << job_path << ": valid (" << outputs << (outputs == 1 ? " output" : " outputs") << ")\n";
                     return kExitOk;
                 }
                 if (!job.log_level.empty() && global.verbosity == 0) spdlog::set_level(spdlog::level::from_str(job.log_level));

@@ -72,7 +72,21 @@ int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& o, HostSe
         nlohmann::json v = nlohmann::json::parse(value, nullptr, false);
         run.parameters[kv.substr(0, eq)] = v.is_discarded() ? nlohmann::json(value) : v;
     }
-    if (o.size > 0) run.parameters["size"] = o.size;
+    if (o.min_size > 0 && o.max_size > 0 && o.min_size > o.max_size) {
+        std::cerr << "capmesh: mesh: --min-size " << o.min_size << " is larger than --max-size " << o.max_size << "\n";
+        return kExitBadInput;
+    }
+    for (const auto& [value, key] : {std::pair{o.size, "size"}, std::pair{o.min_size, "min_size"},
+                                     std::pair{o.max_size, "max_size"}, std::pair{o.gradation, "gradation"}})
+        if (value > 0) {
+            if (run.parameters.contains(key)) {
+                std::cerr << "capmesh: mesh: the parameter " << key << " is given twice (an option and --param or --mesher-options)\n";
+                return kExitBadInput;
+            }
+            run.parameters[key] = value;
+        }
+    run.min_size = o.min_size;
+    run.strict = o.strict;
     run.max_triangles = o.max_triangles;
     run.time_limit_s = o.time_limit_s;
     return execute_mesh_run(registry, run, services);

@@ -19,8 +19,9 @@ struct MeshCommandOptions {
     double time_limit_s = 0;
     std::string mesher_options;          // a JSON object of mesher parameters
     std::vector<std::string> params;     // KEY=VALUE, VALUE read as JSON when it parses
-    double size = 0;
+    double size = 0, min_size = 0, max_size = 0, gradation = 0;  // 0: not given
     int threads = 1;
+    bool strict = false;                 // --strict: a degraded mesh is exit 4, nothing written
     bool quiet = false;
     bool isolate = false;
 };

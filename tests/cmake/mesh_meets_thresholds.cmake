@@ -1,12 +1,14 @@
-# cmake -DCAPMESH=exe -DMODEL=file -DOUT=dir -DGAMMA=0.95 -DBAND=0.95 -DSMALL=0 -DINVERTED=0
-#       -DPINCHED=0 [-DSINGULAR=ON] -P mesh_meets_thresholds.cmake
-# Meshes MODEL at the default size (1/50 of the bounding-box diagonal) with
-# a report, then checks the report against the thresholds: mean gamma >=
-# GAMMA; share of edges in [h/sqrt2, h sqrt2] of the target >= BAND; at most
-# SMALL triangles with an angle under 10 degrees that no sharp model corner
-# forces; at most INVERTED inverted triangles; at most PINCHED edges shared
-# by more than two triangles; no crack, no edge two triangles run the same way. SINGULAR models (issue of the
-# singularity layers) are only held to INVERTED and watertightness.
+# cmake -DCAPMESH=exe -DMODEL=file -DOUT=dir -DGAMMA=0.95 -DBAND=0.95 [-DSINGULAR=ON] [-DKNOWN=reason]
+#       -P mesh_meets_thresholds.cmake
+# Meshes MODEL at the default size (1/50 of the bounding-box diagonal) with a
+# report, and holds it to the goal: no defect in the host's verdict (so exit
+# 0: no inverted or crossing triangle, no crack, no unforced angle under 10
+# degrees, every face covered), mean gamma >= GAMMA and a share of edges in
+# [h/sqrt2, h sqrt2] of the target >= BAND. SINGULAR models are held to the
+# verdict alone. The exit code must be the report's verdict: 0 for "ok", 1 for
+# "degraded". A KNOWN model (tests/data/corpus_known.tsv) misses the goal for
+# the reason given: the test passes while it still misses and fails once it
+# meets the goal, so that its line is removed.
 get_filename_component(name "${MODEL}" NAME)
 file(MAKE_DIRECTORY "${OUT}")
 set(msh "${OUT}/${name}.msh")
@@ -14,23 +16,26 @@ set(json "${OUT}/${name}.report.json")
 file(REMOVE "${json}")
 execute_process(COMMAND "${CAPMESH}" mesh "${MODEL}" -o "${msh}" --report "${json}" --threads 2
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 600)
-if(NOT rc EQUAL 0)
+if(NOT rc EQUAL 0 AND NOT rc EQUAL 1)
   message(FATAL_ERROR "capmesh mesh ${MODEL} exited with ${rc}\n${out}\n${err}")
 endif()
 file(READ "${json}" report)
-macro(get var)
-  string(JSON ${var} GET "${report}" overall ${ARGN})
-endmacro()
-get(gamma gamma mean)
-get(band band_share)
-get(small small_angle_triangles)
-get(forced small_angle_forced_by_corners)
-get(inverted inverted)
-get(cracks cracks)
-get(nonmanifold nonmanifold_edges)
-get(conflicts orientation_conflicts)
-math(EXPR unforced "${small} - ${forced}")
+string(JSON status GET "${report}" status)
+if((rc EQUAL 0 AND NOT status STREQUAL "ok") OR (rc EQUAL 1 AND NOT status STREQUAL "degraded"))
+  message(FATAL_ERROR "${name}: exit ${rc} but the report says \"${status}\"\n${err}")
+endif()
+string(JSON gamma GET "${report}" overall gamma mean)
+string(JSON band GET "${report}" overall band_share)
+string(JSON defects LENGTH "${report}" overall defects)
 set(problems "")
+if(defects GREATER 0)
+  math(EXPR last "${defects} - 1")
+  foreach(i RANGE ${last})
+    string(JSON class GET "${report}" overall defects ${i} class)
+    string(JSON count GET "${report}" overall defects ${i} count)
+    string(APPEND problems "${count} ${class}; ")
+  endforeach()
+endif()
 if(NOT SINGULAR)
   if(gamma LESS GAMMA)
     string(APPEND problems "mean gamma ${gamma} < ${GAMMA}; ")
@@ -38,20 +43,13 @@ if(NOT SINGULAR)
   if(band LESS BAND)
     string(APPEND problems "edges in band ${band} < ${BAND}; ")
   endif()
-  if(unforced GREATER SMALL)
-    string(APPEND problems "${unforced} triangles with an angle under 10 deg not forced by a model corner (allowed ${SMALL}); ")
+endif()
+message(STATUS "${name}: exit ${rc}, gamma ${gamma}, band ${band}; ${problems}")
+if(KNOWN)
+  if(NOT problems)
+    message(FATAL_ERROR "${name} meets the goal now: remove its line from tests/data/corpus_known.tsv")
   endif()
-endif()
-if(inverted GREATER INVERTED)
-  string(APPEND problems "${inverted} inverted triangles (allowed ${INVERTED}); ")
-endif()
-if(nonmanifold GREATER PINCHED)
-  string(APPEND problems "${nonmanifold} edges shared by more than two triangles (allowed ${PINCHED}); ")
-endif()
-if(NOT cracks EQUAL 0 OR NOT conflicts EQUAL 0)
-  string(APPEND problems "not watertight or not consistently oriented: ${cracks} cracks, ${conflicts} orientation conflicts; ")
-endif()
-message(STATUS "${name}: gamma ${gamma}, band ${band}, small angles ${small} (${forced} forced), inverted ${inverted}, cracks ${cracks}")
-if(problems)
-  message(FATAL_ERROR "${name}: ${problems}\n${out}")
+  message(STATUS "${name} misses the goal, as known: ${KNOWN}")
+elseif(problems)
+  message(FATAL_ERROR "${name}: ${problems}\n${err}")
 endif()

@@ -13,7 +13,7 @@ rc=$?
 cat partial.err
 [ "$rc" -eq 1 ] || { echo "expected exit 1, got $rc"; exit 1; }
 grep -q 'face 3 (wing_right_lower) is missing from the mesh: .*broken on purpose' partial.err || { echo "no per-face failure line"; exit 1; }
-grep -q 'the mesh is written without face(s) 3 (exit 1)' partial.err || { echo "no verdict line"; exit 1; }
+grep -q 'the mesh is written, degraded without face(s) 3 (exit 1)' partial.err || { echo "no verdict line"; exit 1; }
 [ -s partial.msh ] || { echo "partial.msh not written"; exit 1; }
 python3 - <<'PY' || exit 1
 import json, sys
@@ -23,6 +23,9 @@ faces = {f["face"]: f for f in r["faces"]}
 problems = []
 if o["missing_faces"] != [3]: problems.append(f"missing_faces {o['missing_faces']}")
 if faces[3].get("ok") is not False or faces[3]["triangles"] != 0: problems.append(f"face 3 {faces[3]}")
+# A missing face has no figures: no made-up angle or gamma.
+if any(k in faces[3] for k in ("gamma", "angle_deg", "band_share", "nodes")): problems.append(f"face 3 has placeholder figures {faces[3]}")
+if [d["class"] for d in o["defects"]] != ["missing_face"]: problems.append(f"defects {o['defects']}")
 if "broken on purpose" not in faces[3].get("message", ""): problems.append("face 3 has no reason")
 if any(not f.get("ok") for k, f in faces.items() if k != 3): problems.append("another face failed")
 if sum(f["triangles"] for f in faces.values()) < 2000: problems.append("too few triangles on the other faces")

@@ -38,9 +38,13 @@ def run(layers):
     json.dump(variant, open(path, "w"), indent=1)
     p = subprocess.run([capmesh, "run", path], capture_output=True, text=True, timeout=1800)
     print(f"--- layers {tag}: exit {p.returncode}\n{p.stdout}{p.stderr}")
-    if p.returncode != 0:
+    # A degraded mesh (exit 1) is still measured: without layers it often is.
+    if p.returncode not in (0, 1):
         sys.exit(f"capmesh run {path} failed")
-    return json.load(open(os.path.join(job_dir, stem + ".report.json")))
+    report = json.load(open(os.path.join(job_dir, stem + ".report.json")))
+    if (p.returncode == 1) != (report["status"] == "degraded"):
+        sys.exit(f"capmesh run {path}: exit {p.returncode} but the report says {report['status']}")
+    return report
 
 
 def table(report):
@@ -69,6 +73,9 @@ for r in table(on):
     if r[6] < gamma_mean: problems.append(f"{where}: gamma mean {r[6]:.4f} < {gamma_mean}")
     if r[7] > max_close: problems.append(f"{where}: {r[7]} node pairs closer than h/4 > {max_close}")
     if not min_layers <= r[2] <= max_layers: problems.append(f"{where}: {r[2]} layers, not in {min_layers}-{max_layers}")
+# With layers, the whole mesh must be clean by the host's verdict.
+if on["status"] != "ok":
+    problems.append("with layers the mesh is degraded: " + ", ".join(f"{d['count']} {d['class']}" for d in on["overall"]["defects"]))
 if on["overall"]["inverted"] > max_inverted:
     problems.append(f"{on['overall']['inverted']} inverted triangles in the mesh")
 if max_inverted_off is not None:

@@ -103,11 +103,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     char message[512] = "";
     const capmesh_status status = afront->mesher->mesh(&request, &sink, message, sizeof message);
     if (CAPMESH_SUCCEEDED(status) && !mesh.triangles.empty()) {
-        const auto q = capmesh::host::measure(mesh, *nurbs->kernel, model, h);
-        if (q.inverted || q.cracks || q.nonmanifold_edges || q.orientation_conflicts) {
-            char what[256];
-            std::snprintf(what, sizeof what, "invalid mesh at h = %g: %zu inverted, %zu cracks, %zu non-manifold, %zu flipped (%zu triangles)",
-                          h, q.inverted, q.cracks, q.nonmanifold_edges, q.orientation_conflicts, q.triangles);
+        const auto q = capmesh::host::measure(mesh, capmesh::KernelView(*nurbs->kernel, model), h, h / 100);
+        const auto& j = q.judged;
+        const size_t nonmanifold = j.nonmanifold_edges - j.nonmanifold_in_model;
+        if (q.inverted || j.cracks || nonmanifold || j.orientation_conflicts || j.self_intersections) {
+            char what[320];
+            std::snprintf(what, sizeof what,
+                          "invalid mesh at h = %g: %zu inverted, %zu cracks, %zu non-manifold, %zu flipped, %zu crossing (%zu triangles)",
+                          h, q.inverted, j.cracks, nonmanifold, j.orientation_conflicts, j.self_intersections, q.triangles);
             fail(text, what);
         }
     }

@@ -45,9 +45,24 @@ TEST_CASE("the triangles near a singular point and their inverted count come fro
 TEST_CASE("every singularity of a list gets its near quality, and the worst is returned", "[smoke][host]") {
     const MeshData m = fan();
     nlohmann::json list = nlohmann::json::array({{{"point", {0, 0, 0}}}, {{"point", {100, 100, 0}}}});
-    const NearSingularity worst = add_near_quality(list, m, {0, 0, 0, 0, 0}, 0.1);
+    const NearSingularity worst = add_near_quality(list, m, {0, 0, 0, 0, 0}, 0.1, 1e-9);
     CHECK(list[0]["near"]["triangles"] == 4);
     CHECK(list[1]["near"]["triangles"] == 0);
     CHECK(worst.triangles == 4);
     CHECK(worst.inverted == 0);
+    CHECK(worst.places == 2);
+}
+
+TEST_CASE("entries at one point (a degenerate edge and its collapsed side) are one place, counted once", "[smoke][host]") {
+    const MeshData m = fan();
+    nlohmann::json list = nlohmann::json::array(
+        {{{"point", {0, 0, 0}}, {"kind", "degenerate-edge"}}, {{"point", {0, 0, 1e-12}}, {"kind", "collapsed-side"}}});
+    const NearSingularity worst = add_near_quality(list, m, {0, 1, 0, 0, 0}, 0.1, 1e-9);
+    CHECK(worst.places == 1);
+    CHECK(list[0]["place"] == 0);
+    CHECK(list[1]["place"] == 0);
+    CHECK(list[1]["near"] == list[0]["near"]);
+    // Each triangle near the place counts once, not once per entry.
+    CHECK(worst.triangles == 4);
+    CHECK(worst.inverted == 1);
 }

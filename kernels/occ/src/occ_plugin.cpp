@@ -489,6 +489,12 @@ capmesh_status occ_project_edge(const capmesh_model* model, int32_t edge, const 
         double param = 0;
         const ShapeAnalysis_Curve sac;
         *dist = seed ? sac.NextProject(*seed, c, q, 1e-9, proj, param) : sac.Project(c, q, 1e-9, proj, param);
+        // Newton from a seed can stop where the distance is greatest (the far
+        // side of a closed curve from a seed beside its seam): a result
+        // farther than the seed's own point is no projection, and the global
+        // search answers instead.
+        if (seed && *dist > q.Distance(c.Value(std::clamp(*seed, e.t0, e.t1))) * (1 + 1e-12) + 1e-300)
+            *dist = sac.Project(c, q, 1e-9, proj, param);
         *t = std::clamp(param, e.t0, e.t1);
         put(proj, closest);
         return CAPMESH_OK;
