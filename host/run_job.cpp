@@ -118,7 +118,8 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
     const std::string params_text = r.parameters.dump();
     RunOutcome out;
     MeshData& data = out.mesh;
-    const capmesh_mesh_sink sink = make_sink(data);
+    MeshReceiver receiver(data);
+    const capmesh_mesh_sink sink = receiver.sink();
     capmesh_mesh_request request{};
     request.struct_size = sizeof request;
     request.kernel = &model->k();
@@ -140,7 +141,8 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
         return failed(kExitInterrupted);
     }
     if (!CAPMESH_SUCCEEDED(status)) {
-        std::cerr << where << r.model << ": " << message << "\n";
+        std::cerr << where << r.model << ": " << message
+                  << (receiver.refusal().empty() ? "" : " (the host refused its output: " + receiver.refusal() + ")") << "\n";
         return failed(status == CAPMESH_BAD_INPUT ? kExitBadInput : kExitMeshingFailed);
     }
     out.counts = {view.count(CAPMESH_VERTEX), view.count(CAPMESH_EDGE), view.count(CAPMESH_FACE)};

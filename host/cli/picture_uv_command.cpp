@@ -57,7 +57,8 @@ int run_picture_uv(const PluginRegistry& registry, const PictureUvOptions& o, co
     if (o.size > 0) params["size"] = o.size;
     const std::string text = params.dump();
     MeshData data;
-    const capmesh_mesh_sink sink = make_sink(data);
+    MeshReceiver receiver(data);
+    const capmesh_mesh_sink sink = receiver.sink();
     const int32_t faces[1] = {o.face};
     capmesh_mesh_request request{};
     request.struct_size = sizeof request;

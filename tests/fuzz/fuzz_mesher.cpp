@@ -93,7 +93,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const double h = diag / divisions;
     const std::string params = nlohmann::json{{"size", h}}.dump();
     capmesh::host::MeshData mesh;
-    const capmesh_mesh_sink sink = capmesh::host::make_sink(mesh);
+    capmesh::host::MeshReceiver receiver(mesh);
+    const capmesh_mesh_sink sink = receiver.sink();
     capmesh_mesh_request request{};
     request.struct_size = sizeof request;
     request.kernel = nurbs->kernel;
