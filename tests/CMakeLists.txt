@@ -24,6 +24,10 @@ set_tests_properties(abi_headers_c11 abi_headers_cxx17 abi_headers_cxx20 PROPERT
 capmesh_add_plugin(example_sphere third_party_kernel/sphere_kernel.c OUTPUT_DIRECTORY "${TEST_PLUGIN_ROOT}/sphere")
 target_link_libraries(example_sphere PRIVATE m capmesh_warnings)
 
+# A second mesher, in plain C against the headers alone: a uv grid.
+capmesh_add_plugin(grid_mesher grid_mesher/grid_mesher.c OUTPUT_DIRECTORY "${TEST_PLUGIN_ROOT}/grid")
+target_link_libraries(grid_mesher PRIVATE m capmesh_warnings)
+
 # One source, one defect per build; each case in its own folder.
 function(add_bad_plugin case file)
   capmesh_add_plugin(bad_${case}_${file} bad_plugins/bad_plugin.c OUTPUT_DIRECTORY "${TEST_PLUGIN_ROOT}/${case}")
@@ -36,6 +40,7 @@ add_bad_plugin(null_descriptor_field null_id DEFECT_NULL_DESCRIPTOR_FIELD)
 add_bad_plugin(null_plugin_slot null_deinit DEFECT_NULL_PLUGIN_SLOT)
 add_bad_plugin(null_kernel_slot null_eval_face DEFECT_NULL_KERNEL_SLOT)
 add_bad_plugin(init_fails init_fails DEFECT_INIT_FAILS)
+add_bad_plugin(schema_keyword schema_keyword DEFECT_SCHEMA_KEYWORD)
 add_bad_plugin(duplicate a_first PLUGIN_ID="org.capmesh.test.duplicate" PLUGIN_NAME="dup_first")
 add_bad_plugin(duplicate b_second PLUGIN_ID="org.capmesh.test.duplicate" PLUGIN_NAME="dup_second")
 file(WRITE "${TEST_PLUGIN_ROOT}/not_a_library/not_a_library.so" "this is a text file, not an ELF shared object\n")
@@ -58,6 +63,7 @@ add_dependencies(faulty_kernel capmesh_nurbs)
 add_executable(capmesh_tests
   catch_main.cpp
   unit/test_plugin_registry.cpp
+  unit/test_json_schema_check.cpp
   unit/test_plugin_search_path.cpp
   unit/test_streamed_writing.cpp
   unit/test_singular_quality.cpp
@@ -444,6 +450,37 @@ if(CAPMESH_WITH_OCC)
             -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/mesh_read_back.cmake")
   set_tests_properties(mesh_read_back_msh41_binary_corpus PROPERTIES LABELS "cli;writers")
 endif()
+# Every numeric option refuses what means nothing, naming the option and the
+# value, before any work (exit 2).
+set(_never "${CMAKE_BINARY_DIR}/tests/never.msh")
+foreach(option size min-size max-size max-triangles time-limit)
+  foreach(value 0 -1 nan inf 1e999)
+    string(MAKE_C_IDENTIFIER "${option}_${value}" _id)
+    set(_expect "--${option}: must be ")
+    add_cli_test(option_${_id} ARGS mesh "${_models}/plane.json" -o "${_never}" --${option} ${value} RC 2 STDERR "${_expect}")
+  endforeach()
+endforeach()
+foreach(value 0.5 0 nan inf)
+  string(MAKE_C_IDENTIFIER "gradation_${value}" _id)
+  add_cli_test(option_${_id} ARGS mesh "${_models}/plane.json" -o "${_never}" --gradation ${value} RC 2 STDERR "--gradation: must be ")
+endforeach()
+foreach(value 0 -2 nan 1.5 2000)
+  string(MAKE_C_IDENTIFIER "threads_${value}" _id)
+  add_cli_test(option_${_id} ARGS mesh "${_models}/plane.json" -o "${_never}" --threads ${value} RC 2 STDERR "--threads: must be ")
+endforeach()
+add_cli_test(option_min_size_over_max_size ARGS mesh "${_models}/plane.json" -o "${_never}" --min-size 2 --max-size 1
+  RC 2 STDERR "--min-size 2 is larger than --max-size 1")
+add_cli_test(option_zoom_radius_0 ARGS mesh "${_models}/plane.json" -o "${_never}" --picture "${CMAKE_BINARY_DIR}/tests/never.svg"
+  --zoom 0,0,0,0 RC 2 STDERR "--zoom: expected X,Y,Z,R \\(a centre and a positive radius\\)")
+add_cli_test(option_zoom_nan ARGS mesh "${_models}/plane.json" -o "${_never}" --picture "${CMAKE_BINARY_DIR}/tests/never.svg"
+  --zoom 0,nan,0,1 RC 2 STDERR "--zoom: must be a finite number, not 'nan'")
+add_cli_test(option_picture_uv_size_0 ARGS picture-uv "${_models}/cone.json" --face 0 -o "${CMAKE_BINARY_DIR}/tests/never.svg"
+  --size 0 RC 2 STDERR "--size: must be greater than 0, not 0")
+add_cli_test(option_picture_uv_window_inf ARGS picture-uv "${_models}/cone.json" --face 0 -o "${CMAKE_BINARY_DIR}/tests/never.svg"
+  --window 0,inf,0,1 RC 2 STDERR "--window: must be a finite number, not 'inf'")
+add_cli_test(option_size_given_twice ARGS mesh "${_models}/plane.json" -o "${_never}" --size 1 --param size=2
+  RC 2 STDERR "the parameter size is given twice")
+
 add_cli_test(mesh_unknown_format ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh" --format ply
   RC 2 STDERR "--format ply: unknown format \\(known: msh41, msh41-binary, msh22, vtu, stl, stl-ascii, obj\\)")
 add_cli_test(mesh_unknown_extension ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.ply"
@@ -500,6 +537,12 @@ endforeach()
 foreach(name cone sphere octant triangle blade fighter)
   add_threshold_test("${_models}/${name}.json" SINGULAR)
 endforeach()
+
+# ---- a second mesher, and meshes wrong in known ways ------------------------
+add_test(NAME grid_mesher_through_the_host
+  COMMAND "${DEBIAN_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cmake/grid_mesher.py" $<TARGET_FILE:capmesh>
+          "${TEST_PLUGIN_ROOT}/grid" "${_models}" "${CMAKE_BINARY_DIR}/tests/grid")
+set_tests_properties(grid_mesher_through_the_host PROPERTIES LABELS "smoke;cli")
 
 # ---- the promise to third parties ---------------------------------------------
 add_test(NAME third_party_plugin_out_of_tree
