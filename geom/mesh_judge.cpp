@@ -125,7 +125,7 @@ Judgement judge_mesh(const MeshSoup& m, const KernelView& k, const JudgeOptions&
         cosine[t] = static_cast<float>(r.cosine);
         sagitta[t] = static_cast<float>(r.distance);
     });
-    Defect inverted{"inverted", "inverted triangles", 0, {}, {}};
+    Defect inverted{"inverted", "inverted triangles", "inverted triangle", 0, {}, {}};
     double worst_cosine = 2;
     for (size_t t = 0; t < n; ++t)
         if (j.inverted[t]) {
@@ -163,7 +163,7 @@ Judgement judge_mesh(const MeshSoup& m, const KernelView& k, const JudgeOptions&
         int face;
     };
     std::vector<Boundary> open, nonmanifold, face_boundary;
-    Defect conflicts{"orientation_conflict", "edges two triangles run the same way", 0, {}, {}};
+    Defect conflicts{"orientation_conflict", "edges two triangles run the same way", "edge two triangles run the same way", 0, {}, {}};
     for (size_t i = 0; i < half_edges.size();) {
         size_t e = i;
         int forward = 0, backward = 0;
@@ -220,7 +220,7 @@ Judgement judge_mesh(const MeshSoup& m, const KernelView& k, const JudgeOptions&
     auto under_of = [&](const Boundary& s) -> const std::vector<OnEdge>& {
         return under[static_cast<size_t>(std::lower_bound(keys.begin(), keys.end(), static_cast<uint64_t>(s.a) << 32 | s.b) - keys.begin())];
     };
-    Defect cracks{"crack", "cracks (open edges on no free model edge)", 0, {}, {}};
+    Defect cracks{"crack", "cracks (open edges on no free model edge)", "crack (an open edge on no free model edge)", 0, {}, {}};
     double longest_crack = 0;
     for (const auto& s : open) {
         const double length = norm(sub(P(s.b), P(s.a)));
@@ -242,7 +242,7 @@ Judgement judge_mesh(const MeshSoup& m, const KernelView& k, const JudgeOptions&
     }
     cracks.count = j.cracks;
     if (cracks.count) cracks.what = figure("open edge %.4g long", longest_crack);
-    Defect nonmanifold_defect{"nonmanifold_edge", "non-manifold edges the model does not have", 0, {}, {}};
+    Defect nonmanifold_defect{"nonmanifold_edge", "non-manifold edges the model does not have", "non-manifold edge the model does not have", 0, {}, {}};
     for (const auto& s : nonmanifold) {
         const auto& on = under_of(s);
         if (first_on(on, 0, [&](int e) { return coedge_uses[static_cast<size_t>(e)] > 2; }).edge >= 0) {
@@ -257,7 +257,7 @@ Judgement judge_mesh(const MeshSoup& m, const KernelView& k, const JudgeOptions&
     // covering the face's area: every boundary edge of the face's mesh on
     // one of its model edges, and every such model edge (but seams, where
     // the mesh runs across) spanned by them.
-    Defect boundary{"boundary", "boundary edges and edge samples where a face's mesh leaves its model edges", 0, {}, {}};
+    Defect boundary{"boundary", "boundary edges and edge samples where a face's mesh leaves its model edges", "boundary edge or edge sample where a face's mesh leaves its model edges", 0, {}, {}};
     double worst_excess = 0;
     std::optional<Place> uncovered_place;
     std::vector<double> boundary_allowance(static_cast<size_t>(std::max(face_count, 0)), 0);
@@ -332,7 +332,7 @@ Judgement judge_mesh(const MeshSoup& m, const KernelView& k, const JudgeOptions&
         const double circumradius = area > 0 ? la * lb * lc / (4 * area) : 0;
         if (circumradius > 0) bending[static_cast<size_t>(f)] += 4 * area * std::pow(sagitta[t] / circumradius, 2);
     }
-    Defect area_defect{"area", "faces whose mesh area is not the face's", 0, {}, {}};
+    Defect area_defect{"area", "faces whose mesh area is not the face's", "face whose mesh area is not the face's", 0, {}, {}};
     double worst_ratio = 0;
     for (size_t i = 0; i < face_list.size(); ++i) {
         const int f = face_list[i];
@@ -419,7 +419,7 @@ Judgement judge_mesh(const MeshSoup& m, const KernelView& k, const JudgeOptions&
         });
         return second.edge >= 0;
     };
-    Defect small{"small_angle", "triangles under 10 deg that the model does not force", 0, {}, {}};
+    Defect small{"small_angle", "triangles under 10 deg that the model does not force", "triangle under 10 deg that the model does not force", 0, {}, {}};
     double smallest = 180;
     for (size_t t = 0; t < n; ++t) {
         const auto& c = m.triangles[t];
@@ -506,10 +506,10 @@ Judgement judge_mesh(const MeshSoup& m, const KernelView& k, const JudgeOptions&
     const SelfIntersections crossings = find_self_intersections(m.points, m.triangles, models_own, o.threads);
     j.self_intersections = crossings.pairs;
     j.self_intersections_in_model = crossings.in_model;
-    Defect crossing{"self_intersection", "pairs of triangles crossing each other", crossings.pairs, {}, {}};
+    Defect crossing{"self_intersection", "pairs of triangles crossing each other", "pair of triangles crossing each other", crossings.pairs, {}, {}};
     if (crossings.pairs) crossing.worst = {m.face[crossings.first[0]], crossings.place};
 
-    Defect missing_defect{"missing_face", "faces missing from the mesh", j.missing_faces.size(), {}, {}};
+    Defect missing_defect{"missing_face", "faces missing from the mesh", "face missing from the mesh", j.missing_faces.size(), {}, {}};
     if (!j.missing_faces.empty()) {
         const int f = j.missing_faces.front();
         double box[6];

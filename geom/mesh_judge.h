@@ -49,6 +49,7 @@ struct Place {
 struct Defect {
     std::string name;   // "inverted", "crack", ... (see mesh_judge.cpp and README)
     std::string label;  // what is counted, in words: "inverted triangles"
+    std::string one;    // the same for a count of one: "inverted triangle"
     size_t count = 0;
     Place worst;
     std::string what;   // the worst one's figure, e.g. "angle 2.31 deg"

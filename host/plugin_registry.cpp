@@ -1,5 +1,9 @@
 #include "plugin_registry.h"
 
+#include "json_schema_check.h"
+
+#include <nlohmann/json.hpp>
+
 #include <dlfcn.h>
 
 #include <algorithm>
@@ -75,6 +79,13 @@ std::string check_mesher(const capmesh_mesher* m) {
     const std::pair<const char*, const void*> required[] = {
         CAPMESH_SLOT(m, parameter_schema), CAPMESH_SLOT(m, mesh), CAPMESH_SLOT(m, get_extension)};
     if (const char* slot = first_null(required)) return std::string("required mesher slot '") + slot + "' is NULL";
+    // Its parameters are checked against its schema: all of it, or the
+    // plugin is refused.
+    const char* text = m->parameter_schema();
+    const auto schema = nlohmann::json::parse(text ? text : "", nullptr, false);
+    if (schema.is_discarded()) return "its parameter schema is not valid JSON";
+    if (const auto what = unsupported_keyword(schema))
+        return "its parameter schema uses " + *what + ", which capmesh does not check";
     return {};
 }
 

@@ -128,7 +128,7 @@ std::vector<std::string> defect_lines(const RunInfo& run, const MeshQuality& q) 
     std::vector<std::string> lines;
     for (const auto& d : q.judged.defects) {
         char text[512];
-        std::snprintf(text, sizeof text, "%zu %s, the worst at %s (%.6g, %.6g, %.6g)%s%s", d.count, d.label.c_str(),
+        std::snprintf(text, sizeof text, "%zu %s, the worst at %s (%.6g, %.6g, %.6g)%s%s", d.count, (d.count == 1 ? d.one : d.label).c_str(),
                       face_label(d.worst.face, run.face_names).c_str(), d.worst.point[0], d.worst.point[1],
                       d.worst.point[2], d.what.empty() ? "" : ": ", d.what.c_str());
         lines.push_back(text);

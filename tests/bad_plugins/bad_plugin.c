@@ -63,6 +63,20 @@ static const capmesh_kernel k_kernel = {
     .get_extension = no_extension,
 };
 
+#ifdef DEFECT_SCHEMA_KEYWORD
+/* A mesher whose parameter schema uses a keyword the host does not check. */
+static const char* schema(void) {
+    return "{\"type\": \"object\", \"properties\": {\"mode\": {\"type\": \"string\"}},"
+           " \"if\": {\"properties\": {\"mode\": {\"const\": \"fine\"}}}, \"then\": {\"required\": [\"size\"]}}";
+}
+static const capmesh_mesher k_mesher = {
+    .struct_size = sizeof(capmesh_mesher),
+    .parameter_schema = schema,
+    .mesh = STUB(capmesh_status(*)(const capmesh_mesh_request*, const capmesh_mesh_sink*, char*, size_t)),
+    .get_extension = no_extension,
+};
+#endif
+
 static capmesh_status init(const capmesh_host* host, char* error, size_t capacity) {
     (void)host;
 #ifdef DEFECT_INIT_FAILS
@@ -78,7 +92,11 @@ static capmesh_status init(const capmesh_host* host, char* error, size_t capacit
 static void deinit(void) {}
 
 static const void* get_interface(const char* id) {
+#ifdef DEFECT_SCHEMA_KEYWORD
+    return strcmp(id, CAPMESH_MESHER_INTERFACE) == 0 ? (const void*)&k_mesher : NULL;
+#else
     return strcmp(id, CAPMESH_KERNEL_INTERFACE) == 0 ? &k_kernel : NULL;
+#endif
 }
 
 static const capmesh_plugin_descriptor k_descriptor = {
@@ -91,8 +109,13 @@ static const capmesh_plugin_descriptor k_descriptor = {
     .name = PLUGIN_NAME,
     .version = "0.0.1",
     .description = "a test plugin with a deliberate defect",
+#ifdef DEFECT_SCHEMA_KEYWORD
+    .kind = CAPMESH_PLUGIN_MESHER,
+    .capabilities = CAPMESH_CAP_MESHER_SURFACE,
+#else
     .kind = CAPMESH_PLUGIN_KERNEL,
     .capabilities = CAPMESH_CAP_KERNEL_LOAD_FILE,
+#endif
 };
 
 static const capmesh_plugin k_plugin = {

@@ -47,6 +47,8 @@ TEST_CASE("bad plugins are rejected with a precise reason", "[smoke][registry]")
     CHECK(only_rejection("null_descriptor_field") == "required descriptor field 'id' is NULL");
     CHECK(only_rejection("null_plugin_slot") == "required slot 'deinit' is NULL");
     CHECK(only_rejection("null_kernel_slot") == "required kernel slot 'eval_face' is NULL");
+    CHECK(only_rejection("schema_keyword") ==
+          "its parameter schema uses the keyword \"if\" at /if, which capmesh does not check");
     CHECK(only_rejection("init_fails") == "init failed with status 2: license server unreachable");
 }
 
