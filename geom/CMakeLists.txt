@@ -8,6 +8,7 @@ add_library(capmesh_geom STATIC
   surface_facing.cpp
   model_edges.cpp
   face_area.cpp
+  face_domain.cpp
   self_intersections.cpp
   mesh_judge.cpp)
 target_include_directories(capmesh_geom PUBLIC "${PROJECT_SOURCE_DIR}")
