@@ -1,9 +1,12 @@
 #include "kernel_conformance.h"
 
+#include "geom/face_domain.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace capmesh::host {
@@ -268,8 +271,13 @@ CheckResult check_degenerate_edges(const Context& c) {
     for (int e = 0; e < c.k.count(CAPMESH_EDGE); ++e) {
         const auto ei = c.k.edge(e);
         if (!ei.degenerate) continue;
-        double vertex[3];
-        c.K.eval_vertex(c.m, ei.start_vertex, vertex);
+        // The edge's own point at its start: eval_vertex is vertex-positions' to check.
+        capmesh_curve_eval first{};
+        if (!CAPMESH_SUCCEEDED(c.K.eval_edge(c.m, e, ei.t_range[0], 0, &first))) {
+            w.see(INFINITY, where_edge("edge", e, ei.t_range[0]) + ": eval_edge failed");
+            continue;
+        }
+        const double* vertex = first.p;
         const double limit = 2 * edge_tol(c, e) + 1e-9 * c.diag;
         for (int s = 0; s <= 4; ++s) {
             const double t = ei.t_range[0] + (ei.t_range[1] - ei.t_range[0]) * s / 4.0;
@@ -319,35 +327,6 @@ CheckResult check_seams(const Context& c) {
     return w.done("no seams in this model");
 }
 
-// Polygon of a loop in uv, from pcurve samples, in loop direction.
-std::vector<std::array<double, 2>> loop_polygon(const Context& c, int l) {
-    std::vector<std::array<double, 2>> poly;
-    for (int co : c.k.adjacent(CAPMESH_LOOP, l, CAPMESH_COEDGE)) {
-        const auto ci = c.k.coedge(co);
-        const auto ei = c.k.edge(ci.edge);
-        for (int s = 0; s < 16; ++s) {
-            const double f = s / 16.0;
-            const double t = ci.sense > 0 ? ei.t_range[0] + f * (ei.t_range[1] - ei.t_range[0])
-                                          : ei.t_range[1] - f * (ei.t_range[1] - ei.t_range[0]);
-            capmesh_pcurve_eval pc{};
-            if (CAPMESH_SUCCEEDED(c.K.eval_pcurve(c.m, co, t, 0, &pc))) poly.push_back({pc.uv[0], pc.uv[1]});
-        }
-    }
-    return poly;
-}
-
-int winding(const std::vector<std::array<double, 2>>& poly, double u, double v) {
-    int w = 0;
-    for (size_t i = 0; i < poly.size(); ++i) {
-        const auto& a = poly[i];
-        const auto& b = poly[(i + 1) % poly.size()];
-        const double cross = (b[0] - a[0]) * (v - a[1]) - (u - a[0]) * (b[1] - a[1]);
-        if (a[1] <= v && b[1] > v && cross > 0) ++w;
-        if (a[1] > v && b[1] <= v && cross < 0) --w;
-    }
-    return w;
-}
-
 CheckResult check_orientation(const Context& c) {
     Worst w("closed-shell-volume", "normals agree with face orientation: every closed shell has a positive volume",
             0.0, "-volume / bbox volume");
@@ -368,23 +347,19 @@ CheckResult check_orientation(const Context& c) {
         const int n = 48;
         for (int f : faces) {
             const auto fi = c.k.face(f);
-            std::vector<std::vector<std::array<double, 2>>> polys;
-            for (int l : c.k.adjacent(CAPMESH_FACE, f, CAPMESH_LOOP)) polys.push_back(loop_polygon(c, l));
+            const geom::FaceDomain domain(c.k, f, 16);
             const double hu = (fi.u_range[1] - fi.u_range[0]) / n, hv = (fi.v_range[1] - fi.v_range[0]) / n;
             for (int i = 0; i < n; ++i)
                 for (int j = 0; j < n; ++j) {
                     const double uv[2] = {fi.u_range[0] + (i + 0.5) * hu, fi.v_range[0] + (j + 0.5) * hv};
-                    int wind = 0;
-                    for (const auto& p : polys) wind += winding(p, uv[0], uv[1]);
-                    if (wind == 0) continue;
+                    if (!domain.contains({uv[0], uv[1]})) continue;
                     capmesh_surface_eval d{};
                     if (!CAPMESH_SUCCEEDED(c.K.eval_face(c.m, f, uv, 1, &d))) continue;
-                    double nrm[3];
-                    if (!CAPMESH_SUCCEEDED(c.K.face_normal(c.m, f, uv, nrm))) continue;
+                    // The face's orientation: sense times du x dv (face_normal
+                    // is normal-agrees-with-sense's to check).
                     const double cx = d.du[1] * d.dv[2] - d.du[2] * d.dv[1], cy = d.du[2] * d.dv[0] - d.du[0] * d.dv[2],
                                  cz = d.du[0] * d.dv[1] - d.du[1] * d.dv[0];
-                    const double area = std::sqrt(cx * cx + cy * cy + cz * cz) * hu * hv;
-                    volume += (d.p[0] * nrm[0] + d.p[1] * nrm[1] + d.p[2] * nrm[2]) * area / 3;
+                    volume += fi.sense * (d.p[0] * cx + d.p[1] * cy + d.p[2] * cz) * hu * hv / 3;
                 }
         }
         double box[6];
@@ -398,6 +373,192 @@ CheckResult check_orientation(const Context& c) {
     return w.done("no closed shell in this model");
 }
 
+// Away from singular points, where du x dv is a fair fraction of |du| |dv|.
+CheckResult check_normals(const Context& c) {
+    Worst w("normal-sense", "face_normal is sense * (du x dv), normalized, away from singular points", 1e-6,
+            "|difference|");
+    for (int f = 0; f < c.k.count(CAPMESH_FACE); ++f) {
+        const auto fi = c.k.face(f);
+        for (double u : interior(fi.u_range[0], fi.u_range[1], 4))
+            for (double v : interior(fi.v_range[0], fi.v_range[1], 4)) {
+                const double uv[2] = {u, v};
+                capmesh_surface_eval d{};
+                double n[3];
+                if (!CAPMESH_SUCCEEDED(c.K.eval_face(c.m, f, uv, 1, &d)) || !CAPMESH_SUCCEEDED(c.K.face_normal(c.m, f, uv, n))) {
+                    w.see(INFINITY, where_face(f, u, v) + ": eval_face or face_normal failed");
+                    continue;
+                }
+                const double x[3] = {d.du[1] * d.dv[2] - d.du[2] * d.dv[1], d.du[2] * d.dv[0] - d.du[0] * d.dv[2],
+                                     d.du[0] * d.dv[1] - d.du[1] * d.dv[0]};
+                const double lx = len(x);
+                if (!(lx > 1e-6 * len(d.du) * len(d.dv))) continue;
+                const double e[3] = {fi.sense * x[0] / lx, fi.sense * x[1] / lx, fi.sense * x[2] / lx};
+                w.see(dist(e, n), where_face(f, u, v));
+            }
+    }
+    return w.done();
+}
+
+CheckResult check_loop_orientation(const Context& c) {
+    Worst w("loop-orientation", "the outer loop of each face runs counter-clockwise in uv and its holes clockwise", 0,
+            "-signed area / area");
+    for (int f = 0; f < c.k.count(CAPMESH_FACE); ++f) {
+        const auto loops = c.k.adjacent(CAPMESH_FACE, f, CAPMESH_LOOP);
+        const geom::FaceDomain domain(c.k, f);
+        for (size_t i = 0; i < loops.size() && i < domain.loops().size(); ++i) {
+            const double area = domain.signed_area(i);
+            if (area == 0) continue;  // a loop around a period encloses nothing in uv
+            const double sign = i == 0 ? 1 : -1;
+            w.see(-sign * area / std::abs(area), "loop " + std::to_string(loops[i]) + " of face " + std::to_string(f) +
+                                                     (i == 0 ? " (outer)" : " (a hole)"));
+        }
+    }
+    return w.done("no loop closes in uv in this model");
+}
+
+CheckResult check_pcurve_directions(const Context& c) {
+    Worst w("pcurve-direction",
+            "each pcurve's derivative maps onto the edge's direction, and each coedge starts, by its sense, where the one "
+            "before it in its loop ends",
+            30, "deg");
+    for (int co = 0; co < c.k.count(CAPMESH_COEDGE); ++co) {
+        const auto ci = c.k.coedge(co);
+        const auto ei = c.k.edge(ci.edge);
+        if (ei.degenerate) continue;
+        for (double t : interior(ei.t_range[0], ei.t_range[1], 5)) {
+            capmesh_pcurve_eval pc{};
+            capmesh_curve_eval ce{};
+            capmesh_surface_eval se{};
+            if (!CAPMESH_SUCCEEDED(c.K.eval_pcurve(c.m, co, t, 1, &pc)) ||
+                !CAPMESH_SUCCEEDED(c.K.eval_edge(c.m, ci.edge, t, 1, &ce)) ||
+                !CAPMESH_SUCCEEDED(c.K.eval_face(c.m, ci.face, pc.uv, 1, &se))) {
+                w.see(INFINITY, where_edge("coedge", co, t) + ": evaluation failed");
+                continue;
+            }
+            const double mapped[3] = {se.du[0] * pc.d1[0] + se.dv[0] * pc.d1[1], se.du[1] * pc.d1[0] + se.dv[1] * pc.d1[1],
+                                      se.du[2] * pc.d1[0] + se.dv[2] * pc.d1[1]};
+            // Directions only: a pcurve's parameter follows the edge's within
+            // the tolerance in position, not in speed.
+            const double lm = len(mapped), lc = len(ce.d1);
+            if (!(lm > 0 && lc > 0)) continue;
+            const double cosine = (mapped[0] * ce.d1[0] + mapped[1] * ce.d1[1] + mapped[2] * ce.d1[2]) / (lm * lc);
+            w.see(std::acos(std::clamp(cosine, -1.0, 1.0)) * 180 / M_PI,
+                  where_edge("coedge", co, t) + " (edge " + std::to_string(ci.edge) + ")");
+        }
+    }
+    for (int l = 0; l < c.k.count(CAPMESH_LOOP); ++l) {
+        const auto coedges = c.k.adjacent(CAPMESH_LOOP, l, CAPMESH_COEDGE);
+        for (size_t i = 0; i < coedges.size(); ++i) {
+            const auto a = c.k.coedge(coedges[i]), b = c.k.coedge(coedges[(i + 1) % coedges.size()]);
+            const auto ea = c.k.edge(a.edge), eb = c.k.edge(b.edge);
+            const int a_end = a.sense > 0 ? ea.end_vertex : ea.start_vertex, b_start = b.sense > 0 ? eb.start_vertex : eb.end_vertex;
+            w.see(a_end == b_start ? 0 : INFINITY, "loop " + std::to_string(l) + ": coedge " + std::to_string(coedges[i]) +
+                                                       " ends at vertex " + std::to_string(a_end) + ", the next starts at " +
+                                                       std::to_string(b_start));
+        }
+    }
+    return w.done();
+}
+
+CheckResult check_vertices(const Context& c) {
+    Worst w("vertex-positions", "eval_vertex is where each of its edges, and each coedge's pcurve on its face, begins or ends",
+            1.0, "x tolerance");
+    for (int e = 0; e < c.k.count(CAPMESH_EDGE); ++e) {
+        const auto ei = c.k.edge(e);
+        const double limit = 2 * edge_tol(c, e) + 1e-9 * c.diag;
+        for (int end = 0; end < 2; ++end) {
+            const int v = end ? ei.end_vertex : ei.start_vertex;
+            const double t = ei.t_range[end];
+            double p[3];
+            capmesh_curve_eval ce{};
+            if (!CAPMESH_SUCCEEDED(c.K.eval_vertex(c.m, v, p)) || !CAPMESH_SUCCEEDED(c.K.eval_edge(c.m, e, t, 0, &ce))) {
+                w.see(INFINITY, "vertex " + std::to_string(v) + " of edge " + std::to_string(e) + ": evaluation failed");
+                continue;
+            }
+            w.see(dist(p, ce.p) / limit, "vertex " + std::to_string(v) + " against " + where_edge("edge", e, t));
+            for (int co : c.k.adjacent(CAPMESH_EDGE, e, CAPMESH_COEDGE)) {
+                capmesh_pcurve_eval pc{};
+                capmesh_surface_eval se{};
+                if (!CAPMESH_SUCCEEDED(c.K.eval_pcurve(c.m, co, t, 0, &pc)) ||
+                    !CAPMESH_SUCCEEDED(c.K.eval_face(c.m, c.k.coedge(co).face, pc.uv, 0, &se)))
+                    continue;
+                const double face_limit = 2 * std::max(edge_tol(c, e), face_tol(c, c.k.coedge(co).face)) + 1e-9 * c.diag;
+                w.see(dist(p, se.p) / face_limit, "vertex " + std::to_string(v) + " against " + where_edge("coedge", co, t));
+            }
+        }
+    }
+    return w.done();
+}
+
+CheckResult check_boxes(const Context& c) {
+    Worst w("bounding-box", "the boxes of the model, its faces, edges and vertices contain their sampled points", 1.0,
+            "x tolerance");
+    double model_box[6];
+    if (!CAPMESH_SUCCEEDED(c.K.bounding_box(c.m, {CAPMESH_MODEL, 0}, model_box))) {
+        const auto info = c.k.info();
+        std::copy(info.bbox, info.bbox + 6, model_box);
+    }
+    // How far p lies outside the box, over the tolerance.
+    auto outside = [&](const double* box, const double* p, double limit) {
+        double d = 0;
+        for (int i = 0; i < 3; ++i) d = std::max({d, box[i] - p[i], p[i] - box[i + 3]});
+        return d / limit;
+    };
+    // Each entity's box, asked for once (a tight box can cost the kernel).
+    std::map<std::pair<int, int>, std::optional<std::array<double, 6>>> boxes;
+    auto see = [&](capmesh_entity entity, const double* p, double limit, const std::string& where) {
+        auto [it, added] = boxes.try_emplace({entity.kind, entity.index});
+        if (added) {
+            std::array<double, 6> box;
+            if (CAPMESH_SUCCEEDED(c.K.bounding_box(c.m, entity, box.data()))) it->second = box;
+        }
+        if (!it->second) {
+            w.see(INFINITY, where + ": bounding_box failed");
+            return;
+        }
+        w.see(std::max(outside(it->second->data(), p, limit), outside(model_box, p, limit)), where);
+    };
+    for (int v = 0; v < c.k.count(CAPMESH_VERTEX); ++v) {
+        double p[3];
+        if (CAPMESH_SUCCEEDED(c.K.eval_vertex(c.m, v, p))) see({CAPMESH_VERTEX, v}, p, c.tol + 1e-9 * c.diag, "vertex " + std::to_string(v));
+    }
+    for (int e = 0; e < c.k.count(CAPMESH_EDGE); ++e) {
+        const auto ei = c.k.edge(e);
+        for (int s = 0; s <= 8; ++s) {
+            const double t = ei.t_range[0] + (ei.t_range[1] - ei.t_range[0]) * s / 8.0;
+            capmesh_curve_eval ce{};
+            if (CAPMESH_SUCCEEDED(c.K.eval_edge(c.m, e, t, 0, &ce)))
+                see({CAPMESH_EDGE, e}, ce.p, 2 * edge_tol(c, e) + 1e-9 * c.diag, where_edge("edge", e, t));
+        }
+    }
+    // Face points: along the pcurves, and inside the loops where they all
+    // close in uv, away from them by a fiftieth of the extent (the polygons
+    // are samples of the trimming curves).
+    const int n = 8;
+    for (int f = 0; f < c.k.count(CAPMESH_FACE); ++f) {
+        const auto fi = c.k.face(f);
+        const double limit = 2 * face_tol(c, f) + 1e-9 * c.diag;
+        const geom::FaceDomain domain(c.k, f);
+        for (const auto& loop : domain.loops())
+            for (const auto& uv : loop) {
+                capmesh_surface_eval se{};
+                if (CAPMESH_SUCCEEDED(c.K.eval_face(c.m, f, uv.data(), 0, &se)))
+                    see({CAPMESH_FACE, f}, se.p, limit, where_face(f, uv[0], uv[1]) + " (on a loop)");
+            }
+        const double margin = 0.02 * std::max(fi.u_range[1] - fi.u_range[0], fi.v_range[1] - fi.v_range[0]);
+        for (double u : interior(fi.u_range[0], fi.u_range[1], n))
+            for (double v : interior(fi.v_range[0], fi.v_range[1], n)) {
+                const bool inside = domain.contains({u, v});
+                const double nearest = domain.distance_to_loops({u, v});
+                if (!inside || nearest < margin) continue;
+                const double uv[2] = {u, v};
+                capmesh_surface_eval se{};
+                if (CAPMESH_SUCCEEDED(c.K.eval_face(c.m, f, uv, 0, &se))) see({CAPMESH_FACE, f}, se.p, limit, where_face(f, u, v));
+            }
+    }
+    return w.done();
+}
+
 }  // namespace
 
 std::vector<CheckResult> check_kernel(const KernelView& k) {
@@ -406,7 +567,9 @@ std::vector<CheckResult> check_kernel(const KernelView& k) {
                                   std::pow(info.bbox[5] - info.bbox[2], 2));
     const Context c{k, k.kernel(), k.model(), std::max(diag, 1e-300), std::max(info.tolerance, 1e-12 * diag)};
     return {check_edge_derivatives(c), check_face_derivatives(c), check_pcurves_on_edges(c), check_loops_closed(c),
-            check_projection(c),       check_degenerate_edges(c), check_seams(c),           check_orientation(c)};
+            check_projection(c),       check_degenerate_edges(c), check_seams(c),           check_orientation(c),
+            check_normals(c),          check_loop_orientation(c), check_pcurve_directions(c), check_vertices(c),
+            check_boxes(c)};
 }
 
 }  // namespace capmesh::host

@@ -28,6 +28,15 @@ target_link_libraries(example_sphere PRIVATE m capmesh_warnings)
 capmesh_add_plugin(grid_mesher grid_mesher/grid_mesher.c OUTPUT_DIRECTORY "${TEST_PLUGIN_ROOT}/grid")
 target_link_libraries(grid_mesher PRIVATE m capmesh_warnings)
 
+# The same kernel broken one way per build, each in its own folder.
+foreach(mutation NORMAL_SIGN LOOP_CLOCKWISE PCURVE_DIRECTION VERTEX BOUNDING_BOX)
+  string(TOLOWER "${mutation}" _m)
+  capmesh_add_plugin(sphere_${_m} third_party_kernel/sphere_kernel.c OUTPUT_DIRECTORY "${TEST_PLUGIN_ROOT}/sphere_${_m}")
+  set_target_properties(sphere_${_m} PROPERTIES OUTPUT_NAME example_sphere)
+  target_compile_definitions(sphere_${_m} PRIVATE MUTATE_${mutation})
+  target_link_libraries(sphere_${_m} PRIVATE m capmesh_warnings)
+endforeach()
+
 # One source, one defect per build; each case in its own folder.
 function(add_bad_plugin case file)
   capmesh_add_plugin(bad_${case}_${file} bad_plugins/bad_plugin.c OUTPUT_DIRECTORY "${TEST_PLUGIN_ROOT}/${case}")
@@ -245,10 +254,19 @@ endforeach()
 file(WRITE "${CMAKE_BINARY_DIR}/tests/radius2.sphere" "radius 2\n")
 add_cli_test(check_kernel_third_party_sphere
   ARGS --plugin-dir "${TEST_PLUGIN_ROOT}/sphere" check-kernel "${CMAKE_BINARY_DIR}/tests/radius2.sphere"
-  STDOUT "kernel org.example.sphere.*PASS  seam-one-period-apart.*PASS  closed-shell-volume.*checks: 8 passed, 0 failed")
+  STDOUT "kernel org.example.sphere.*PASS  seam-one-period-apart.*PASS  closed-shell-volume.*checks: 13 passed, 0 failed")
 add_cli_test(check_kernel_catches_inward_normals
   ARGS check-kernel "${CMAKE_CURRENT_SOURCE_DIR}/data/inward_sphere.json" RC 3
-  STDOUT "FAIL  closed-shell-volume.*checks: 7 passed, 1 failed")
+  STDOUT "FAIL  closed-shell-volume.*checks: 12 passed, 1 failed")
+# Each way of breaking the contract fails its own check, and no other.
+foreach(case "normal_sign;normal-sense" "loop_clockwise;loop-orientation" "pcurve_direction;pcurve-direction"
+              "vertex;vertex-positions" "bounding_box;bounding-box")
+  list(GET case 0 _m)
+  list(GET case 1 _check)
+  add_cli_test(check_kernel_catches_${_m}
+    ARGS --no-default-plugins --plugin-dir "${TEST_PLUGIN_ROOT}/sphere_${_m}" check-kernel "${CMAKE_BINARY_DIR}/tests/radius2.sphere"
+    RC 3 STDOUT "FAIL  ${_check} .*checks: 12 passed, 1 failed")
+endforeach()
 add_cli_test(inspect_json_sphere JSON ARGS inspect --json "${PROJECT_SOURCE_DIR}/examples/models/sphere.json"
   STDOUT "\"degenerate_edges\": 2.*\"seam_edges\": 1.*\"kind\": \"collapsed-side\"")
 
@@ -537,6 +555,23 @@ endforeach()
 foreach(name cone sphere octant triangle blade fighter)
   add_threshold_test("${_models}/${name}.json" SINGULAR)
 endforeach()
+
+# ---- the verdict of every corpus run, against a second evaluator -------------
+set(GEOMETRY_WIDE "${PROJECT_SOURCE_DIR}/../shared/geometry-wide")
+if(CAPMESH_WITH_OCC)
+  set(_verdict_files "")
+  foreach(dir "${GEOMETRY_CORPUS}" "${GEOMETRY_WIDE}")
+    file(GLOB _files "${dir}/*.brep" "${dir}/*.stp" "${dir}/*.step" "${dir}/*.igs" "${dir}/*.iges")
+    list(APPEND _verdict_files ${_files})
+  endforeach()
+  foreach(file IN LISTS _verdict_files)
+    get_filename_component(name "${file}" NAME)
+    add_test(NAME verdict_${name}
+      COMMAND "${DEBIAN_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cmake/corpus_verdict.py" $<TARGET_FILE:capmesh>
+              $<TARGET_FILE:capmesh-bench-eval> "${file}" "${CMAKE_BINARY_DIR}/tests/verdict")
+    set_tests_properties(verdict_${name} PROPERTIES LABELS "corpus" SKIP_RETURN_CODE 77 TIMEOUT 1800)
+  endforeach()
+endif()
 
 # ---- a second mesher, and meshes wrong in known ways ------------------------
 add_test(NAME grid_mesher_through_the_host

@@ -16,6 +16,15 @@
  *            2 edge 2, sense -1, pcurve (t,  pi/2)
  *            3 edge 0, sense -1, pcurve (0, t)       seam, partner 1
  *   loop 0, face 0, shell 0, region 0.
+ *
+ * Built with one of these defined, it breaks the kernel contract in one way,
+ * for the tests that prove `capmesh check-kernel` catches it (and only the
+ * check made for it fails):
+ *   MUTATE_NORMAL_SIGN      face_normal points inwards, against sense * (du x dv)
+ *   MUTATE_LOOP_CLOCKWISE   the loop runs clockwise in uv (coedges reversed)
+ *   MUTATE_PCURVE_DIRECTION the seam pcurve at u = 2pi reports d(uv)/dt reversed
+ *   MUTATE_VERTEX           eval_vertex puts the north pole 1 % of the radius aside
+ *   MUTATE_BOUNDING_BOX     the face's box misses its southern half
  */
 #include <capmesh/capmesh.h>
 
@@ -83,7 +92,13 @@ static capmesh_status sphere_count(const capmesh_model* model, capmesh_kind kind
 }
 
 static const int32_t k_coedge_edge[4] = {1, 0, 2, 0};
+#ifdef MUTATE_LOOP_CLOCKWISE
+static const int32_t k_coedge_sense[4] = {-1, -1, +1, +1};
+static const int32_t k_loop_order[4] = {3, 2, 1, 0};
+#else
 static const int32_t k_coedge_sense[4] = {+1, +1, -1, -1};
+static const int32_t k_loop_order[4] = {0, 1, 2, 3};
+#endif
 
 static capmesh_status emit(const int32_t* list, size_t n, int32_t* out, size_t capacity, size_t* total) {
     for (size_t i = 0; i < n && i < capacity; ++i) out[i] = list[i];
@@ -123,6 +138,8 @@ static capmesh_status sphere_adjacent(const capmesh_model* model, capmesh_entity
         }
         case CAPMESH_FACE * 16 + CAPMESH_EDGE:
         case CAPMESH_LOOP * 16 + CAPMESH_EDGE: return emit(face_edges, 3, out, capacity, total);
+        case CAPMESH_FACE * 16 + CAPMESH_COEDGE:
+        case CAPMESH_LOOP * 16 + CAPMESH_COEDGE: return emit(k_loop_order, 4, out, capacity, total);
         default:
             /* Everything else is either the entity itself or all entities of
              * that kind: the model is one connected sphere. */
@@ -182,10 +199,17 @@ static capmesh_status sphere_coedge_info(const capmesh_model* model, int32_t coe
     return CAPMESH_OK;
 }
 
-static capmesh_status sphere_eval_vertex(const capmesh_model* model, int32_t vertex, double p[3]) {
-    if (vertex < 0 || vertex > 1) return fail(CAPMESH_BAD_INPUT, "no such vertex");
+static void pole(const capmesh_model* model, int32_t vertex, double p[3]) {
     p[0] = p[1] = 0;
     p[2] = vertex == 0 ? -model->radius : model->radius;
+}
+
+static capmesh_status sphere_eval_vertex(const capmesh_model* model, int32_t vertex, double p[3]) {
+    if (vertex < 0 || vertex > 1) return fail(CAPMESH_BAD_INPUT, "no such vertex");
+    pole(model, vertex, p);
+#ifdef MUTATE_VERTEX
+    if (vertex == 1) p[0] += 0.01 * model->radius;
+#endif
     return CAPMESH_OK;
 }
 
@@ -200,7 +224,7 @@ static capmesh_status sphere_eval_edge(const capmesh_model* model, int32_t edge,
     const double r = model->radius;
     if (edge < 0 || edge > 2) return fail(CAPMESH_BAD_INPUT, "no such edge");
     if (edge != 0) {
-        sphere_eval_vertex(model, edge == 1 ? 0 : 1, out->p);
+        pole(model, edge == 1 ? 0 : 1, out->p);
         if (order >= 1) set3(out->d1, 0, 0, 0);
         if (order >= 2) set3(out->d2, 0, 0, 0);
         return CAPMESH_OK;
@@ -248,6 +272,9 @@ static capmesh_status sphere_eval_pcurve(const capmesh_model* model, int32_t coe
     if (order >= 1) {
         out->d1[0] = along_u ? 1 : 0;
         out->d1[1] = along_u ? 0 : 1;
+#ifdef MUTATE_PCURVE_DIRECTION
+        if (coedge == 1) out->d1[1] = -1;
+#endif
     }
     if (order >= 2) out->d2[0] = out->d2[1] = 0;
     return CAPMESH_OK;
@@ -260,11 +287,15 @@ static capmesh_status sphere_face_normal(const capmesh_model* model, int32_t fac
     if (face != 0) return fail(CAPMESH_BAD_INPUT, "no such face");
     /* The normal is sigma / R everywhere; at a pole it is the limit. */
     set3(n, cos(uv[1]) * cos(uv[0]), cos(uv[1]) * sin(uv[0]), sin(uv[1]));
+    capmesh_status status = CAPMESH_OK;
     if (at_pole(uv)) {
         set3(n, 0, 0, uv[1] > 0 ? 1 : -1);
-        return CAPMESH_DEGRADED;
+        status = CAPMESH_DEGRADED;
     }
-    return CAPMESH_OK;
+#ifdef MUTATE_NORMAL_SIGN
+    set3(n, -n[0], -n[1], -n[2]);
+#endif
+    return status;
 }
 
 static capmesh_status sphere_project_face(const capmesh_model* model, int32_t face, const double p[3],
@@ -329,14 +360,22 @@ static capmesh_status sphere_bounding_box(const capmesh_model* model, capmesh_en
     if (!valid(e)) return fail(CAPMESH_BAD_INPUT, "no such entity");
     const double r = model->radius;
     double b[6] = {-r, -r, -r, r, r, r};
-    if (e.kind == CAPMESH_VERTEX || (e.kind == CAPMESH_EDGE && e.index != 0)) {
-        const double z = (e.kind == CAPMESH_VERTEX ? e.index == 0 : e.index == 1) ? -r : r;
+    if (e.kind == CAPMESH_VERTEX) {
+        double p[3] = {0, 0, 0};
+        sphere_eval_vertex(model, e.index, p);
+        const double point[6] = {p[0], p[1], p[2], p[0], p[1], p[2]};
+        memcpy(b, point, sizeof b);
+    } else if (e.kind == CAPMESH_EDGE && e.index != 0) {
+        const double z = e.index == 1 ? -r : r;
         const double point[6] = {0, 0, z, 0, 0, z};
         memcpy(b, point, sizeof b);
     } else if (e.kind == CAPMESH_EDGE) {
         const double seam[6] = {0, 0, -r, r, 0, r};
         memcpy(b, seam, sizeof b);
     }
+#ifdef MUTATE_BOUNDING_BOX
+    if (e.kind == CAPMESH_FACE) b[2] = 0;
+#endif
     memcpy(box, b, sizeof b);
     return CAPMESH_OK;
 }
