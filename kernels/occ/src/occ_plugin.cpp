@@ -377,20 +377,29 @@ capmesh_status occ_project_face(const capmesh_model* model, int32_t face, const 
             // on B-spline faces. Accepted: a foot point inside the box, or
             // the same point of its sides as the seeded descent found.
             const auto& grid = cache.samples(face);
-            size_t nearest = 0;
-            double nearest_d2 = 1e300;
+            // The three nearest grid points: from the nearest alone the
+            // descent can end in a local minimum where the surface folds
+            // back (a dense B-spline's corner), its foot point a good way off.
+            std::array<size_t, 3> nearest{0, 0, 0};
+            std::array<double, 3> nearest_d2{1e300, 1e300, 1e300};
             for (size_t i = 0; i < grid.size(); ++i) {
                 const auto& g = grid[i];
-                const double d2 = (g[0] - p[0]) * (g[0] - p[0]) + (g[1] - p[1]) * (g[1] - p[1]) + (g[2] - p[2]) * (g[2] - p[2]);
-                if (d2 < nearest_d2) nearest_d2 = d2, nearest = i;
+                double d2 = (g[0] - p[0]) * (g[0] - p[0]) + (g[1] - p[1]) * (g[1] - p[1]) + (g[2] - p[2]) * (g[2] - p[2]);
+                size_t at = i;
+                for (size_t k = 0; k < 3; ++k)
+                    if (d2 < nearest_d2[k]) std::swap(d2, nearest_d2[k]), std::swap(at, nearest[k]);
             }
-            ks::DescentResult g = ks::descend(eval, q, grid[nearest][3], grid[nearest][4], box, scale);
+            ks::DescentResult g = ks::descend(eval, q, grid[nearest[0]][3], grid[nearest[0]][4], box, scale);
+            for (size_t k = 1; k < 3 && g.f > on_surface && nearest_d2[k] < 1e300; ++k) {
+                const ks::DescentResult other = ks::descend(eval, q, grid[nearest[k]][3], grid[nearest[k]][4], box, scale);
+                if (other.f < g.f) g = other;
+            }
             // On a seam, the same point on the other side too: the descent
             // does not cross the box's sides.
-            double twin[2] = {grid[nearest][3], grid[nearest][4]};
+            double twin[2] = {grid[nearest[0]][3], grid[nearest[0]][4]};
             if (f.periodic_u && (twin[0] <= f.u0 || twin[0] >= f.u1)) twin[0] = twin[0] <= f.u0 ? f.u1 : f.u0;
             if (f.periodic_v && (twin[1] <= f.v0 || twin[1] >= f.v1)) twin[1] = twin[1] <= f.v0 ? f.v1 : f.v0;
-            if (twin[0] != grid[nearest][3] || twin[1] != grid[nearest][4]) {
+            if (twin[0] != grid[nearest[0]][3] || twin[1] != grid[nearest[0]][4]) {
                 const ks::DescentResult t = ks::descend(eval, q, twin[0], twin[1], box, scale);
                 if (t.f < g.f) g = t;
             }
@@ -537,8 +546,11 @@ capmesh_status occ_bounding_box(const capmesh_model* model, capmesh_entity e, do
             case CAPMESH_REGION: s = m.solid_map(e.index + 1); break;
             default: std::memcpy(box, m.bbox, 6 * sizeof(double)); return CAPMESH_OK;
         }
+        // From the geometry, tight: a triangulation stored in the file (old
+        // BREP files carry one) can lie inside the surface by its sag, or
+        // belong to an earlier shape.
         Bnd_Box b;
-        BRepBndLib::Add(s, b);
+        BRepBndLib::AddOptimal(s, b, false, false);
         if (b.IsVoid()) return fail(CAPMESH_FAILURE, "bounding_box: the entity has no geometry");
         b.Get(box[0], box[1], box[2], box[3], box[4], box[5]);
         return CAPMESH_OK;
