@@ -4,7 +4,7 @@
 # bench/run_bench.py.
 find_package(CLI11 2 REQUIRED)
 add_executable(capmesh-bench-eval eval_main.cpp mesh_eval.cpp msh_reader.cpp)
-target_link_libraries(capmesh-bench-eval PRIVATE capmesh_host CLI11::CLI11 capmesh_warnings)
+target_link_libraries(capmesh-bench-eval PRIVATE capmesh_host capmesh_geom CLI11::CLI11 capmesh_warnings)
 
 if(CAPMESH_WITH_OCC)
   find_package(OpenCASCADE REQUIRED)

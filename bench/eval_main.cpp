@@ -1,5 +1,6 @@
 // capmesh-bench-eval MODEL MESH.msh --size H: measures one mesh, whichever
-// tool wrote it, and prints one JSON object (the benchmark's table row).
+// tool wrote it, and prints one JSON object (the benchmark's table row, with
+// the defects the judgement finds: bench/mesh_eval.h).
 // Exit 0 when measured, 2 for bad input (unreadable mesh or model), 3 when
 // no kernel plugin takes the model.
 #include "mesh_eval.h"
@@ -25,6 +26,11 @@ int main(int argc, char** argv) {
     app.add_option("mesh", mesh_path, "The mesh file")->required();
     app.add_option("--size", h, "The target size both tools were given")->required()->check(CLI::PositiveNumber);
     app.add_option("--kernel", kernel, "Kernel id or name (default: by the model's extension)");
+    double min_size = 0;
+    int threads = 1;
+    app.add_option("--min-size", min_size, "The run's minimum size (default: the size / 100, as the host's)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--threads", threads, "Threads for the geometric checks")->check(CLI::Range(1, 1024));
     app.add_flag("--no-geometry", no_geometry, "Skip the inversion check (no model needed; fast)");
     CLI11_PARSE(app, argc, argv);
     spdlog::set_level(spdlog::level::err);
@@ -49,7 +55,9 @@ int main(int argc, char** argv) {
         }
     }
     const bench::MeshMeasures r =
-        bench::measure_mesh(mesh, h, model ? &model->k() : nullptr, model ? model->model() : nullptr);
+        bench::measure_mesh(mesh, h, model ? &model->k() : nullptr, model ? model->model() : nullptr, min_size, threads);
+    nlohmann::json defects = nlohmann::json::array();
+    for (const auto& d : r.defects) defects.push_back({{"class", d.name}, {"count", d.count}, {"what", d.what}});
     nlohmann::json j = {{"triangles", r.triangles},
                         {"nodes", r.nodes},
                         {"gamma_mean", r.gamma_mean},
@@ -60,7 +68,8 @@ int main(int argc, char** argv) {
                         {"reversed_surfaces", r.reversed_surfaces},
                         {"unmatched_surfaces", r.unmatched_surfaces},
                         {"open_edges", r.open_edges},
-                        {"nonmanifold_edges", r.nonmanifold_edges}};
+                        {"nonmanifold_edges", r.nonmanifold_edges},
+                        {"defects", no_geometry ? nlohmann::json() : defects}};
     std::cout << j.dump() << "\n";
     return 0;
 }

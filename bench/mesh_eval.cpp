@@ -1,34 +1,30 @@
 #include "mesh_eval.h"
 
+#include "geom/face_domain.h"
+#include "geom/kernel_view.h"
+#include "geom/quality.h"
+#include "geom/surface_facing.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <set>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
 namespace capmesh::bench {
 namespace {
 
-using P3 = std::array<double, 3>;
-
-P3 sub(const P3& a, const P3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const P3& a, const P3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-P3 cross(const P3& a, const P3& b) {
-    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double norm(const P3& a) { return std::sqrt(dot(a, a)); }
-
-// 16 A^2 / (a b c (a + b + c)) = 2 r / R.
-double gamma_of(const P3& a, const P3& b, const P3& c) {
-    const double la = norm(sub(b, c)), lb = norm(sub(c, a)), lc = norm(sub(a, b));
-    const double area2 = norm(cross(sub(b, a), sub(c, a)));  // 2A
-    const double d = la * lb * lc * (la + lb + lc);
-    return d > 0 ? 4 * area2 * area2 / d : 0;
-}
+using geom::P3;
+using geom::sub;
 
 double angle_deg(const P3& at, const P3& p, const P3& q) {
     const P3 u = sub(p, at), v = sub(q, at);
-    return std::atan2(norm(cross(u, v)), dot(u, v)) * 180 / M_PI;
+    return std::atan2(geom::norm(geom::cross(u, v)), geom::dot(u, v)) * 180 / M_PI;
 }
 
 bool inside_box(const double box[6], const P3& p, double pad) {
@@ -37,34 +33,111 @@ bool inside_box(const double box[6], const P3& p, double pad) {
     return true;
 }
 
-// The model face an MSH surface lies on: the face closest to a few of its
-// triangles' centroids (faces whose box is far are not tried).
-int match_face(const capmesh_kernel& K, const capmesh_model* model, const std::vector<P3>& samples,
-               const std::vector<std::array<double, 6>>& boxes, double pad) {
-    int best = -1;
-    double best_sum = INFINITY;
-    for (int f = 0; f < static_cast<int>(boxes.size()); ++f) {
-        double sum = 0;
-        for (const P3& p : samples) {
-            if (!inside_box(boxes[static_cast<size_t>(f)].data(), p, pad)) {
-                sum = INFINITY;
-                break;
-            }
-            capmesh_face_projection pr{};
-            if (!CAPMESH_SUCCEEDED(K.project_face(model, f, p.data(), nullptr, &pr))) {
-                sum = INFINITY;
-                break;
-            }
-            sum += pr.distance;
-        }
-        if (sum < best_sum) best_sum = sum, best = f;
+// The model face an MSH surface lies on: of the faces nearest to a few of its
+// triangles, the one whose trimmed domain holds their foot points, then the
+// one they face the way of (two faces of a file may lie on one surface, even
+// one on the other with opposite senses). Faces whose box is far are not
+// tried; each face's domain is built once, when first asked.
+class FaceMatcher {
+public:
+    FaceMatcher(const KernelView& k, double pad) : k_(k), pad_(pad) {
+        const int faces = k.count(CAPMESH_FACE);
+        boxes_.resize(static_cast<size_t>(std::max(0, faces)));
+        domains_.resize(boxes_.size());
+        for (int f = 0; f < faces; ++f)
+            k.kernel().bounding_box(k.model(), capmesh_entity{CAPMESH_FACE, f}, boxes_[static_cast<size_t>(f)].data());
+        const auto info = k.info();
+        slack_ = std::max(info.tolerance, 1e-7 * k.diagonal());
     }
-    return best;
-}
+
+    // `tag_face`: the face the file's surface number would name (tag - 1).
+    int match(const std::vector<std::array<P3, 3>>& triangles, int tag_face) {
+        struct Candidate {
+            int face;
+            double distance = 0;
+            int inside = 0, along = 0;
+        };
+        std::vector<Candidate> candidates;
+        double best = INFINITY;
+        for (int f = 0; f < static_cast<int>(boxes_.size()); ++f) {
+            Candidate c{f};
+            bool near = true;
+            for (const auto& t : triangles) {
+                const P3 centre = centroid(t);
+                capmesh_face_projection pr{};
+                if (!inside_box(boxes_[static_cast<size_t>(f)].data(), centre, pad_) ||
+                    !CAPMESH_SUCCEEDED(k_.kernel().project_face(k_.model(), f, centre.data(), nullptr, &pr))) {
+                    near = false;
+                    break;
+                }
+                // A mesh's nodes lie on their face, its centroids only
+                // within the chords' sagitta: on a coarse mesh of a small
+                // cylinder they can lie nearer another, coaxial one.
+                double farthest = 0;
+                for (const P3& node : t) {
+                    capmesh_face_projection q{};
+                    farthest = CAPMESH_SUCCEEDED(k_.kernel().project_face(k_.model(), f, node.data(), pr.uv, &q))
+                                   ? std::max(farthest, q.distance)
+                                   : INFINITY;
+                }
+                c.distance += farthest;
+                const geom::FaceDomain& d = domain(f);
+                c.inside += d.contains({pr.uv[0], pr.uv[1]});
+            }
+            if (!near) continue;
+            best = std::min(best, c.distance);
+            candidates.push_back(c);
+        }
+        // Of the faces near enough (no farther than the nearest by more than
+        // an eighth of the size a sample), the ones the triangles face the
+        // way of; of those, the
+        // nearest, and the faces as near as it within the tolerance (one
+        // surface split into faces, or one face held twice): then the one
+        // whose trimmed domain holds the foot points, one no other surface
+        // took, the one the file's own surface number names.
+        const double near_enough = best + (10 * slack_ + pad_ / 8) * static_cast<double>(triangles.size());
+        int most_along = -1;
+        for (auto& c : candidates) {
+            if (c.distance > near_enough) continue;
+            for (const auto& t : triangles)
+                c.along += geom::triangle_facing(k_, c.face, t[0], t[1], t[2], {}).facing == geom::Facing::along;
+            most_along = std::max(most_along, c.along);
+        }
+        double nearest = INFINITY;
+        for (const auto& c : candidates)
+            if (c.distance <= near_enough && c.along == most_along) nearest = std::min(nearest, c.distance);
+        const Candidate* pick = nullptr;
+        auto rank = [&](const Candidate& x) { return std::tuple{-x.inside, taken_.count(x.face), x.face != tag_face, x.distance}; };
+        for (const auto& c : candidates)
+            if (c.distance <= near_enough && c.along == most_along &&
+                c.distance <= nearest + 10 * slack_ * static_cast<double>(triangles.size()) && (!pick || rank(c) < rank(*pick)))
+                pick = &c;
+        const int chosen = pick ? pick->face : -1;
+        if (chosen >= 0) taken_.insert(chosen);
+        if (std::getenv("CAPMESH_MATCH_DEBUG")) for (auto& c : candidates) std::fprintf(stderr, "  face %d dist %g inside %d along %d%s\n", c.face, c.distance, c.inside, c.along, c.face == chosen ? " <-" : "");
+        return chosen;
+    }
+
+private:
+    static P3 centroid(const std::array<P3, 3>& t) {
+        return {(t[0][0] + t[1][0] + t[2][0]) / 3, (t[0][1] + t[1][1] + t[2][1]) / 3, (t[0][2] + t[1][2] + t[2][2]) / 3};
+    }
+    const geom::FaceDomain& domain(int f) {
+        auto& d = domains_[static_cast<size_t>(f)];
+        if (!d) d = std::make_unique<geom::FaceDomain>(k_, f, 16);
+        return *d;
+    }
+    const KernelView& k_;
+    double pad_, slack_ = 0;
+    std::vector<std::array<double, 6>> boxes_;
+    std::vector<std::unique_ptr<geom::FaceDomain>> domains_;
+    std::set<int> taken_;
+};
 
 }  // namespace
 
-MeshMeasures measure_mesh(const SurfaceMesh& m, double h, const capmesh_kernel* K, const capmesh_model* model) {
+MeshMeasures measure_mesh(const SurfaceMesh& m, double h, const capmesh_kernel* K, const capmesh_model* model,
+                          double min_size, int threads) {
     MeshMeasures r;
     r.triangles = m.triangles.size();
     r.nodes = m.nodes.size();
@@ -74,7 +147,7 @@ MeshMeasures measure_mesh(const SurfaceMesh& m, double h, const capmesh_kernel* 
     double gamma_sum = 0;
     for (const auto& t : m.triangles) {
         const P3 &a = m.nodes[t[0]], &b = m.nodes[t[1]], &c = m.nodes[t[2]];
-        const double g = gamma_of(a, b, c);
+        const double g = geom::gamma_quality(a, b, c);
         gamma_sum += g;
         r.gamma_min = std::min(r.gamma_min, g);
         r.min_angle_deg = std::min({r.min_angle_deg, angle_deg(a, b, c), angle_deg(b, c, a), angle_deg(c, a, b)});
@@ -87,7 +160,7 @@ MeshMeasures measure_mesh(const SurfaceMesh& m, double h, const capmesh_kernel* 
     else r.gamma_min = 0, r.min_angle_deg = 0;
     size_t in_band = 0;
     for (const auto& [key, n] : uses) {
-        const double l = norm(sub(m.nodes[key >> 32], m.nodes[key & 0xffffffffu]));
+        const double l = geom::norm(sub(m.nodes[key >> 32], m.nodes[key & 0xffffffffu]));
         in_band += l >= lo && l <= hi;
         r.open_edges += n == 1;
         r.nonmanifold_edges += n > 2;
@@ -95,72 +168,51 @@ MeshMeasures measure_mesh(const SurfaceMesh& m, double h, const capmesh_kernel* 
     if (!uses.empty()) r.band_share = static_cast<double>(in_band) / static_cast<double>(uses.size());
     if (!K || !model) return r;
 
-    // Inversion: each triangle's normal against the model's oriented normal
-    // at the point of its face closest to the centroid.
-    int32_t faces = 0;
-    K->count(model, CAPMESH_FACE, &faces);
-    std::vector<std::array<double, 6>> boxes(static_cast<size_t>(std::max(0, faces)));
-    for (int f = 0; f < faces; ++f) K->bounding_box(model, capmesh_entity{CAPMESH_FACE, f}, boxes[static_cast<size_t>(f)].data());
+    // Each MSH surface on the model face under it; a surface meshed the
+    // other way round as a whole is an orientation choice, not a fold: it is
+    // turned over before the judgement, and counted apart.
+    const KernelView view(*K, model);
+    FaceMatcher matcher(view, h);
     std::map<int, std::vector<size_t>> by_surface;
     for (size_t i = 0; i < m.triangles.size(); ++i) by_surface[m.surface[i]].push_back(i);
-    auto centroid = [&](size_t i) {
-        const auto& t = m.triangles[i];
-        P3 c{};
-        for (int k = 0; k < 3; ++k)
-            for (int d = 0; d < 3; ++d) c[static_cast<size_t>(d)] += m.nodes[t[static_cast<size_t>(k)]][static_cast<size_t>(d)] / 3;
-        return c;
-    };
+    geom::MeshSoup soup;
+    soup.points = m.nodes;
     for (const auto& [tag, list] : by_surface) {
-        std::vector<P3> samples;
+        std::vector<std::array<P3, 3>> samples;
         const size_t n_samples = std::min<size_t>(5, list.size());
-        for (size_t s = 0; s < n_samples; ++s) samples.push_back(centroid(list[s * list.size() / n_samples]));
-        const int face = match_face(*K, model, samples, boxes, h);
+        for (size_t s = 0; s < n_samples; ++s) {
+            const auto& t = m.triangles[list[s * list.size() / n_samples]];
+            samples.push_back({m.nodes[t[0]], m.nodes[t[1]], m.nodes[t[2]]});
+        }
+        if (std::getenv("CAPMESH_MATCH_DEBUG")) std::fprintf(stderr, "surface %d:\n", tag);
+        const int face = matcher.match(samples, tag - 1);
         if (face < 0) {
             ++r.unmatched_surfaces;
             continue;
         }
-        size_t against = 0;
-        for (size_t i : list) {
-            const auto& t = m.triangles[i];
-            const P3 &a = m.nodes[t[0]], &b = m.nodes[t[1]], &c = m.nodes[t[2]];
-            const P3 centre = centroid(i);
-            const P3 n = cross(sub(b, a), sub(c, a));
-            // Against the normal at the projection of the centroid from
-            // `seed` (null: the kernel's search for the true closest point).
-            auto disagrees = [&](const double* seed) {
-                capmesh_face_projection pr{};
-                double normal[3];
-                if (!CAPMESH_SUCCEEDED(K->project_face(model, face, centre.data(), seed, &pr)) ||
-                    !CAPMESH_SUCCEEDED(K->face_normal(model, face, pr.uv, normal)))
-                    return false;
-                return dot(n, P3{normal[0], normal[1], normal[2]}) <= 0;
-            };
-            if (!disagrees(nullptr)) continue;
-            // Near a thin part's sharp edge (the blade's trailing edge), the
-            // centroid of a good triangle can be closest to the other sheet.
-            // It is inverted only if the surface disagrees with it on its own
-            // sheet too: from each node's foot point, the centroid's nearby
-            // foot point. The host judges its own meshes the same way, from
-            // the nodes' uv.
-            bool own_sheet_agrees = false;
-            for (const P3* node : {&a, &b, &c}) {
-                capmesh_face_projection foot{};
-                if (CAPMESH_SUCCEEDED(K->project_face(model, face, node->data(), nullptr, &foot)) && !disagrees(foot.uv)) {
-                    own_sheet_agrees = true;
-                    break;
-                }
-            }
-            against += !own_sheet_agrees;
+        size_t against = 0, asked = 0;
+        for (size_t s = 0; s < std::min<size_t>(25, list.size()); ++s) {
+            const auto& t = m.triangles[list[s * list.size() / std::min<size_t>(25, list.size())]];
+            const auto facing = geom::triangle_facing(view, face, m.nodes[t[0]], m.nodes[t[1]], m.nodes[t[2]], {});
+            asked += facing.facing != geom::Facing::unknown;
+            against += facing.facing == geom::Facing::against;
         }
-        // A surface meshed the other way round as a whole is an orientation
-        // choice, not a fold: its inverted triangles are the ones facing out.
-        if (2 * against > list.size()) {
-            ++r.reversed_surfaces;
-            r.inverted += list.size() - against;
-        } else {
-            r.inverted += against;
+        const bool reversed = 2 * against > asked;
+        r.reversed_surfaces += reversed;
+        for (size_t i : list) {
+            auto t = m.triangles[i];
+            if (reversed) std::swap(t[1], t[2]);
+            soup.triangles.push_back(t);
+            soup.face.push_back(face);
         }
     }
+    geom::JudgeOptions options;
+    options.size = h;
+    options.min_size = min_size > 0 ? min_size : h / 100;
+    options.threads = threads;
+    const geom::Judgement j = geom::judge_mesh(soup, view, options);
+    r.inverted = j.inverted_count;
+    r.defects = j.defects;
     return r;
 }
 
