@@ -69,8 +69,12 @@ DescentResult descend(const Eval& eval, const P3& q, double u, double v, const U
                 continue;
             }
             double du = -(c * g0 - b * g1) / det, dv = -(a * g1 - b * g0) / det;
-            const bool u_blocked = (u <= box.u0 && du < 0) || (u >= box.u1 && du > 0);
-            const bool v_blocked = (v <= box.v0 && dv < 0) || (v >= box.v1 && dv > 0);
+            // A side is active when the gradient points out through it: the
+            // coupled step's sign can point out where the gradient does not
+            // (a pole side, where h00 vanishes and du is huge).
+            const bool u_blocked = (u <= box.u0 && g0 > 0) || (u >= box.u1 && g0 < 0);
+            const bool v_blocked = (v <= box.v0 && g1 > 0) || (v >= box.v1 && g1 < 0);
+            if (u_blocked && v_blocked) break;
             if (u_blocked && !v_blocked) {
                 du = 0;
                 dv = -g1 / c;
@@ -120,6 +124,23 @@ bool interior_critical(const Eval& eval, const P3& q, double u, double v, const 
     constexpr double kCos = 1e-6;
     return std::abs(dot3(r, d.du)) <= kCos * rn * std::sqrt(dot3(d.du, d.du)) &&
            std::abs(dot3(r, d.dv)) <= kCos * rn * std::sqrt(dot3(d.dv, d.dv));
+}
+
+// True when (u, v) is a foot point within the box: along each parameter the
+// gradient of the distance vanishes (as interior_critical judges it), or the
+// point is on a side the gradient points out through.
+template <class Eval>
+bool kkt_point(const Eval& eval, const P3& q, double u, double v, const UvBox& box) {
+    const SurfacePoint2 d = eval(u, v);
+    const P3 r = sub3(d.p, q);
+    const double rn = std::sqrt(dot3(r, r));
+    constexpr double kCos = 1e-6;
+    const double g0 = dot3(r, d.du), g1 = dot3(r, d.dv);
+    const bool u_ok = std::abs(g0) <= kCos * rn * std::sqrt(dot3(d.du, d.du)) || (u <= box.u0 && g0 > 0) ||
+                      (u >= box.u1 && g0 < 0);
+    const bool v_ok = std::abs(g1) <= kCos * rn * std::sqrt(dot3(d.dv, d.dv)) || (v <= box.v0 && g1 > 0) ||
+                      (v >= box.v1 && g1 < 0);
+    return u_ok && v_ok;
 }
 
 // True when the Hessian of the distance is positive definite at (u, v): a

@@ -77,6 +77,9 @@ OccModel::OccModel(const TopoDS_Shape& shape, std::string unit, double unit_m)
         e.degenerate = BRep_Tool::Degenerated(e.edge);
         BRep_Tool::Range(e.edge, e.t0, e.t1);
         e.tolerance = BRep_Tool::Tolerance(e.edge);
+        // The contract: a degenerate edge's tolerance is its vertex's (the
+        // edge's own says nothing of where the collapsed side lies).
+        if (e.degenerate && !a.IsNull()) e.tolerance = std::max(e.tolerance, BRep_Tool::Tolerance(a));
         if (!e.degenerate && BRep_Tool::IsGeometric(e.edge)) e.type = curve_type(BRepAdaptor_Curve(e.edge).GetType());
         else e.type = CAPMESH_GEOM_NONE;
         if (e.v0 >= 0) vertex_edges[static_cast<size_t>(e.v0)].push_back(i - 1);
@@ -87,6 +90,11 @@ OccModel::OccModel(const TopoDS_Shape& shape, std::string unit, double unit_m)
     for (int fi = 1; fi <= face_map.Extent(); ++fi) {
         FaceRec& f = faces[static_cast<size_t>(fi - 1)];
         f.face = TopoDS::Face(face_map(fi));
+        // An INTERNAL or EXTERNAL face (a root shape stored so, a face inside
+        // a solid) has no outward side, and the wire explorer walks none of
+        // its edges: it is taken as FORWARD.
+        if (f.face.Orientation() == TopAbs_INTERNAL || f.face.Orientation() == TopAbs_EXTERNAL)
+            f.face = TopoDS::Face(f.face.Oriented(TopAbs_FORWARD));
         f.sense = f.face.Orientation() == TopAbs_REVERSED ? -1 : 1;
         BRepTools::UVBounds(f.face, f.u0, f.u1, f.v0, f.v1);
         const BRepAdaptor_Surface s(f.face, Standard_False);
@@ -179,6 +187,25 @@ OccModel::OccModel(const TopoDS_Shape& shape, std::string unit, double unit_m)
                     cb.seam_partner = e.coedges[a];
                 }
             }
+
+    // Pcurves that do not follow their edge at equal parameter, as the
+    // kernel contract wants: 33 samples each.
+    for (CoedgeRec& c : coedges) {
+        const EdgeRec& e = edges[static_cast<size_t>(c.edge)];
+        const FaceRec& f = faces[static_cast<size_t>(c.face)];
+        if (e.degenerate || !BRep_Tool::IsGeometric(e.edge)) continue;
+        double a = 0, b = 0;
+        const Handle(Geom2d_Curve) pc = BRep_Tool::CurveOnSurface(c.oriented, f.face, a, b);
+        if (pc.IsNull()) continue;
+        const BRepAdaptor_Curve curve(e.edge);
+        const BRepAdaptor_Surface surface(f.face, Standard_False);
+        const double limit = 2 * std::max(e.tolerance, f.tolerance);
+        for (int k = 0; k <= 32 && !c.reproject; ++k) {
+            const double t = e.t0 + (e.t1 - e.t0) * k / 32;
+            const gp_Pnt2d uv = pc->Value(t);
+            c.reproject = surface.Value(uv.X(), uv.Y()).Distance(curve.Value(t)) > limit;
+        }
+    }
 
     shell_faces.resize(static_cast<size_t>(shell_map.Extent()));
     shell_region.assign(static_cast<size_t>(shell_map.Extent()), -1);

@@ -52,6 +52,11 @@ struct CoedgeRec {
     int sense = 1;
     int seam_partner = -1;
     TopoDS_Edge oriented;  // the edge with its orientation in the face: selects the pcurve side
+    // The file's pcurve strays from the edge at equal parameter by more than
+    // the tolerances (not SameParameter, or fitted through a few points by
+    // the translator): its uv comes from projecting the edge's point, seeded
+    // by the pcurve's.
+    bool reproject = false;
 };
 
 struct LoopRec {

@@ -290,6 +290,56 @@ capmesh_status occ_eval_face(const capmesh_model* model, int32_t face, const dou
     });
 }
 
+capmesh_status occ_project_face(const capmesh_model* model, int32_t face, const double p[3], const double* seed,
+                                capmesh_face_projection* out);
+
+// The uv of the edge's point at t on the face, projected from the file's
+// pcurve's uv there (which keeps the seam side), and d(uv)/dt from the chain
+// rule: the surface's tangents times d(uv)/dt are C'(t), in least squares.
+// The second derivative by differences of the first.
+capmesh_status reprojected_pcurve(const capmesh_model* model, const CoedgeRec& co, Geom2dAdaptor_Curve& pc, double t,
+                                  int32_t order, capmesh_pcurve_eval* out, capmesh_status status) {
+    ThreadCache& cache = model->m.cache();
+    BRepAdaptor_Surface& s = cache.surface(co.face);
+    BRepAdaptor_Curve& curve = cache.curve(co.edge);
+    auto eval = [&](double u, double v) { return d2_at(s, u, v); };
+    auto at = [&](double x, double uv[2], double d1[2]) {
+        const gp_Pnt2d seed = pc.Value(x);
+        gp_Pnt q;
+        gp_Vec dq;
+        curve.D1(x, q, dq);
+        // The kernel's own projection: a seeded descent, and its global
+        // search where the file's pcurve is too far off for the descent.
+        const double p[3] = {q.X(), q.Y(), q.Z()}, from[2] = {seed.X(), seed.Y()};
+        capmesh_face_projection r{};
+        if (!CAPMESH_SUCCEEDED(occ_project_face(model, co.face, p, from, &r))) r.uv[0] = from[0], r.uv[1] = from[1];
+        uv[0] = r.uv[0];
+        uv[1] = r.uv[1];
+        if (!d1) return;
+        const ks::SurfacePoint2 d = eval(r.uv[0], r.uv[1]);
+        const ks::P3 c1{dq.X(), dq.Y(), dq.Z()};
+        const double a11 = ks::dot3(d.du, d.du), a12 = ks::dot3(d.du, d.dv), a22 = ks::dot3(d.dv, d.dv);
+        const double b1 = ks::dot3(d.du, c1), b2 = ks::dot3(d.dv, c1), det = a11 * a22 - a12 * a12;
+        d1[0] = det != 0 ? (a22 * b1 - a12 * b2) / det : 0;
+        d1[1] = det != 0 ? (a11 * b2 - a12 * b1) / det : 0;
+    };
+    const EdgeRec& e = model->m.edges[static_cast<size_t>(co.edge)];
+    double d1[2] = {0, 0};
+    at(t, out->uv, order >= 1 ? d1 : nullptr);
+    if (order >= 1) {
+        out->d1[0] = d1[0];
+        out->d1[1] = d1[1];
+    }
+    if (order >= 2) {
+        const double h = 1e-5 * (e.t1 - e.t0), lo = std::max(e.t0, t - h), hi = std::min(e.t1, t + h);
+        double ua[2], ub[2], da[2], db[2];
+        at(lo, ua, da);
+        at(hi, ub, db);
+        for (int i = 0; i < 2; ++i) out->d2[i] = hi > lo ? (db[i] - da[i]) / (hi - lo) : 0;
+    }
+    return status;
+}
+
 capmesh_status occ_eval_pcurve(const capmesh_model* model, int32_t coedge, double t, int32_t order,
                                capmesh_pcurve_eval* out) {
     CHECK_INDEX(model, CAPMESH_COEDGE, coedge, "coedge");
@@ -299,6 +349,8 @@ capmesh_status occ_eval_pcurve(const capmesh_model* model, int32_t coedge, doubl
         const EdgeRec& e = model->m.edges[static_cast<size_t>(model->m.coedges[static_cast<size_t>(coedge)].edge)];
         const capmesh_status status = (t < e.t0 || t > e.t1) ? CAPMESH_DEGRADED : CAPMESH_OK;
         t = std::clamp(t, e.t0, e.t1);
+        const CoedgeRec& co = model->m.coedges[static_cast<size_t>(coedge)];
+        if (co.reproject) return reprojected_pcurve(model, co, c, t, order, out, status);
         gp_Pnt2d p;
         gp_Vec2d d1, d2;
         if (order >= 2) c.D2(t, p, d1, d2);
@@ -409,7 +461,7 @@ capmesh_status occ_project_face(const capmesh_model* model, int32_t face, const 
             // A critical point only where the distance is a minimum: from a
             // cone's apex row the descent can stop on the opposite generator,
             // a maximum across it.
-            accept = best.f <= on_surface || agrees ||
+            accept = best.f <= on_surface || (agrees && ks::kkt_point(eval, q, best.u, best.v, box)) ||
                      (ks::interior_critical(eval, q, best.u, best.v, box) && ks::local_minimum(eval, q, best.u, best.v));
         }
         if (!accept) {

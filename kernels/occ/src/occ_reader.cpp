@@ -12,6 +12,11 @@
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <ShapeFix_Shape.hxx>
+#include <BRepGProp.hxx>
+#include <GProp_GProps.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS_Compound.hxx>
+#include <TopoDS_Shell.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
@@ -185,6 +190,32 @@ ReadOptions parse_options(const std::string& path, const char* options_json) {
     return o;
 }
 
+// `shape` with each closed shell that encloses a negative volume turned over,
+// so that it faces outwards; the rest as it is.
+TopoDS_Shape closed_shells_outwards(const TopoDS_Shape& shape) {
+    std::vector<TopoDS_Shape> parts;
+    bool changed = false;
+    for (TopExp_Explorer x(shape, TopAbs_SHELL); x.More(); x.Next()) {
+        TopoDS_Shape shell = x.Current();
+        if (BRep_Tool::IsClosed(shell)) {
+            GProp_GProps volume;
+            BRepGProp::VolumeProperties(shell, volume);
+            if (volume.Mass() < 0) {
+                shell.Reverse();
+                changed = true;
+            }
+        }
+        parts.push_back(shell);
+    }
+    if (!changed) return shape;
+    for (TopExp_Explorer x(shape, TopAbs_FACE, TopAbs_SHELL); x.More(); x.Next()) parts.push_back(x.Current());
+    BRep_Builder builder;
+    TopoDS_Compound compound;
+    builder.MakeCompound(compound);
+    for (const auto& p : parts) builder.Add(compound, p);
+    return compound;
+}
+
 ReadResult read_shape(const std::string& path, const ReadOptions& options) {
     std::error_code ec;
     if (!fs::exists(path, ec)) fail(path, "no such file");
@@ -218,11 +249,17 @@ ReadResult read_shape(const std::string& path, const ReadOptions& options) {
     const bool sew = options.sew == ReadOptions::Sew::always ||
                      (options.sew == ReadOptions::Sew::automatic && free_edge_count(result.shape) > 0);
     if (sew) {
+        const bool had_solids = TopExp_Explorer(result.shape, TopAbs_SOLID).More();
         BRepBuilderAPI_Sewing sewing(options.sewing_tolerance > 0 ? options.sewing_tolerance
                                                                   : 1e-5 * diagonal(result.shape));
         sewing.Add(result.shape);
         sewing.Perform();
         if (!sewing.SewedShape().IsNull()) result.shape = sewing.SewedShape();
+        // Faces the file held apart (a set of bare surfaces) that sew into a
+        // closed shell had no say on which way it faces: outwards. A file
+        // that had solids keeps its orientations (a void's shell rightly
+        // faces inwards).
+        if (!had_solids) result.shape = closed_shells_outwards(result.shape);
     }
     const bool healed_by_translator = result.format != "brep" && !sew;
     if (options.heal == ReadOptions::Heal::always ||
