@@ -81,21 +81,32 @@ double face_tol(const Context& c, int f) {
     return std::max(t, c.tol);
 }
 
-// Interior samples of [a, b], avoiding the ends where one-sided geometry lives.
+// Interior samples of [a, b], avoiding the ends where one-sided geometry
+// lives, and shifted off the simple fractions where knots sit (1/2, 1/4...).
 std::vector<double> interior(double a, double b, int n) {
     std::vector<double> xs;
-    for (int i = 0; i < n; ++i) xs.push_back(a + (b - a) * (i + 0.5) / n);
+    for (int i = 0; i < n; ++i) xs.push_back(a + (b - a) * (i + 0.5 + 0.0137) / n);
     return xs;
 }
 
 // Of the central, forward and backward difference of f at x, the deviation
 // closest to `exact`: at a knot where the second derivative jumps the kernel
 // returns one side's value, which only a one-sided difference sees.
+//
+// Over a ladder of steps, the best: a knot span shorter than the step (a C1
+// knot refined geometrically) needs a smaller one, rounding at a large
+// parameter a larger one. No step goes under the rounding of x.
 template <class F>
 double fd_deviation(const F& f, double x, double h, double exact, double scale) {
-    const double a = f(x - h), b = f(x), c = f(x + h);
-    const double central = (c - a) / (2 * h), forward = (c - b) / h, backward = (b - a) / h;
-    return std::min({std::abs(central - exact), std::abs(forward - exact), std::abs(backward - exact)}) / scale;
+    double best = INFINITY;
+    const double floor = 1e-10 * std::max(std::abs(x), 1e-300);
+    for (double k : {1.0, 1e-2, 1e-4, 1e2}) {
+        const double step = std::max(h * k, floor);
+        const double a = f(x - step), b = f(x), c = f(x + step);
+        const double central = (c - a) / (2 * step), forward = (c - b) / step, backward = (b - a) / step;
+        best = std::min({best, std::abs(central - exact), std::abs(forward - exact), std::abs(backward - exact)});
+    }
+    return best / scale;
 }
 
 CheckResult check_edge_derivatives(const Context& c) {
@@ -103,6 +114,11 @@ CheckResult check_edge_derivatives(const Context& c) {
     for (int e = 0; e < c.k.count(CAPMESH_EDGE); ++e) {
         const auto ei = c.k.edge(e);
         if (ei.degenerate) continue;
+        // An edge shorter than its tolerance is a point as far as the model says.
+        capmesh_curve_eval first{}, last{};
+        if (CAPMESH_SUCCEEDED(c.K.eval_edge(c.m, e, ei.t_range[0], 0, &first)) &&
+            CAPMESH_SUCCEEDED(c.K.eval_edge(c.m, e, ei.t_range[1], 0, &last)) && dist(first.p, last.p) <= edge_tol(c, e))
+            continue;
         const double span = ei.t_range[1] - ei.t_range[0], h = 1e-6 * span;
         for (double t : interior(ei.t_range[0] + 2 * h, ei.t_range[1] - 2 * h, 5)) {
             capmesh_curve_eval d{};
@@ -173,9 +189,15 @@ CheckResult check_pcurves_on_edges(const Context& c) {
     for (int co = 0; co < c.k.count(CAPMESH_COEDGE); ++co) {
         const auto ci = c.k.coedge(co);
         const auto ei = c.k.edge(ci.edge);
-        const double limit = 2 * std::max(edge_tol(c, ci.edge), face_tol(c, ci.face)) + 1e-9 * c.diag;
-        for (int s = 0; s <= 8; ++s) {
-            const double t = ei.t_range[0] + (ei.t_range[1] - ei.t_range[0]) * s / 8.0;
+        // The entities' own tolerances (the model's, the largest of all,
+        // would hide a pcurve far off a precise edge), and 32 samples: a
+        // pcurve fitted through a few check points strays between them.
+        double own_edge = 0, own_face = 0;
+        c.K.tolerance(c.m, {CAPMESH_EDGE, ci.edge}, &own_edge);
+        c.K.tolerance(c.m, {CAPMESH_FACE, ci.face}, &own_face);
+        const double limit = 2 * std::max(own_edge, own_face) + 1e-9 * c.diag;
+        for (int s = 0; s <= 32; ++s) {
+            const double t = ei.t_range[0] + (ei.t_range[1] - ei.t_range[0]) * s / 32.0;
             capmesh_pcurve_eval pc{};
             capmesh_curve_eval ce{};
             capmesh_surface_eval se{};
@@ -223,8 +245,22 @@ CheckResult check_loops_closed(const Context& c) {
             double du = b[0] - a[0], dv = b[1] - a[1];
             if (fi.periodic_u && fi.period_u > 0) du -= fi.period_u * std::round(du / fi.period_u);
             if (fi.periodic_v && fi.period_v > 0) dv -= fi.period_v * std::round(dv / fi.period_v);
-            w.see(std::hypot(du, dv) / extent, "loop " + std::to_string(l) + " of face " + std::to_string(f) +
-                                                   ", after coedge " + std::to_string(coedges[i]));
+            const std::string where = "loop " + std::to_string(l) + " of face " + std::to_string(f) + ", after coedge " +
+                                      std::to_string(coedges[i]);
+            // A gap in uv that the surface maps within the vertex's tolerance
+            // is closed: where the surface stretches (|du| small), a gap the
+            // model allows is large in uv.
+            capmesh_surface_eval sa{}, sb{};
+            const auto ci = c.k.coedge(coedges[i]);
+            const auto ei = c.k.edge(ci.edge);
+            double vertex_tol = edge_tol(c, ci.edge);
+            c.K.tolerance(c.m, {CAPMESH_VERTEX, ci.sense > 0 ? ei.end_vertex : ei.start_vertex}, &vertex_tol);
+            if (CAPMESH_SUCCEEDED(c.K.eval_face(c.m, f, a, 0, &sa)) && CAPMESH_SUCCEEDED(c.K.eval_face(c.m, f, b, 0, &sb)) &&
+                dist(sa.p, sb.p) <= 2 * std::max(vertex_tol, edge_tol(c, ci.edge)) + 1e-9 * c.diag) {
+                w.see(0, where);
+                continue;
+            }
+            w.see(std::hypot(du, dv) / extent, where);
         }
     }
     return w.done();
@@ -328,7 +364,8 @@ CheckResult check_seams(const Context& c) {
 }
 
 CheckResult check_orientation(const Context& c) {
-    Worst w("closed-shell-volume", "normals agree with face orientation: every closed shell has a positive volume",
+    Worst w("closed-shell-volume",
+            "normals agree with face orientation: every closed shell has a positive volume, a void's a negative one",
             0.0, "-volume / bbox volume");
     for (int s = 0; s < c.k.count(CAPMESH_SHELL); ++s) {
         const auto faces = c.k.adjacent(CAPMESH_SHELL, s, CAPMESH_FACE);
@@ -365,9 +402,22 @@ CheckResult check_orientation(const Context& c) {
         double box[6];
         c.K.bounding_box(c.m, {CAPMESH_SHELL, s}, box);
         const double box_volume = std::max((box[3] - box[0]) * (box[4] - box[1]) * (box[5] - box[2]), 1e-300);
+        // A region's inner shells bound its voids: their faces point into
+        // the cavity, so their volume is negative. The outer shell is the
+        // region's shell of the largest box.
+        bool void_shell = false;
+        for (int r : c.k.adjacent(CAPMESH_SHELL, s, CAPMESH_REGION))
+            for (int other : c.k.adjacent(CAPMESH_REGION, r, CAPMESH_SHELL)) {
+                double b[6];
+                if (other == s || !CAPMESH_SUCCEEDED(c.K.bounding_box(c.m, {CAPMESH_SHELL, other}, b))) continue;
+                void_shell = void_shell || (b[3] - b[0]) * (b[4] - b[1]) * (b[5] - b[2]) > box_volume;
+            }
         std::ostringstream where;
-        where << "shell " << s << " (" << faces.size() << " faces): volume " << volume;
-        w.see(-volume / box_volume, where.str());
+        where << "shell " << s << " (" << faces.size() << " faces" << (void_shell ? ", a void" : "") << "): volume " << volume;
+        // A shell that encloses nothing (a sheet held twice, both ways) says
+        // nothing of its orientation: its volume is rounding.
+        const double relative = (void_shell ? volume : -volume) / box_volume;
+        w.see(std::abs(relative) < 1e-9 ? 0.0 : relative, where.str());
         w.r.note += (w.r.note.empty() ? "" : "; ") + where.str();
     }
     return w.done("no closed shell in this model");

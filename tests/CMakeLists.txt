@@ -236,9 +236,16 @@ if(CAPMESH_WITH_OCC)
       "the geometry corpus is missing: expected CAD files in ${GEOMETRY_CORPUS}")
     set_tests_properties(geometry_corpus_present PROPERTIES WILL_FAIL ON)
   endif()
-  foreach(file IN LISTS _corpus)
+  # (and on every file of the wide corpus: tests/data/check_kernel_known.tsv
+  # lists the checks some fail, docs/check-kernel.md why)
+  file(GLOB _wide "${GEOMETRY_CORPUS}-wide/*.brep" "${GEOMETRY_CORPUS}-wide/*.stp" "${GEOMETRY_CORPUS}-wide/*.step"
+       "${GEOMETRY_CORPUS}-wide/*.igs" "${GEOMETRY_CORPUS}-wide/*.iges")
+  foreach(file IN LISTS _corpus _wide)
     get_filename_component(name "${file}" NAME)
-    add_cli_test(check_kernel_${name} ARGS check-kernel "${file}" STDOUT "checks: [0-9]+ passed, 0 failed")
+    add_test(NAME check_kernel_${name}
+      COMMAND "${DEBIAN_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_kernel_corpus.py" $<TARGET_FILE:capmesh>
+              "${file}" "${CMAKE_CURRENT_SOURCE_DIR}/data/check_kernel_known.tsv")
+    set_tests_properties(check_kernel_${name} PROPERTIES LABELS "corpus;cli")
   endforeach()
   add_cli_test(check_kernel_box_step ARGS check-kernel "${CMAKE_CURRENT_SOURCE_DIR}/data/box.step"
     STDOUT "PASS  closed-shell-volume")
@@ -313,7 +320,10 @@ foreach(job IN LISTS _jobs)
     COMMAND "${CMAKE_COMMAND}" -DCAPMESH=$<TARGET_FILE:capmesh> -DJOB=${_tree}/examples/jobs/${name}
             -DGMSH=${GMSH_EXECUTABLE} -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_example_job.cmake")
   set_tests_properties(job_example_${name} PROPERTIES LABELS "smoke;cli;jobs")
-  add_cli_test(job_validate_${name} ARGS validate "${job}" STDOUT "${name}: valid")
+  # Every output counts: meshes, the report and pictures.
+  file(READ "${job}" _job_text)
+  string(JSON _outputs LENGTH "${_job_text}" outputs)
+  add_cli_test(job_validate_${name} ARGS validate "${job}" STDOUT "${name}: valid \\(${_outputs} outputs?\\)")
 endforeach()
 add_test(NAME job_examples_match_schema
   COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_json.py"
