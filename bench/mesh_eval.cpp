@@ -8,8 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <set>
 #include <tuple>
@@ -114,7 +112,6 @@ public:
                 pick = &c;
         const int chosen = pick ? pick->face : -1;
         if (chosen >= 0) taken_.insert(chosen);
-        if (std::getenv("CAPMESH_MATCH_DEBUG")) for (auto& c : candidates) std::fprintf(stderr, "  face %d dist %g inside %d along %d%s\n", c.face, c.distance, c.inside, c.along, c.face == chosen ? " <-" : "");
         return chosen;
     }
 
@@ -184,7 +181,6 @@ MeshMeasures measure_mesh(const SurfaceMesh& m, double h, const capmesh_kernel* 
             const auto& t = m.triangles[list[s * list.size() / n_samples]];
             samples.push_back({m.nodes[t[0]], m.nodes[t[1]], m.nodes[t[2]]});
         }
-        if (std::getenv("CAPMESH_MATCH_DEBUG")) std::fprintf(stderr, "surface %d:\n", tag);
         const int face = matcher.match(samples, tag - 1);
         if (face < 0) {
             ++r.unmatched_surfaces;
