@@ -140,9 +140,25 @@ SurfaceProjection project_to_surface(const NurbsSurface& s, const Vec3& q, const
                 if (c.f < best.f) best = c;
             }
         }
-        // The box corners themselves: the samples stay inside, and a descent
-        // towards a corner where a side collapses (the tip of a three-sided
-        // patch) slows down as the derivatives vanish and stops short of it.
+        // The box's sides themselves, and its corners: the samples stay
+        // inside, a descent towards a corner where a side collapses (the tip
+        // of a three-sided patch) slows down as the derivatives vanish and
+        // stops short of it, and for a far point the nearest may be a point
+        // of a side between samples, which a start just inside can miss:
+        // each side descends from its nearest sample.
+        for (int side = 0; side < 4; ++side) {
+            const bool along_u = side < 2;
+            const double fixed = side == 0 ? box.v0 : side == 1 ? box.v1 : side == 2 ? box.u0 : box.u1;
+            Candidate nearest{0, 0, std::numeric_limits<double>::infinity()};
+            for (double x : along_u ? us : vs) {
+                const double u = along_u ? x : fixed, v = along_u ? fixed : x;
+                const double f = half_sq(s.point(u, v), q);
+                if (f < nearest.f) nearest = {u, v, f};
+            }
+            if (nearest.f < best.f) best = nearest;
+            const Candidate c = descend(s, q, nearest.u, nearest.v, keeper, scale);
+            if (c.f < best.f) best = c;
+        }
         for (double u : {box.u0, box.u1})
             for (double v : {box.v0, box.v1}) {
                 const double f = half_sq(s.point(u, v), q);
