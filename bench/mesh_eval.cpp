@@ -42,8 +42,10 @@ public:
         const int faces = k.count(CAPMESH_FACE);
         boxes_.resize(static_cast<size_t>(std::max(0, faces)));
         domains_.resize(boxes_.size());
+        // A face the kernel gives no box for is never skipped by its box.
         for (int f = 0; f < faces; ++f)
-            k.kernel().bounding_box(k.model(), capmesh_entity{CAPMESH_FACE, f}, boxes_[static_cast<size_t>(f)].data());
+            if (!CAPMESH_SUCCEEDED(k.kernel().bounding_box(k.model(), capmesh_entity{CAPMESH_FACE, f}, boxes_[static_cast<size_t>(f)].data())))
+                boxes_[static_cast<size_t>(f)] = {-INFINITY, -INFINITY, -INFINITY, INFINITY, INFINITY, INFINITY};
         const auto info = k.info();
         slack_ = std::max(info.tolerance, 1e-7 * k.diagonal());
     }

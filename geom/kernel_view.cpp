@@ -1,8 +1,32 @@
 #include "geom/kernel_view.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace capmesh {
+
+void KernelView::fail(capmesh_status status, const char* call, int32_t index, double at, double at2) const {
+    std::string what = std::string("kernel ") + call;
+    char buffer[96];
+    if (index >= 0) {
+        std::snprintf(buffer, sizeof buffer, "(%d", static_cast<int>(index));
+        what += buffer;
+        if (!std::isnan(at)) {
+            std::snprintf(buffer, sizeof buffer, ", %.17g", at);
+            what += buffer;
+        }
+        if (!std::isnan(at2)) {
+            std::snprintf(buffer, sizeof buffer, ", %.17g", at2);
+            what += buffer;
+        }
+        what += ")";
+    }
+    std::snprintf(buffer, sizeof buffer, " failed (status %d)", static_cast<int>(status));
+    what += buffer;
+    const char* why = k_.last_error ? k_.last_error() : nullptr;
+    if (why && *why) what += std::string(": ") + why;
+    throw KernelFailure(what, status);
+}
 
 double KernelView::diagonal() const {
     const auto i = info();

@@ -463,9 +463,7 @@ Judgement judge_mesh(const MeshSoup& m, const KernelView& k, const JudgeOptions&
     auto models_own = [&](size_t a, size_t b, const P3& x) {
         const int fa = m.face[a], fb = m.face[b];
         if (fa == fb || fa < 0 || fb < 0 || fa >= face_count || fb >= face_count) return false;
-        double ta = 0, tb = 0;
-        k.kernel().tolerance(k.model(), {CAPMESH_FACE, fa}, &ta);
-        k.kernel().tolerance(k.model(), {CAPMESH_FACE, fb}, &tb);
+        const double ta = k.tolerance({CAPMESH_FACE, fa}), tb = k.tolerance({CAPMESH_FACE, fb});
         const double touch = (std::isfinite(ta) ? ta : 0) + (std::isfinite(tb) ? tb : 0) + 2 * slack;
         auto on_shared_edge = [&](const P3& p) {
             for (const auto& near : edges.near(p, touch)) {

@@ -64,11 +64,12 @@ std::vector<capmesh_singularity> detect_singularities(const KernelView& k, int f
             s.face = face;
             s.edge = ci.edge;
             s.side = CAPMESH_SIDE_NONE;
-            capmesh_pcurve_eval a{}, b{};
-            k.kernel().eval_pcurve(k.model(), co, ei.t_range[0], 0, &a);
-            k.kernel().eval_pcurve(k.model(), co, ei.t_range[1], 0, &b);
+            const capmesh_pcurve_eval a = k.pcurve_point(co, ei.t_range[0]), b = k.pcurve_point(co, ei.t_range[1]);
             s.uv[0] = a.uv[0], s.uv[1] = a.uv[1], s.uv_end[0] = b.uv[0], s.uv_end[1] = b.uv[1];
-            if (ei.start_vertex >= 0) k.kernel().eval_vertex(k.model(), ei.start_vertex, s.p);
+            if (ei.start_vertex >= 0) {
+                const auto p = k.vertex_point(ei.start_vertex);
+                s.p[0] = p[0], s.p[1] = p[1], s.p[2] = p[2];
+            }
             out.push_back(s);
         }
 

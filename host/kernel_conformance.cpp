@@ -70,16 +70,8 @@ struct Context {
     double tol;  // the model's tolerance, floored
 };
 
-double edge_tol(const Context& c, int e) {
-    double t = 0;
-    c.K.tolerance(c.m, {CAPMESH_EDGE, e}, &t);
-    return std::max(t, c.tol);
-}
-double face_tol(const Context& c, int f) {
-    double t = 0;
-    c.K.tolerance(c.m, {CAPMESH_FACE, f}, &t);
-    return std::max(t, c.tol);
-}
+double edge_tol(const Context& c, int e) { return std::max(c.k.tolerance({CAPMESH_EDGE, e}), c.tol); }
+double face_tol(const Context& c, int f) { return std::max(c.k.tolerance({CAPMESH_FACE, f}), c.tol); }
 
 // Interior samples of [a, b], avoiding the ends where one-sided geometry
 // lives, and shifted off the simple fractions where knots sit (1/2, 1/4...).
@@ -129,16 +121,8 @@ CheckResult check_edge_derivatives(const Context& c) {
             const double s1 = len(d.d1) + 1e-300, s2 = len(d.d2) + len(d.d1) / span;
             double dev = 0;
             for (int i = 0; i < 3; ++i) {
-                auto p = [&](double x) {
-                    capmesh_curve_eval q{};
-                    c.K.eval_edge(c.m, e, x, 0, &q);
-                    return q.p[i];
-                };
-                auto d1 = [&](double x) {
-                    capmesh_curve_eval q{};
-                    c.K.eval_edge(c.m, e, x, 1, &q);
-                    return q.d1[i];
-                };
+                auto p = [&](double x) { return c.k.edge_point(e, x).p[i]; };
+                auto d1 = [&](double x) { return c.k.edge_point(e, x, 1).d1[i]; };
                 dev = std::max(dev, fd_deviation(p, t, h, d.d1[i], s1));
                 dev = std::max(dev, fd_deviation(d1, t, h, d.d2[i], s2));
             }
@@ -163,10 +147,8 @@ CheckResult check_face_derivatives(const Context& c) {
                     continue;
                 }
                 auto at = [&](double uu, double vv) {
-                    capmesh_surface_eval q{};
                     const double x[2] = {uu, vv};
-                    c.K.eval_face(c.m, f, x, 1, &q);
-                    return q;
+                    return c.k.face_point(f, x, 1);
                 };
                 // Scale each derivative by what is expected of it over the box.
                 const double first = std::max(len(d.du) * su, len(d.dv) * sv) + 1e-300;
@@ -192,9 +174,7 @@ CheckResult check_pcurves_on_edges(const Context& c) {
         // The entities' own tolerances (the model's, the largest of all,
         // would hide a pcurve far off a precise edge), and 32 samples: a
         // pcurve fitted through a few check points strays between them.
-        double own_edge = 0, own_face = 0;
-        c.K.tolerance(c.m, {CAPMESH_EDGE, ci.edge}, &own_edge);
-        c.K.tolerance(c.m, {CAPMESH_FACE, ci.face}, &own_face);
+        const double own_edge = c.k.tolerance({CAPMESH_EDGE, ci.edge}), own_face = c.k.tolerance({CAPMESH_FACE, ci.face});
         const double limit = 2 * std::max(own_edge, own_face) + 1e-9 * c.diag;
         for (int s = 0; s <= 32; ++s) {
             const double t = ei.t_range[0] + (ei.t_range[1] - ei.t_range[0]) * s / 32.0;
@@ -253,8 +233,8 @@ CheckResult check_loops_closed(const Context& c) {
             capmesh_surface_eval sa{}, sb{};
             const auto ci = c.k.coedge(coedges[i]);
             const auto ei = c.k.edge(ci.edge);
-            double vertex_tol = edge_tol(c, ci.edge);
-            c.K.tolerance(c.m, {CAPMESH_VERTEX, ci.sense > 0 ? ei.end_vertex : ei.start_vertex}, &vertex_tol);
+            double vertex_tol = c.k.tolerance({CAPMESH_VERTEX, ci.sense > 0 ? ei.end_vertex : ei.start_vertex});
+            if (!(vertex_tol > 0)) vertex_tol = edge_tol(c, ci.edge);
             if (CAPMESH_SUCCEEDED(c.K.eval_face(c.m, f, a, 0, &sa)) && CAPMESH_SUCCEEDED(c.K.eval_face(c.m, f, b, 0, &sb)) &&
                 dist(sa.p, sb.p) <= 2 * std::max(vertex_tol, edge_tol(c, ci.edge)) + 1e-9 * c.diag) {
                 w.see(0, where);
@@ -289,8 +269,7 @@ CheckResult check_projection(const Context& c) {
                         w.see(INFINITY, where + ": project_face failed");
                         continue;
                     }
-                    capmesh_surface_eval back{};
-                    c.K.eval_face(c.m, f, pr.uv, 0, &back);
+                    const capmesh_surface_eval back = c.k.face_point(f, pr.uv);
                     const double su = 1e-9 * (fi.u_range[1] - fi.u_range[0]), sv = 1e-9 * (fi.v_range[1] - fi.v_range[0]);
                     const bool in_box = pr.uv[0] >= fi.u_range[0] - su && pr.uv[0] <= fi.u_range[1] + su &&
                                         pr.uv[1] >= fi.v_range[0] - sv && pr.uv[1] <= fi.v_range[1] + sv;
@@ -317,14 +296,12 @@ CheckResult check_degenerate_edges(const Context& c) {
         const double limit = 2 * edge_tol(c, e) + 1e-9 * c.diag;
         for (int s = 0; s <= 4; ++s) {
             const double t = ei.t_range[0] + (ei.t_range[1] - ei.t_range[0]) * s / 4.0;
-            capmesh_curve_eval ce{};
-            c.K.eval_edge(c.m, e, t, 0, &ce);
+            const capmesh_curve_eval ce = c.k.edge_point(e, t);
             w.see(dist(ce.p, vertex) / limit, where_edge("edge", e, t));
             for (int co : c.k.adjacent(CAPMESH_EDGE, e, CAPMESH_COEDGE)) {
                 capmesh_pcurve_eval pc{};
-                capmesh_surface_eval se{};
                 if (!CAPMESH_SUCCEEDED(c.K.eval_pcurve(c.m, co, t, 0, &pc))) continue;
-                c.K.eval_face(c.m, c.k.coedge(co).face, pc.uv, 0, &se);
+                const capmesh_surface_eval se = c.k.face_point(c.k.coedge(co).face, pc.uv);
                 w.see(dist(se.p, vertex) / limit, where_edge("coedge", co, t) + " of degenerate edge " + std::to_string(e));
             }
         }
@@ -347,9 +324,7 @@ CheckResult check_seams(const Context& c) {
         }
         for (int s = 0; s <= 4; ++s) {
             const double t = ei.t_range[0] + (ei.t_range[1] - ei.t_range[0]) * s / 4.0;
-            capmesh_pcurve_eval a{}, b{};
-            c.K.eval_pcurve(c.m, co, t, 0, &a);
-            c.K.eval_pcurve(c.m, ci.seam_partner, t, 0, &b);
+            const capmesh_pcurve_eval a = c.k.pcurve_point(co, t), b = c.k.pcurve_point(ci.seam_partner, t);
             const double du = b.uv[0] - a.uv[0], dv = b.uv[1] - a.uv[1];
             // One of the two directions differs by exactly a period, the other not at all.
             double best = INFINITY;
@@ -400,7 +375,10 @@ CheckResult check_orientation(const Context& c) {
                 }
         }
         double box[6];
-        c.K.bounding_box(c.m, {CAPMESH_SHELL, s}, box);
+        if (!CAPMESH_SUCCEEDED(c.K.bounding_box(c.m, {CAPMESH_SHELL, s}, box))) {
+            w.see(INFINITY, "shell " + std::to_string(s) + ": bounding_box failed");
+            continue;
+        }
         const double box_volume = std::max((box[3] - box[0]) * (box[4] - box[1]) * (box[5] - box[2]), 1e-300);
         // A region's inner shells bound its voids: their faces point into
         // the cavity, so their volume is negative. The outer shell is the
@@ -616,10 +594,27 @@ std::vector<CheckResult> check_kernel(const KernelView& k) {
     const double diag = std::sqrt(std::pow(info.bbox[3] - info.bbox[0], 2) + std::pow(info.bbox[4] - info.bbox[1], 2) +
                                   std::pow(info.bbox[5] - info.bbox[2], 2));
     const Context c{k, k.kernel(), k.model(), std::max(diag, 1e-300), std::max(info.tolerance, 1e-12 * diag)};
-    return {check_edge_derivatives(c), check_face_derivatives(c), check_pcurves_on_edges(c), check_loops_closed(c),
-            check_projection(c),       check_degenerate_edges(c), check_seams(c),           check_orientation(c),
-            check_normals(c),          check_loop_orientation(c), check_pcurve_directions(c), check_vertices(c),
-            check_boxes(c)};
+    // A kernel call a check cannot go on without fails that check, naming the call.
+    auto guarded = [&](CheckResult (*check)(const Context&), const char* name) {
+        try {
+            return check(c);
+        } catch (const KernelFailure& f) {
+            CheckResult r;
+            r.name = name;
+            r.description = "stopped by a failed kernel call";
+            r.status = CheckResult::kFail;
+            r.worst = INFINITY;
+            r.where = f.what();
+            return r;
+        }
+    };
+    return {guarded(check_edge_derivatives, "edge-derivatives"), guarded(check_face_derivatives, "face-derivatives"),
+            guarded(check_pcurves_on_edges, "pcurve-on-edge"),   guarded(check_loops_closed, "loops-closed"),
+            guarded(check_projection, "projection-round-trip"),  guarded(check_degenerate_edges, "degenerate-zero-length"),
+            guarded(check_seams, "seam-one-period-apart"),       guarded(check_orientation, "closed-shell-volume"),
+            guarded(check_normals, "normal-sense"),              guarded(check_loop_orientation, "loop-orientation"),
+            guarded(check_pcurve_directions, "pcurve-direction"), guarded(check_vertices, "vertex-positions"),
+            guarded(check_boxes, "bounding-box")};
 }
 
 }  // namespace capmesh::host

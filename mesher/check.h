@@ -1,17 +1,12 @@
-// Internal consistency checks of the mesher, with a switchable outcome: abort
-// (the default, for production runs that must not continue on a broken
-// invariant) or throw (tests, which want to see the failure as an exception).
+// The mesher's invariants: CAPMESH_CHECK throws CheckFailure when one is
+// broken. Inside a face's meshing that fails the face with the message (the
+// plugin catches every exception at its C boundary), never the host.
 #pragma once
 
 #include <stdexcept>
 #include <string>
 
 namespace capmesh::mesher {
-
-enum class CheckMode { kAbort, kThrow };
-
-void set_check_mode(CheckMode mode);
-CheckMode check_mode();
 
 class CheckFailure : public std::logic_error {
 public:

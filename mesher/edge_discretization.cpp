@@ -18,8 +18,7 @@ double turn_limited_size(double kappa) {
 
 double edge_point_size(const KernelView& k, const SizeField& sizes, int edge, double t) {
     const capmesh_kernel& K = k.kernel();
-    capmesh_curve_eval c{};
-    K.eval_edge(k.model(), edge, t, 2, &c);
+    const capmesh_curve_eval c = k.edge_point(edge, t, 2);
     const double speed = std::sqrt(c.d1[0] * c.d1[0] + c.d1[1] * c.d1[1] + c.d1[2] * c.d1[2]);
     double h = sizes.h_max();
     // The edge's own curvature refines it like a face's would, and however
@@ -60,13 +59,15 @@ constexpr double kSharpWedgeDeg = 40;
 // Below this, a corner is a cusp: no grading resolves it.
 constexpr double kCuspDeg = 1;
 
+// 0 when the kernel fails on the edge (its sampling then fails the edge).
 double edge_length(const KernelView& k, int e) {
     const auto ei = k.edge(e);
     double length = 0;
     std::array<double, 3> previous{};
     for (int i = 0; i <= 32; ++i) {
         capmesh_curve_eval c{};
-        k.kernel().eval_edge(k.model(), e, ei.t_range[0] + (ei.t_range[1] - ei.t_range[0]) * i / 32.0, 0, &c);
+        if (!CAPMESH_SUCCEEDED(k.kernel().eval_edge(k.model(), e, ei.t_range[0] + (ei.t_range[1] - ei.t_range[0]) * i / 32.0, 0, &c)))
+            return 0;
         if (i > 0)
             length += std::sqrt(std::pow(c.p[0] - previous[0], 2) + std::pow(c.p[1] - previous[1], 2) +
                                 std::pow(c.p[2] - previous[2], 2));
@@ -379,9 +380,8 @@ void refine_where_sizes_fall(const KernelView& k, const SizeField& sizes, const 
         return std::sqrt(std::pow(a.p[0] - b.p[0], 2) + std::pow(a.p[1] - b.p[1], 2) + std::pow(a.p[2] - b.p[2], 2));
     };
     auto between = [&](const Sample& a, const Sample& b) {
-        capmesh_curve_eval c{};
         const double t = 0.5 * (a.t + b.t);
-        k.kernel().eval_edge(k.model(), e, t, 0, &c);
+        const capmesh_curve_eval c = k.edge_point(e, t);
         Sample m{t, {c.p[0], c.p[1], c.p[2]}, edge_point_size(k, sizes, e, t), 0};
         if (sizes.options().gradation > 1) m.h = gradation.apply(m.p.data(), m.h);
         m.g = m.h;
@@ -429,7 +429,6 @@ void refine_where_sizes_fall(const KernelView& k, const SizeField& sizes, const 
 
 RawSamples raw_samples(const KernelView& k, const SizeField& sizes, const Gradation& gradation, int e,
                        const capmesh_edge_info& ei, int count) {
-    const capmesh_kernel& K = k.kernel();
     RawSamples r;
     r.t.resize(static_cast<size_t>(count) + 1);
     r.h.resize(static_cast<size_t>(count) + 1);
@@ -439,8 +438,7 @@ RawSamples raw_samples(const KernelView& k, const SizeField& sizes, const Gradat
     const double t0 = ei.t_range[0], t1 = ei.t_range[1];
     for (size_t i = 0; i <= static_cast<size_t>(count); ++i) {
         r.t[i] = t0 + (t1 - t0) * static_cast<double>(i) / count;
-        capmesh_curve_eval c{};
-        K.eval_edge(k.model(), e, r.t[i], 0, &c);
+        const capmesh_curve_eval c = k.edge_point(e, r.t[i]);
         const std::array<double, 3> p{c.p[0], c.p[1], c.p[2]};
         r.p[i] = p;
         r.h[i] = edge_point_size(k, sizes, e, r.t[i]);
@@ -523,11 +521,17 @@ EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, const Grada
 
 std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& sizes, Gradation& gradation,
                                        NodeTable& nodes, int threads) {
-    const capmesh_kernel& K = k.kernel();
     const int nv = k.count(CAPMESH_VERTEX), ne = k.count(CAPMESH_EDGE);
+    // A vertex or edge the kernel fails on fails only the faces it bounds
+    // (EdgeMesh::error): its reason is kept, the other edges are meshed.
+    std::vector<std::string> vertex_error(static_cast<size_t>(nv));
     for (int v = 0; v < nv; ++v) {
         std::array<double, 3> p{};
-        K.eval_vertex(k.model(), v, p.data());
+        try {
+            p = k.vertex_point(v);
+        } catch (const KernelFailure& f) {
+            vertex_error[static_cast<size_t>(v)] = f.what();
+        }
         nodes.add(p, CAPMESH_VERTEX, v, 0);
     }
     std::vector<EdgeMesh> meshes(static_cast<size_t>(ne));
@@ -539,9 +543,8 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
     for (int e = 0; e < ne; ++e) infos[static_cast<size_t>(e)] = k.edge(e);
     // Sampling is most of the time here, and each edge's samples depend only
     // on the edge and the gradation sources added before (read-only now).
-    // A kernel failure on a worker is raised here, the first edge's first.
     std::atomic<int> next{0};
-    std::vector<std::exception_ptr> failure(static_cast<size_t>(ne));
+    std::vector<std::string> failure(static_cast<size_t>(ne));
     auto sample = [&] {
         for (int e = next++; e < ne; e = next++) {
             if (infos[static_cast<size_t>(e)].degenerate) continue;
@@ -549,8 +552,8 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
                 samples[static_cast<size_t>(e)] =
                     sample_edge(k, sizes, gradation, e, infos[static_cast<size_t>(e)], wedges[static_cast<size_t>(e)],
                                 cusps[static_cast<size_t>(e)], closing[static_cast<size_t>(e)]);
-            } catch (...) {
-                failure[static_cast<size_t>(e)] = std::current_exception();
+            } catch (const KernelFailure& f) {
+                failure[static_cast<size_t>(e)] = f.what();
             }
         }
     };
@@ -562,15 +565,17 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
     } else {
         sample();
     }
-    for (const auto& f : failure)
-        if (f) std::rethrow_exception(f);
+    for (int e = 0; e < ne; ++e)
+        for (int v : {infos[static_cast<size_t>(e)].start_vertex, infos[static_cast<size_t>(e)].end_vertex})
+            if (v >= 0 && v < nv && failure[static_cast<size_t>(e)].empty() && !vertex_error[static_cast<size_t>(v)].empty())
+                failure[static_cast<size_t>(e)] = vertex_error[static_cast<size_t>(v)];
     // Every loop needs at least 3 boundary nodes: give more segments to the
     // longest edge of a loop that would have fewer.
     for (int l = 0; l < k.count(CAPMESH_LOOP); ++l) {
         int count = 0, longest = -1;
         for (int co : k.adjacent(CAPMESH_LOOP, l, CAPMESH_COEDGE)) {
             const int e = k.coedge(co).edge;
-            if (infos[static_cast<size_t>(e)].degenerate) continue;
+            if (infos[static_cast<size_t>(e)].degenerate || !failure[static_cast<size_t>(e)].empty()) continue;
             count += samples[static_cast<size_t>(e)].segments;
             if (longest < 0 || samples[static_cast<size_t>(e)].n.back() > samples[static_cast<size_t>(longest)].n.back()) longest = e;
         }
@@ -584,11 +589,14 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
         capmesh_edge_info& ei = infos[static_cast<size_t>(e)];
         EdgeMesh& m = meshes[static_cast<size_t>(e)];
         m.degenerate = ei.degenerate != 0;
+        m.error = failure[static_cast<size_t>(e)];
+        if (!m.error.empty()) continue;
+        const size_t nodes_before = nodes.p.size();
+        try {
         const double t0 = ei.t_range[0], t1 = ei.t_range[1];
         // An edge without vertices (some closed curves in STEP/IGES) gets a node of its own.
         if (ei.start_vertex < 0) {
-            capmesh_curve_eval c{};
-            K.eval_edge(k.model(), e, t0, 0, &c);
+            const capmesh_curve_eval c = k.edge_point(e, t0);
             ei.start_vertex = ei.end_vertex = nodes.add({c.p[0], c.p[1], c.p[2]}, CAPMESH_EDGE, e, t0);
         }
         if (m.degenerate) {
@@ -612,8 +620,7 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
             while (j < es.n.size() - 1 && es.n[j] < target) ++j;
             const double f = (target - es.n[j - 1]) / std::max(es.n[j] - es.n[j - 1], 1e-300);
             const double t = es.t[j - 1] + f * (es.t[j] - es.t[j - 1]);
-            capmesh_curve_eval c{};
-            K.eval_edge(k.model(), e, t, 0, &c);
+            const capmesh_curve_eval c = k.edge_point(e, t);
             m.t.push_back(t);
             m.nodes.push_back(nodes.add({c.p[0], c.p[1], c.p[2]}, CAPMESH_EDGE, e, t));
             m.size.push_back(es.h[j - 1] + f * (es.h[j] - es.h[j - 1]));
@@ -633,6 +640,11 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
             if (i > 0) m.size[i] = std::min(m.size[i], length(i - 1, i));
             if (i + 1 < m.nodes.size()) m.size[i] = std::min(m.size[i], length(i, i + 1));
             gradation.add(nodes.p[static_cast<size_t>(m.nodes[i])].data(), std::max(m.size[i], sizes.h_min()));
+        }
+        } catch (const KernelFailure& f) {
+            m = EdgeMesh{};
+            m.error = f.what();
+            nodes.truncate(nodes_before);
         }
     }
     return meshes;

@@ -11,6 +11,7 @@
 #include "size_field.h"
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace capmesh::mesher {
@@ -31,10 +32,17 @@ struct NodeTable {
         param.push_back(t);
         return static_cast<int>(p.size() - 1);
     }
+    void truncate(size_t n) {
+        p.resize(n);
+        dim.resize(n);
+        entity.resize(n);
+        param.resize(n);
+    }
 };
 
 struct EdgeMesh {
     bool degenerate = false;
+    std::string error;         // the kernel failed on this edge (or a vertex of it): no nodes, its faces fail
     std::vector<double> t;     // node parameters, increasing, t.front() = t0, t.back() = t1
     std::vector<int> nodes;    // node ids (ends are the vertices' nodes)
     std::vector<double> size;  // the size at each node, at most its segments' lengths (a gradation source)

@@ -15,8 +15,7 @@ std::array<double, 2> closing_gap(const KernelView& k, const std::vector<int>& c
                                   const BoundaryNode& first) {
     const auto ci = k.coedge(coedges.back());
     const EdgeMesh& em = edges[static_cast<size_t>(ci.edge)];
-    capmesh_pcurve_eval pc{};
-    k.kernel().eval_pcurve(k.model(), coedges.back(), ci.sense > 0 ? em.t.back() : em.t.front(), 0, &pc);
+    const capmesh_pcurve_eval pc = k.pcurve_point(coedges.back(), ci.sense > 0 ? em.t.back() : em.t.front());
     return {pc.uv[0] - first.uv[0], pc.uv[1] - first.uv[1]};
 }
 
@@ -135,8 +134,7 @@ FaceBoundary unfold_face_boundary(const KernelView& k, int face, const std::vect
                         const double f = double(q) / pieces;
                         const double t = ci.sense > 0 ? em.t.front() + f * (em.t.back() - em.t.front())
                                                       : em.t.back() - f * (em.t.back() - em.t.front());
-                        capmesh_pcurve_eval pc{};
-                        K.eval_pcurve(k.model(), a.coedge, t, 0, &pc);
+                        const capmesh_pcurve_eval pc = k.pcurve_point(a.coedge, t);
                         filled.push_back({a.node, {pc.uv[0], pc.uv[1]}, a.coedge, t});
                     }
                 }

@@ -34,8 +34,7 @@ struct EdgeSamples {
 
 EdgeSamples sample(const KernelView& k, int e, const capmesh_edge_info& ei, double step) {
     auto at = [&](double t) {
-        capmesh_curve_eval c{};
-        k.kernel().eval_edge(k.model(), e, t, 0, &c);
+        const capmesh_curve_eval c = k.edge_point(e, t);
         return Point{c.p[0], c.p[1], c.p[2]};
     };
     auto turn_size = [&](double t) {
@@ -112,7 +111,11 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
     for (int e = 0; e < ne; ++e) {
         const capmesh_edge_info ei = k.edge(e);
         if (ei.degenerate) continue;
-        edges[static_cast<size_t>(e)] = sample(k, e, ei, h / 4);
+        try {
+            edges[static_cast<size_t>(e)] = sample(k, e, ei, h / 4);
+        } catch (const KernelFailure&) {
+            continue;  // its sampling for meshing fails the edge, with the reason
+        }
         usable[static_cast<size_t>(e)] = true;
         // A short edge is a feature of its own length at both ends.
         const EdgeSamples& s = edges[static_cast<size_t>(e)];

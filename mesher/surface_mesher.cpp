@@ -1,6 +1,7 @@
 #include "surface_mesher.h"
 
 #include "advancing_front.h"
+#include "check.h"
 #include "edge_node_sliding.h"
 #include "face_boundary.h"
 #include "feature_size.h"
@@ -92,6 +93,9 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
     const auto start = std::chrono::steady_clock::now();
     try {
         // Cut nodes go into a face-local copy of the table, then become interior nodes.
+        for (int e : k.adjacent(CAPMESH_FACE, face, CAPMESH_EDGE))
+            if (e >= 0 && static_cast<size_t>(e) < edges.size() && !edges[static_cast<size_t>(e)].error.empty())
+                throw std::runtime_error("edge " + std::to_string(e) + ": " + edges[static_cast<size_t>(e)].error);
         NodeTable local = shared;
         const size_t shared_count = local.p.size();
         const FaceBoundary boundary = unfold_face_boundary(
@@ -166,7 +170,7 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
         FaceMesh& fm = best.m;
         out.result.singular = singular;
         const auto problems = check_mesh(fm.uv);
-        if (!problems.empty()) throw std::runtime_error("invalid parametric mesh: " + problems.front());
+        CAPMESH_CHECK(problems.empty(), "the face's parametric mesh is valid: " + problems.front());
         // Interior vertices and cut nodes become face nodes, numbered locally;
         // the two uv copies of a cut node share one.
         std::vector<int> local_of(static_cast<size_t>(fm.uv.vertex_count()), 0);
@@ -231,7 +235,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     gradation.consolidate();  // the faces only query it
     for (size_t e = 0; e < edges.size(); ++e)
         for (size_t i = 0; i + 1 < edges[e].nodes.size(); ++i) {
-            if (edges[e].degenerate) break;
+            if (edges[e].degenerate || !edges[e].error.empty()) break;
             out.segments.push_back({edges[e].nodes[i], edges[e].nodes[i + 1]});
             out.segment_edge.push_back(static_cast<int>(e));
         }

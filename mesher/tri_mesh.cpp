@@ -1,5 +1,7 @@
 #include "tri_mesh.h"
 
+#include "check.h"
+
 #include "predicates.h"
 #include "vector_growth.h"
 
@@ -19,6 +21,9 @@ int TriMesh::add_vertex(double u, double v) {
 bool TriMesh::positive(int a, int b, int c) const { return orient2d(uv(a), uv(b), uv(c)) > 0; }
 
 int TriMesh::new_triangle(int a, int b, int c) {
+    const int n = vertex_count();
+    CAPMESH_CHECK(a >= 0 && b >= 0 && c >= 0 && a < n && b < n && c < n && a != b && b != c && a != c,
+                  "a triangle of three distinct vertices of the mesh");
     int t;
     if (!free_.empty()) {
         t = free_.back();

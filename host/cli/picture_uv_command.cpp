@@ -89,6 +89,7 @@ int run_picture_uv(const PluginRegistry& registry, const PictureUvOptions& o, co
             if (n.dim == CAPMESH_FACE && n.entity == o.face) seed = n.param;
         }
         std::array<double, 6> uv{};
+        bool projected = true;
         double reference[2] = {0, 0};
         bool have_reference = seed != nullptr;
         if (seed) reference[0] = seed[0], reference[1] = seed[1];
@@ -97,7 +98,9 @@ int run_picture_uv(const PluginRegistry& registry, const PictureUvOptions& o, co
             double p[2] = {n.param[0], n.param[1]};
             if (!(n.dim == CAPMESH_FACE && n.entity == o.face)) {
                 capmesh_face_projection pr{};
-                model->k().project_face(model->model(), o.face, n.p, have_reference ? reference : nullptr, &pr);
+                // A node the kernel cannot place on the face leaves its triangle out of the picture.
+                projected = projected && CAPMESH_SUCCEEDED(model->k().project_face(model->model(), o.face, n.p,
+                                                                                   have_reference ? reference : nullptr, &pr));
                 p[0] = pr.uv[0], p[1] = pr.uv[1];
             }
             if (have_reference) {
@@ -110,6 +113,7 @@ int run_picture_uv(const PluginRegistry& registry, const PictureUvOptions& o, co
             uv[static_cast<size_t>(2 * c)] = p[0];
             uv[static_cast<size_t>(2 * c + 1)] = p[1];
         }
+        if (!projected) continue;
         tris.push_back(uv);
         geom::P3 q[3];
         for (int c = 0; c < 3; ++c) {

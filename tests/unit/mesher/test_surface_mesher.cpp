@@ -422,3 +422,47 @@ TEST_CASE("a face under 100 triangles keeps the better of its two front orders' 
     CHECK(small >= 4);
     CHECK(differ >= 1);  // layers won somewhere
 }
+
+namespace {
+// A kernel that fails eval_edge on one edge and answers everything else as
+// the kernel it wraps does.
+const capmesh_kernel* g_wrapped = nullptr;
+int g_failing_edge = -1;
+capmesh_status eval_edge_failing_on_one(const capmesh_model* m, int32_t e, double t, int32_t order, capmesh_curve_eval* out) {
+    if (e == g_failing_edge) return CAPMESH_FAILURE;
+    return g_wrapped->eval_edge(m, e, t, order, out);
+}
+const char* refusing_last_error() { return "edge refused on purpose"; }
+}  // namespace
+
+TEST_CASE("a kernel failure on one edge fails only the faces it bounds, with the kernel's reason", "[smoke][mesher]") {
+    host::HostServices services;
+    host::PluginRegistry registry(services.table());
+    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
+    auto model = host::load_model(registry, (fs::path(CAPMESH_SOURCE_DIR) / "examples/models/fighter.json").string(), "", "");
+    capmesh_kernel failing = model->k();
+    g_wrapped = &model->k();
+    failing.eval_edge = eval_edge_failing_on_one;
+    failing.last_error = refusing_last_error;
+    const KernelView k(failing, model->model());
+    // The first edge that is a curve (a degenerate edge is never evaluated).
+    g_failing_edge = 0;
+    while (g_failing_edge < k.count(CAPMESH_EDGE) && k.edge(g_failing_edge).degenerate) ++g_failing_edge;
+    const auto users = k.adjacent(CAPMESH_EDGE, g_failing_edge, CAPMESH_FACE);
+    REQUIRE_FALSE(users.empty());
+    MeshOptions o;
+    o.sizes.h = 0.6;
+    const SurfaceMesh m = mesh_surface(k, o);
+    int failed = 0;
+    for (const FaceResult& f : m.faces) {
+        const bool uses = std::find(users.begin(), users.end(), f.face) != users.end();
+        CHECK(f.ok == !uses);
+        if (!uses) continue;
+        ++failed;
+        CHECK(f.error.find("eval_edge(" + std::to_string(g_failing_edge) + ",") != std::string::npos);
+        CHECK(f.error.find("edge refused on purpose") != std::string::npos);
+    }
+    CHECK(failed == static_cast<int>(users.size()));
+    CHECK(m.faces.size() > users.size());
+    for (int e : m.segment_edge) CHECK(e != g_failing_edge);
+}

@@ -161,10 +161,9 @@ TEST_CASE("the checker finds broken meshes, and checks can throw", "[smoke][mesh
     m.set_constrained(a, 2);
     CHECK_FALSE(check_mesh(m, false).empty());
 
-    set_check_mode(CheckMode::kThrow);
     auto broken_invariant = [] { CAPMESH_CHECK(1 + 1 == 3, "arithmetic"); };
     CHECK_THROWS_AS(broken_invariant(), CheckFailure);
-    set_check_mode(CheckMode::kAbort);
+    CHECK_THROWS_WITH(broken_invariant(), Catch::Contains("check failed: 1 + 1 == 3: arithmetic"));
 }
 
 TEST_CASE("the longest/shortest loop brings every interior edge into range", "[smoke][mesher]") {
