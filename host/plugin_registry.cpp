@@ -16,12 +16,33 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The size of each table as ABI 1.0 defined it. When slots are appended in a
-// later minor, these stay: a table that small is still acceptable.
-constexpr uint32_t kPluginSize_1_0 = sizeof(capmesh_plugin);
-constexpr uint32_t kDescriptorSize_1_0 = sizeof(capmesh_plugin_descriptor);
-constexpr uint32_t kKernelSize_1_0 = sizeof(capmesh_kernel);
-constexpr uint32_t kMesherSize_1_0 = sizeof(capmesh_mesher);
+// The size of each table as ABI 1.0 froze it (tests/abi/frozen_sizes.c):
+// when slots are appended in a later minor, a table this small is still
+// acceptable.
+constexpr uint32_t kPluginSize_1_0 = CAPMESH_PLUGIN_SIZE_1_0;
+constexpr uint32_t kDescriptorSize_1_0 = CAPMESH_PLUGIN_DESCRIPTOR_SIZE_1_0;
+constexpr uint32_t kKernelSize_1_0 = CAPMESH_KERNEL_SIZE_1_0;
+constexpr uint32_t kMesherSize_1_0 = CAPMESH_MESHER_SIZE_1_0;
+
+// The host's copy of a plugin's table: what the plugin wrote, up to the
+// smaller of the two sizes; the slots it did not know are NULL. Its
+// struct_size is that smaller size, so that a reader with a newer header
+// still tests slots by CAPMESH_HAS_SLOT.
+template <class T>
+T own_copy(const T* from) {
+    T copy{};
+    const uint32_t n = std::min<uint32_t>(from->struct_size, static_cast<uint32_t>(sizeof(T)));
+    std::memcpy(static_cast<void*>(&copy), from, n);
+    copy.struct_size = n;
+    return copy;
+}
+
+struct OwnTables {
+    capmesh_plugin plugin{};
+    capmesh_plugin_descriptor descriptor{};
+    capmesh_kernel kernel{};
+    capmesh_mesher mesher{};
+};
 
 bool is_reverse_dns(std::string_view id) {
     if (id.empty() || id.find('.') == std::string_view::npos || id.front() == '.' || id.back() == '.')
@@ -198,19 +219,28 @@ std::string PluginRegistry::try_load(const fs::path& file, LoadedPlugin& out) {
         return reject(std::move(reason));
     };
 
+    auto tables = std::make_shared<OwnTables>();
+    tables->plugin = own_copy(plugin);
+    tables->descriptor = own_copy(d);
+    tables->plugin.descriptor = &tables->descriptor;
     out.path = file;
-    out.plugin = plugin;
-    out.descriptor = d;
+    out.plugin = &tables->plugin;
+    out.descriptor = &tables->descriptor;
     out.handle = handle;
     if (d->kind == CAPMESH_PLUGIN_KERNEL) {
-        out.kernel = static_cast<const capmesh_kernel*>(plugin->get_interface(CAPMESH_KERNEL_INTERFACE));
-        if (!out.kernel) return reject_after_init("kernel plugin has no interface '" CAPMESH_KERNEL_INTERFACE "'");
-        if (auto why = check_kernel(out.kernel, d->capabilities); !why.empty()) return reject_after_init(why);
+        const auto* kernel = static_cast<const capmesh_kernel*>(plugin->get_interface(CAPMESH_KERNEL_INTERFACE));
+        if (!kernel) return reject_after_init("kernel plugin has no interface '" CAPMESH_KERNEL_INTERFACE "'");
+        tables->kernel = own_copy(kernel);
+        if (auto why = check_kernel(&tables->kernel, d->capabilities); !why.empty()) return reject_after_init(why);
+        out.kernel = &tables->kernel;
     } else {
-        out.mesher = static_cast<const capmesh_mesher*>(plugin->get_interface(CAPMESH_MESHER_INTERFACE));
-        if (!out.mesher) return reject_after_init("mesher plugin has no interface '" CAPMESH_MESHER_INTERFACE "'");
-        if (auto why = check_mesher(out.mesher); !why.empty()) return reject_after_init(why);
+        const auto* mesher = static_cast<const capmesh_mesher*>(plugin->get_interface(CAPMESH_MESHER_INTERFACE));
+        if (!mesher) return reject_after_init("mesher plugin has no interface '" CAPMESH_MESHER_INTERFACE "'");
+        tables->mesher = own_copy(mesher);
+        if (auto why = check_mesher(&tables->mesher); !why.empty()) return reject_after_init(why);
+        out.mesher = &tables->mesher;
     }
+    out.tables = tables;
     return {};
 }
 

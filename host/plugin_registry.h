@@ -9,12 +9,16 @@
 #include <capmesh/plugin.h>
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace capmesh::host {
 
+// The tables are the registry's own copies of the plugin's, each of this
+// host's size: the slots a plugin built for an older minor did not know are
+// NULL there, so "NULL" is the one test for "absent" however old the plugin.
 struct LoadedPlugin {
     std::filesystem::path path;
     const capmesh_plugin* plugin = nullptr;
@@ -22,6 +26,7 @@ struct LoadedPlugin {
     const capmesh_kernel* kernel = nullptr;  // set for kernel plugins
     const capmesh_mesher* mesher = nullptr;  // set for mesher plugins
     void* handle = nullptr;                  // from dlopen, owned by the registry
+    std::shared_ptr<const void> tables;      // owns the copies above
 
     std::string_view id() const { return descriptor->id; }
     std::string_view name() const { return descriptor->name; }

@@ -18,6 +18,10 @@ if(CLANG_EXECUTABLE)
   add_test(NAME abi_headers_clang_cxx20 COMMAND "${CLANG_EXECUTABLE}" -x c++ -std=c++20 ${_abi_flags} "${_abi_src}")
 endif()
 set_tests_properties(abi_headers_c11 abi_headers_cxx17 abi_headers_cxx20 PROPERTIES LABELS "smoke;abi")
+set(_frozen_src "${CMAKE_CURRENT_SOURCE_DIR}/abi/frozen_sizes.c")
+add_test(NAME abi_frozen_sizes_c11 COMMAND "${CMAKE_C_COMPILER}" -std=c11 ${_abi_flags} "${_frozen_src}")
+add_test(NAME abi_frozen_sizes_cxx20 COMMAND "${CMAKE_CXX_COMPILER}" -x c++ -std=c++20 ${_abi_flags} "${_frozen_src}")
+set_tests_properties(abi_frozen_sizes_c11 abi_frozen_sizes_cxx20 PROPERTIES LABELS "smoke;abi")
 
 # ---- test plugins ------------------------------------------------------------
 # The third-party C kernel, also built in tree so unit tests can drive it.
@@ -27,6 +31,45 @@ target_link_libraries(example_sphere PRIVATE m capmesh_warnings)
 # A second mesher, in plain C against the headers alone: a uv grid.
 capmesh_add_plugin(grid_mesher grid_mesher/grid_mesher.c OUTPUT_DIRECTORY "${TEST_PLUGIN_ROOT}/grid")
 target_link_libraries(grid_mesher PRIVATE m capmesh_warnings)
+
+# ---- ABI evolution -------------------------------------------------------------
+# The public headers as the next minor would make them: one kernel slot
+# appended. The third-party kernel built against them must load on this host
+# (sphere_newer_abi), and the registry built against them must load the 1.0
+# kernel (abi_newer_host).
+set(_newer_api "${CMAKE_CURRENT_BINARY_DIR}/abi_newer/include")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  "${PROJECT_SOURCE_DIR}/api/capmesh/kernel.h" "${PROJECT_SOURCE_DIR}/api/capmesh/common.h")
+file(REMOVE_RECURSE "${_newer_api}")
+file(COPY "${PROJECT_SOURCE_DIR}/api/capmesh" DESTINATION "${_newer_api}")
+file(READ "${PROJECT_SOURCE_DIR}/api/capmesh/kernel.h" _kernel_h)
+set(_last_slot "    const void* (*get_extension)(const char* extension_id);\n};")
+string(FIND "${_kernel_h}" "${_last_slot}" _at)
+if(_at LESS 0)
+  message(FATAL_ERROR "tests/CMakeLists.txt: the kernel table's last slot is no longer get_extension; update the ABI test")
+endif()
+string(REPLACE "${_last_slot}"
+  "    const void* (*get_extension)(const char* extension_id);\n\n    /* --- ABI 1.1 (appended by the ABI test) --- */\n    int32_t (*appended_slot)(const capmesh_model* model);\n};"
+  _kernel_h "${_kernel_h}")
+file(WRITE "${_newer_api}/capmesh/kernel.h" "${_kernel_h}")
+file(READ "${PROJECT_SOURCE_DIR}/api/capmesh/common.h" _common_h)
+string(REPLACE "#define CAPMESH_ABI_MINOR 0" "#define CAPMESH_ABI_MINOR 1" _common_h "${_common_h}")
+file(WRITE "${_newer_api}/capmesh/common.h" "${_common_h}")
+
+capmesh_add_plugin(sphere_newer_abi third_party_kernel/sphere_kernel.c OUTPUT_DIRECTORY "${TEST_PLUGIN_ROOT}/sphere_newer_abi")
+set_target_properties(sphere_newer_abi PROPERTIES OUTPUT_NAME example_sphere)
+target_include_directories(sphere_newer_abi BEFORE PRIVATE "${_newer_api}")
+target_compile_definitions(sphere_newer_abi PRIVATE CAPMESH_TEST_APPENDED_SLOT)
+target_link_libraries(sphere_newer_abi PRIVATE m capmesh_warnings)
+
+add_executable(abi_newer_host abi/newer_host.cpp "${PROJECT_SOURCE_DIR}/host/plugin_registry.cpp"
+  "${PROJECT_SOURCE_DIR}/host/json_schema_check.cpp")
+target_include_directories(abi_newer_host BEFORE PRIVATE "${_newer_api}" "${PROJECT_SOURCE_DIR}/host")
+target_link_libraries(abi_newer_host PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} capmesh_warnings)
+add_test(NAME abi_older_plugin_on_newer_host
+  COMMAND abi_newer_host "${TEST_PLUGIN_ROOT}/sphere" "${TEST_PLUGIN_ROOT}/sphere_newer_abi")
+set_tests_properties(abi_older_plugin_on_newer_host PROPERTIES LABELS "smoke;abi")
+add_dependencies(abi_newer_host example_sphere sphere_newer_abi)
 
 # The same kernel broken one way per build, each in its own folder.
 foreach(mutation NORMAL_SIGN LOOP_CLOCKWISE PCURVE_DIRECTION VERTEX BOUNDING_BOX)
@@ -259,6 +302,13 @@ foreach(file IN LISTS _examples)
   add_cli_test(check_kernel_nurbs_${name} ARGS check-kernel "${file}" STDOUT "checks: [0-9]+ passed, 0 failed")
 endforeach()
 file(WRITE "${CMAKE_BINARY_DIR}/tests/radius2.sphere" "radius 2\n")
+# A kernel built for the next minor (one slot appended) checks and meshes on this host.
+add_cli_test(abi_newer_plugin_checks_on_this_host
+  ARGS --no-default-plugins --plugin-dir "${TEST_PLUGIN_ROOT}/sphere_newer_abi" check-kernel "${CMAKE_BINARY_DIR}/tests/radius2.sphere"
+  STDOUT "checks: 13 passed, 0 failed")
+add_cli_test(abi_newer_plugin_meshes_on_this_host
+  ARGS --plugin-dir "${TEST_PLUGIN_ROOT}/sphere_newer_abi" mesh "${CMAKE_BINARY_DIR}/tests/radius2.sphere"
+       -o "${CMAKE_BINARY_DIR}/tests/newer_abi_sphere.msh" RC 0)
 add_cli_test(check_kernel_third_party_sphere
   ARGS --plugin-dir "${TEST_PLUGIN_ROOT}/sphere" check-kernel "${CMAKE_BINARY_DIR}/tests/radius2.sphere"
   STDOUT "kernel org.example.sphere.*PASS  seam-one-period-apart.*PASS  closed-shell-volume.*checks: 13 passed, 0 failed")

@@ -89,10 +89,15 @@ enum {
     CAPMESH_LOG_ERROR = 4
 };
 
+/* The size of `type` up to and including `member`: what a table or struct was
+ * when `member` was its last slot. Each header defines its tables' frozen ABI
+ * 1.0 sizes this way (CAPMESH_KERNEL_SIZE_1_0, ...), and tests/abi checks them
+ * against literals, so that appending a slot cannot change them. */
+#define CAPMESH_SIZE_THROUGH(type, member) (offsetof(type, member) + sizeof(((type*)0)->member))
+
 /* True when a struct written by the other side, whose first member is
  * `uint32_t struct_size`, is large enough to contain `member`. */
-#define CAPMESH_HAS_SLOT(ptr, type, member) \
-    ((ptr)->struct_size >= offsetof(type, member) + sizeof(((type*)0)->member))
+#define CAPMESH_HAS_SLOT(ptr, type, member) ((ptr)->struct_size >= CAPMESH_SIZE_THROUGH(type, member))
 
 /* Symbol visibility for the single exported entry point of a plugin. */
 #if defined(_WIN32)

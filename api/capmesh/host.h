@@ -42,6 +42,8 @@ struct capmesh_host {
     int32_t (*is_cancelled)(const capmesh_host* host);
 };
 
+#define CAPMESH_HOST_SIZE_1_0 CAPMESH_SIZE_THROUGH(capmesh_host, is_cancelled)
+
 #ifdef __cplusplus
 }
 #endif

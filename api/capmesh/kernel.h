@@ -263,6 +263,13 @@ struct capmesh_kernel {
     const void* (*get_extension)(const char* extension_id);
 };
 
+/* The frozen ABI 1.0 sizes: the smallest struct_size a host accepts. */
+#define CAPMESH_KERNEL_SIZE_1_0 CAPMESH_SIZE_THROUGH(capmesh_kernel, get_extension)
+#define CAPMESH_MODEL_INFO_SIZE_1_0 CAPMESH_SIZE_THROUGH(capmesh_model_info, file_unit)
+#define CAPMESH_FACE_INFO_SIZE_1_0 CAPMESH_SIZE_THROUGH(capmesh_face_info, tolerance)
+#define CAPMESH_EDGE_INFO_SIZE_1_0 CAPMESH_SIZE_THROUGH(capmesh_edge_info, tolerance)
+#define CAPMESH_COEDGE_INFO_SIZE_1_0 CAPMESH_SIZE_THROUGH(capmesh_coedge_info, seam_partner)
+
 #ifdef __cplusplus
 }
 #endif

@@ -127,6 +127,11 @@ struct capmesh_mesher {
     const void* (*get_extension)(const char* extension_id);
 };
 
+/* The frozen ABI 1.0 sizes: the smallest struct_size a host accepts. */
+#define CAPMESH_MESHER_SIZE_1_0 CAPMESH_SIZE_THROUGH(capmesh_mesher, get_extension)
+#define CAPMESH_MESH_SINK_SIZE_1_0 CAPMESH_SIZE_THROUGH(capmesh_mesh_sink, reserve)
+#define CAPMESH_MESH_REQUEST_SIZE_1_0 CAPMESH_SIZE_THROUGH(capmesh_mesh_request, face_count)
+
 #ifdef __cplusplus
 }
 #endif

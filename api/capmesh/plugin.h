@@ -52,6 +52,8 @@ typedef struct capmesh_plugin_descriptor {
     uint64_t capabilities;         /* CAPMESH_CAP_* bits of that kind              */
 } capmesh_plugin_descriptor;
 
+#define CAPMESH_PLUGIN_DESCRIPTOR_SIZE_1_0 CAPMESH_SIZE_THROUGH(capmesh_plugin_descriptor, capabilities)
+
 typedef struct capmesh_plugin capmesh_plugin;
 
 struct capmesh_plugin {
@@ -78,6 +80,8 @@ struct capmesh_plugin {
      * and must not be freed. Required. */
     const void* (*get_interface)(const char* interface_id);
 };
+
+#define CAPMESH_PLUGIN_SIZE_1_0 CAPMESH_SIZE_THROUGH(capmesh_plugin, get_interface)
 
 /* The type of the exported entry point. [main-thread] May be called more than
  * once; must be cheap and side-effect free. The returned table is static and

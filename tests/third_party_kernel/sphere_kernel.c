@@ -393,6 +393,15 @@ static const void* sphere_get_extension(const char* id) {
 
 static const char* const k_extensions[] = {"sphere", NULL};
 
+#ifdef CAPMESH_TEST_APPENDED_SLOT
+/* Built against a header with one slot appended (tests/abi/): the slot a
+ * host of the older minor never sees. */
+static int32_t sphere_appended_slot(const capmesh_model* model) {
+    (void)model;
+    return 42;
+}
+#endif
+
 static const capmesh_kernel k_kernel = {
     .struct_size = sizeof(capmesh_kernel),
     .thread_safety = CAPMESH_THREAD_CONCURRENT_QUERIES,
@@ -420,6 +429,9 @@ static const capmesh_kernel k_kernel = {
     .tolerance = sphere_tolerance,
     .entity_name = NULL,
     .get_extension = sphere_get_extension,
+#ifdef CAPMESH_TEST_APPENDED_SLOT
+    .appended_slot = sphere_appended_slot,
+#endif
 };
 
 static capmesh_status sphere_init(const capmesh_host* host, char* error, size_t capacity) {

@@ -37,6 +37,8 @@ typedef struct capmesh_kernel_local_projection {
                                         const double seed_uv[2], capmesh_face_projection* out);
 } capmesh_kernel_local_projection;
 
+#define CAPMESH_LOCAL_PROJECTION_SIZE_1_0 CAPMESH_SIZE_THROUGH(capmesh_kernel_local_projection, project_face_near)
+
 #ifdef __cplusplus
 }
 #endif

@@ -34,6 +34,8 @@ typedef struct capmesh_kernel_model_factory {
     capmesh_status (*make)(const char* kind, const char* params_json, const char** text, size_t* size);
 } capmesh_kernel_model_factory;
 
+#define CAPMESH_MODEL_FACTORY_SIZE_1_0 CAPMESH_SIZE_THROUGH(capmesh_kernel_model_factory, make)
+
 #ifdef __cplusplus
 }
 #endif

@@ -52,6 +52,8 @@ typedef struct capmesh_kernel_singularities {
                                          capmesh_singularity* out, size_t capacity, size_t* total);
 } capmesh_kernel_singularities;
 
+#define CAPMESH_SINGULARITIES_SIZE_1_0 CAPMESH_SIZE_THROUGH(capmesh_kernel_singularities, face_singularities)
+
 #ifdef __cplusplus
 }
 #endif
