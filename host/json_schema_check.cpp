@@ -242,11 +242,11 @@ std::optional<std::string> unsupported_in(const nlohmann::json& s, const std::st
         if (key == "$ref" && (!value.is_string() || value.get<std::string>().rfind("#/", 0) != 0))
             return "a $ref that is not a pointer into the same schema at " + here;
         if (key == "pattern" || key == "patternProperties") {
-            for (const std::string& p : key == "pattern" ? std::vector<std::string>{value.get<std::string>()} : [&] {
-                     std::vector<std::string> list;
-                     for (const auto& [k, unused] : value.items()) list.push_back(k);
-                     return list;
-                 }()) {
+            std::vector<std::string> patterns;
+            if (key == "pattern") patterns.push_back(value.get<std::string>());
+            else
+                for (const auto& item : value.items()) patterns.push_back(item.key());
+            for (const std::string& p : patterns) {
                 try {
                     std::regex check(p, std::regex::ECMAScript);
                 } catch (const std::regex_error&) {
