@@ -19,11 +19,10 @@ for layers in true false; do
 done
 for layers in true false; do
   tag=$([ $layers = true ] && echo layers || echo plain)
-  when=$([ $layers = true ] && echo always || echo needed)
   # The fighter at h = 0.2, as examples/singularities/paper_fighter.job.json;
   # the fin's tip is at (9.8, 0, 2.23), on faces 10 and 11.
-  "$capmesh" mesh "$models/fighter.json" --size 0.2 --param singular_layers=$layers --param singular_layers_when=$when -q \
+  "$capmesh" mesh "$models/fighter.json" --size 0.2 --param singular_layers=$layers -q \
     -o "$work/fighter.msh" --picture "$here/fighter_fin_tip_$tag.png" --zoom 9.8,0,2.23,0.6
   "$capmesh" picture-uv "$models/fighter.json" --face 10 --size 0.2 --param singular_layers=$layers \
-    --param singular_layers_when=$when --window 0,1,0.6,1 -o "$here/fighter_fin_tip_uv_$tag.svg"
+    --window 0,1,0.6,1 -o "$here/fighter_fin_tip_uv_$tag.svg"
 done

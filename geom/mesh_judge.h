@@ -18,9 +18,6 @@
 
 namespace capmesh::geom {
 
-// The smallest angle a triangle may have, unless the model forces it.
-constexpr double kSmallAngleDeg = 10;
-
 // A surface mesh as points and triangles, each triangle on one model face.
 struct MeshSoup {
     std::vector<P3> points;

@@ -9,6 +9,14 @@ namespace capmesh::geom {
 
 using P3 = std::array<double, 3>;
 
+// The smallest angle a triangle may have, unless the model forces it: the
+// verdict's small-angle defect, and what the mesher works to stay above.
+constexpr double kSmallAngleDeg = 10;
+// A gamma at or above this is good enough: the optimizer may trade a worst
+// triangle above it for a better mean, and a face mesh whose worst triangle
+// is above it needs no singular layers.
+constexpr double kGoodGamma = 0.5;
+
 inline P3 sub(const P3& a, const P3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 inline double dot(const P3& a, const P3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 inline P3 cross(const P3& a, const P3& b) {

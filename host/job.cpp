@@ -163,8 +163,7 @@ Job load_job_text(const std::string& text, const std::string& path, const Plugin
         r.min_size = j["sizes"].value("min", 0.0);
     }
     if (j.contains("singularities"))
-        for (const auto& [from, key] : {std::pair{"layers", "singular_layers"}, std::pair{"max_layers", "max_singular_layers"},
-                                        std::pair{"when", "singular_layers_when"}})
+        for (const auto& [from, key] : {std::pair{"layers", "singular_layers"}, std::pair{"max_layers", "max_singular_layers"}})
             if (j["singularities"].contains(from)) {
                 if (r.parameters.contains(key))
                     fail(path, std::string("/singularities/") + from, std::string("also given as /mesher/parameters/") + key + "; give it once");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 namespace capmesh::host {
 
@@ -82,6 +83,10 @@ nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshD
                                                         ? run.face_names[static_cast<size_t>(d.worst.face)] : ""},
                                       {"point", point_json(d.worst.point)}}}});
     overall["defects"] = defects;
+    // A face the mesher built more than once says why in its note.
+    size_t rebuilt = 0;
+    for (const auto& r : mesh.faces) rebuilt += CAPMESH_SUCCEEDED(r.status) && std::strncmp(r.message, "rebuilt: ", 9) == 0;
+    overall["faces_rebuilt"] = rebuilt;
     nlohmann::json faces = nlohmann::json::array();
     std::map<int, const capmesh_face_result*> results;
     for (const auto& r : mesh.faces) results[r.face] = &r;

@@ -1,6 +1,8 @@
 #include "advancing_front.h"
 
+#include "check.h"
 #include "front_state.h"
+#include "mesh_checker.h"
 #include "singular_layer_builder.h"
 
 namespace capmesh::mesher {
@@ -9,7 +11,7 @@ using front_detail::Front;
 using front_detail::FrontEdge;
 
 FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& sizes, const Gradation& gradation,
-                         FrontOrder order, const LayerOptions& layers) {
+                         FrontOrder order, const LayerOptions& layers, bool check_every_step) {
     Front f(k, fm, sizes, gradation);
     f.order = order;
     std::vector<std::pair<int, int>> boundary_edges;  // directed, interior on the left, collapsed ones too
@@ -31,6 +33,12 @@ FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& siz
         if (fm.uv.vertex_triangle(v) != TriMesh::kNone) f.grid.add(v, f.p(v));
     if (layers.enabled) f.stats.singular = build_singular_layers(f, boundary_edges, layers.max_layers);
     f.reaim = f.stats.singular.empty();
+    auto check_now = [&](long step) {
+        if (!check_every_step) return;
+        const auto problems = check_mesh(fm.uv);
+        CAPMESH_CHECK(problems.empty(), "the front's mesh is valid after step " + std::to_string(step) + ": " + problems.front());
+    };
+    check_now(0);
     // A guard against a front that never closes, not a budget: it grows with
     // the points the front places (a fixed cap from the boundary's vertex
     // count stopped fronts of 10^5 triangles half-way and left the rest to
@@ -41,6 +49,7 @@ FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& siz
         f.queue.pop();
         if (!f.edges.count({fe.a, fe.b})) continue;  // already closed
         f.step(fe);
+        check_now(iteration + 1);
     }
     for (int t = 0; t < fm.uv.triangle_slots(); ++t)
         if (fm.uv.alive(t) && !f.is_frozen(t)) ++f.stats.leftovers;

@@ -25,12 +25,8 @@ struct SingularLayers {
 };
 
 struct LayerOptions {
-    bool enabled = true;  // off: the front alone meshes up to the singular points
+    bool enabled = true;  // at every collapsed side (paper §4.2); off: the front alone meshes up to the singular points
     int max_layers = 20;  // at most this many at each collapsed side
-    // false: a face is layered only where the front alone leaves an unusable
-    // triangle or a poor worst element; true: at every collapsed side, as
-    // the paper does (the better of the two meshes is not sought).
-    bool always = false;
 };
 
 struct FrontStats {
@@ -52,7 +48,11 @@ enum class FrontOrder { layers, shortest };
 // the face boundary constrained.
 // With layering on, the layers of §4.2 are built at each collapsed side of
 // the boundary first, and the front starts from their outer stripes.
+// `check_every_step` runs the mesh checker after the layers and after every
+// front step (CheckFailure at the first invalid mesh): the paper's promise,
+// tested; quadratic, so for tests only.
 FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& sizes, const Gradation& gradation,
-                         FrontOrder order = FrontOrder::layers, const LayerOptions& layers = {});
+                         FrontOrder order = FrontOrder::layers, const LayerOptions& layers = {},
+                         bool check_every_step = false);
 
 }  // namespace capmesh::mesher

@@ -1,7 +1,8 @@
-// The validity checker of the parametric mesh, run after every operator in
-// tests and in debug builds: every triangle counter-clockwise by the exact
-// predicate, adjacency symmetric, every constrained edge present, every open
-// edge constrained (the boundary is intact), the vertex map consistent.
+// The validity checker of the parametric mesh: every triangle
+// counter-clockwise by the exact predicate, adjacency symmetric, every
+// constrained edge present, every open edge constrained (the boundary is
+// intact), the vertex map consistent. It runs on every face's finished mesh
+// (a failure fails the face) and, in the unit tests, after the operators.
 #pragma once
 
 #include "tri_mesh.h"

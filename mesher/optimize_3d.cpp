@@ -11,8 +11,6 @@ namespace capmesh::mesher {
 
 namespace {
 
-// A ring whose worst triangle stays above this may trade it for a better mean.
-const double kGoodEnough = 0.5;
 
 P3 at(const FaceMesh& m, int v) { return m.xyz[static_cast<size_t>(v)]; }
 
@@ -142,7 +140,6 @@ constexpr double kNeedleDeg = 15;
 constexpr double kGammaTarget = 0.9;
 // The smallest angle a quality mesh keeps, and the passes a face holding a
 // triangle under it gets beyond the ones asked for.
-constexpr double kSliverDeg = 10;
 constexpr int kSliverPasses = 2;
 
 // A move by a 3D vector w tangent at uv, landed on the surface: where the
@@ -460,7 +457,7 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
     // everywhere cost a tenth more time for the same mean gamma.
     auto has_sliver = [&] {
         for (int s = 0; s < t.triangle_slots(); ++s)
-            if (t.alive(s) && min_angle_deg(at(m, t.tri(s).v[0]), at(m, t.tri(s).v[1]), at(m, t.tri(s).v[2])) < kSliverDeg)
+            if (t.alive(s) && min_angle_deg(at(m, t.tri(s).v[0]), at(m, t.tri(s).v[1]), at(m, t.tri(s).v[2])) < kSmallAngleDeg)
                 return true;
         return false;
     };
@@ -535,7 +532,7 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
             // when the ring gets better on average and its worst stays good;
             // only such a move is checked against the surface (the check
             // evaluates the normal at every ring triangle).
-            const bool better = after >= worst || (after >= kGoodEnough && sum_after > sum_before);
+            const bool better = after >= worst || (after >= kGoodGamma && sum_after > sum_before);
             bool valid = better;
             for (size_t r = 0; r < ring.size() && valid; ++r) {
                 const auto& x = t.tri(ring[r]);

@@ -22,57 +22,34 @@ namespace capmesh::mesher {
 
 namespace {
 
-// How good a face mesh is: the triangles a solver cannot use (facing
-// against the surface, or with an angle under 10 degrees), then the worst
-// gamma. A sliver counts as much as a fold: at a thin leading edge
-// under-resolved by the size, one mesh may trade a fold for a 3-degree
-// needle, and the needle is no better.
+// How a finished face mesh stands: its triangles against the surface (by
+// the surface normal at their corners and, as the host judges, at the
+// closest point of their 3D middles), then its worst gamma.
 struct FaceScore {
     int against = 0;
-    int slivers = 0;
     double worst = 1;
-    double sum = 0;  // of gamma
-    int count = 0;
-    double mean() const { return count > 0 ? sum / count : 0; }
-    int unusable() const { return against + slivers; }
-    bool better_than(const FaceScore& o) const {
-        return unusable() < o.unusable() || (unusable() == o.unusable() && worst > o.worst);
-    }
 };
 
-const double kSliverAngleDeg = 10;
-// A face with collapsed sides whose plain front mesh has no unusable triangle
-// and no gamma under this keeps it without trying the layers.
-const double kPlainGoodEnough = 0.5;
-// Faces of fewer triangles are meshed in both front orders (mesh_face).
-const int kRetryBelowTriangles = 100;
-
-// `strict`: also the closest-point check, as the finished mesh is judged;
-// `optimized`, when given, is what the optimizer found of that check on the
+// `optimized` is what the optimizer found of the closest-point check on the
 // mesh as it left it.
-FaceScore score(const KernelView& k, const FaceMesh& m, bool strict = false, const OptimizeStats* optimized = nullptr) {
-    const bool known = optimized && optimized->closest_checked;
+FaceScore score(const KernelView& k, const FaceMesh& m, const OptimizeStats& optimized) {
     SurfaceAgreement agreement;
     auto fails_at_closest = [&](int t, const std::array<int, 3>& v) {
-        if (known) return std::binary_search(optimized->against_at_closest.begin(), optimized->against_at_closest.end(), t);
+        if (optimized.closest_checked)
+            return std::binary_search(optimized.against_at_closest.begin(), optimized.against_at_closest.end(), t);
         return !agrees_at_closest_point(k, m, v[0], v[1], v[2]);
+    };
+    auto same_node = [&](int u, int w) {
+        return m.node[static_cast<size_t>(u)] >= 0 && m.node[static_cast<size_t>(u)] == m.node[static_cast<size_t>(w)];
     };
     FaceScore s;
     for (int t = 0; t < m.uv.triangle_slots(); ++t) {
         if (!m.uv.alive(t)) continue;
         const auto& x = m.uv.tri(t);
-        const auto &a = m.xyz[static_cast<size_t>(x.v[0])], &b = m.xyz[static_cast<size_t>(x.v[1])],
-                   &c = m.xyz[static_cast<size_t>(x.v[2])];
-        if (m.node[static_cast<size_t>(x.v[0])] >= 0 && m.node[static_cast<size_t>(x.v[0])] == m.node[static_cast<size_t>(x.v[1])]) continue;
-        if (m.node[static_cast<size_t>(x.v[1])] >= 0 && m.node[static_cast<size_t>(x.v[1])] == m.node[static_cast<size_t>(x.v[2])]) continue;
-        if (m.node[static_cast<size_t>(x.v[0])] >= 0 && m.node[static_cast<size_t>(x.v[0])] == m.node[static_cast<size_t>(x.v[2])]) continue;
-        const double g = gamma_quality(a, b, c);
-        s.worst = std::min(s.worst, g);
-        s.sum += g;
-        ++s.count;
-        const bool against = !agreement(k, m, x.v[0], x.v[1], x.v[2]) || (strict && fails_at_closest(t, x.v));
-        s.against += against;
-        s.slivers += !against && min_angle_deg(a, b, c) < kSliverAngleDeg;
+        if (same_node(x.v[0], x.v[1]) || same_node(x.v[1], x.v[2]) || same_node(x.v[0], x.v[2])) continue;
+        s.worst = std::min(s.worst, gamma_quality(m.xyz[static_cast<size_t>(x.v[0])], m.xyz[static_cast<size_t>(x.v[1])],
+                                                  m.xyz[static_cast<size_t>(x.v[2])]));
+        s.against += !agreement(k, m, x.v[0], x.v[1], x.v[2]) || fails_at_closest(t, x.v);
     }
     return s;
 }
@@ -100,71 +77,42 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
         const size_t shared_count = local.p.size();
         const FaceBoundary boundary = unfold_face_boundary(
             k, face, edges, local, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, face, uv); });
-        // The advancing front, and the refined initial mesh as the fallback:
-        // the face keeps whichever has fewer triangles against the surface
-        // normal, then the better worst element.
+        // The face's policy is made from what is known before building
+        // (paper §3.2 and §4.2): the front, in layers from the boundary (or
+        // the order asked for), inside the triangulation of the boundary, with
+        // the semi-structured layers at every collapsed side the detection
+        // finds; then the optimizer. One build. The exception: a finished
+        // front mesh with triangles against the surface (folded where the
+        // front's own check, at the triangles' 3D middles, could not see it)
+        // is built again from the refined parametric mesh, and the face keeps
+        // the one with fewer such triangles, then the better worst element.
+        // The face's result says so (`rebuilt`) and why.
         std::vector<SingularLayers> singular;
         struct Built {
             FaceMesh m;
             OptimizeStats optimized;
-            FaceScore strict_score(const KernelView& kv) const { return score(kv, m, true, &optimized); }
+            FaceScore strict_score(const KernelView& kv) const { return score(kv, m, optimized); }
         };
-        auto build_with = [&](bool use_front, const LayerOptions& layering, FrontOrder how) {
+        auto build = [&](bool use_front) {
             Built b{initial_face_mesh(k, face, boundary, local, sizes, gradation, !use_front), {}};
-            if (use_front) singular = advance_front(k, b.m, sizes, gradation, how, layering).singular;
+            if (use_front) singular = advance_front(k, b.m, sizes, gradation, order, layers).singular;
             b.optimized = optimize_face_mesh(k, b.m, passes);
             return b;
         };
-        auto build = [&](bool use_front) { return build_with(use_front, layers, order); };
-        // A face with collapsed sides is first meshed by the front alone
-        // (its singular points recorded, with no layer). Only when that mesh
-        // has unusable triangles or a worst element under kPlainGoodEnough
-        // are the layers built too, and the better mesh kept by the strict
-        // check, layers on a tie. Where the front alone does well (cones,
-        // spheres), the layers' second meshing is not paid for.
-        LayerOptions recorded_only = layers;
-        if (layers.enabled && !layers.always) recorded_only.max_layers = 0;
-        Built best = build_with(front, front ? recorded_only : layers, order);
-        if (front && layers.enabled && !layers.always && !singular.empty()) {
-            const FaceScore without = best.strict_score(k);
-            if (without.unusable() > 0 || without.worst < kPlainGoodEnough) {
-                const auto plain_singular = singular;
-                Built layered = build(true);
-                const FaceScore with = layered.strict_score(k);
-                if (without.better_than(with)) singular = plain_singular;
-                else best = std::move(layered);
-            }
-        }
+        Built best = build(front);
         if (front) {
-            // Strict: the finished mesh is judged at its triangles' 3D
-            // centroids, which on a strongly curved patch can disagree with
-            // the front's own check.
             const FaceScore a = best.strict_score(k);
-            if (a.against > 0 || a.worst < 0.2) {
-                const auto front_singular = singular;
+            if (a.against > 0) {
                 Built alt = build(false);
                 const FaceScore b = alt.strict_score(k);
-                if (b.against < a.against || (b.against == a.against && b.worst > a.worst)) {
+                const bool refined_better = b.against < a.against || (b.against == a.against && b.worst > a.worst);
+                out.result.rebuilt = "the front's mesh had " + std::to_string(a.against) +
+                                     " triangle(s) against the surface; the refined parametric mesh has " +
+                                     std::to_string(b.against) + "; kept the " + (refined_better ? "refined mesh" : "front's");
+                if (refined_better) {
                     best = std::move(alt);
-                    for (auto& s : singular) s.layers = 0;  // the fallback has none
-                } else {
-                    singular = front_singular;
+                    for (auto& s : singular) s.layers = 0;  // the refined mesh has none
                 }
-            }
-        }
-        // A small face is a few triangles across, and which front edge goes
-        // first decides much of its shape: it is meshed shortest edge first
-        // too, and keeps the mesh with fewer unusable triangles, then the
-        // higher mean gamma.
-        const bool layered = std::any_of(singular.begin(), singular.end(), [](const SingularLayers& l) { return l.layers > 0; });
-        if (front && order == FrontOrder::layers && !layered) {
-            const FaceScore a = best.strict_score(k);
-            if (a.count < kRetryBelowTriangles) {
-                const auto kept_singular = singular;
-                Built alt = build_with(true, recorded_only, FrontOrder::shortest);
-                const FaceScore b = alt.strict_score(k);
-                if (b.unusable() < a.unusable() || (b.unusable() == a.unusable() && b.mean() > a.mean())) best = std::move(alt);
-                else singular = kept_singular;
             }
         }
         FaceMesh& fm = best.m;

@@ -33,6 +33,7 @@ struct FaceResult {
     int face = -1;
     bool ok = false;
     std::string error;  // why the face failed
+    std::string rebuilt;  // empty when the face was built once; else why it was built again, and which mesh it kept
     int triangles = 0;
     double seconds = 0;
     std::vector<SingularLayers> singular;  // layers built at each collapsed side

@@ -129,6 +129,7 @@ add_executable(capmesh_tests
   unit/geom/test_quality.cpp
   unit/mesher/test_tri_mesh.cpp
   unit/mesher/test_initial_meshes.cpp
+  unit/mesher/test_advancing_front.cpp
   unit/geom/test_singularity_detection.cpp
   unit/mesher/test_layer_stopping.cpp
   unit/mesher/test_size_field.cpp

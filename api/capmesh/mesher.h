@@ -47,7 +47,9 @@ typedef struct capmesh_face_result {
     capmesh_status status;   /* CAPMESH_OK, CAPMESH_DEGRADED, or why the face is missing */
     int32_t triangles;       /* triangles emitted on it                                 */
     double seconds;          /* wall time spent on it                                   */
-    char message[256];       /* NUL-terminated; the reason when status is not OK        */
+    char message[256];       /* NUL-terminated; the reason when status is not OK; else
+                                empty, or a note: "rebuilt: WHY" when the mesher built
+                                the face more than once (counted by the host's report) */
 } capmesh_face_result;
 
 /* The semi-structured layers a mesher built at one singular place of a face

@@ -40,11 +40,10 @@ const char* const kSchema = R"({
                              "properties": {"min": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
                                             "max": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
                                             "size": {"type": "number", "exclusiveMinimum": 0}}}},
-    "front_order": {"enum": ["layers", "shortest"], "default": "layers", "description": "layers from the boundary (paper section 3.2; a face under 100 triangles is meshed shortest edge first too, and keeps the mesh of higher mean gamma), or the shortest 3D front edge first everywhere"},
-    "algorithm": {"enum": ["front", "refined-delaunay"], "default": "front", "description": "the advancing front with the refined initial mesh as per-face fallback, or the refined initial mesh alone"},
+    "front_order": {"enum": ["layers", "shortest"], "default": "layers", "description": "layers from the boundary (paper section 3.2), or the shortest 3D front edge first"},
+    "algorithm": {"enum": ["front", "refined-delaunay"], "default": "front", "description": "the advancing front (a face whose front mesh folds against the surface is built again from the refined initial mesh, and the report says so), or the refined initial mesh alone"},
     "singular_layers": {"type": "boolean", "default": true, "description": "build semi-structured layers at collapsed sides (paper section 4.2) before the front"},
-    "max_singular_layers": {"type": "integer", "minimum": 1, "maximum": 200, "default": 20, "description": "at most this many layers at each collapsed side"},
-    "singular_layers_when": {"enum": ["needed", "always"], "default": "needed", "description": "needed: only on faces where the front alone leaves a triangle against the surface, under 10 degrees or under gamma 0.5; always: at every collapsed side, as the paper does"}
+    "max_singular_layers": {"type": "integer", "minimum": 1, "maximum": 200, "default": 20, "description": "at most this many layers at each collapsed side"}
   }
 })";
 
@@ -84,11 +83,6 @@ MeshOptions parse(const char* text) {
             if (!value.is_number_integer() || value.get<int>() < 1)
                 throw std::invalid_argument("parameter 'max_singular_layers' must be a positive integer");
             o.layers.max_layers = value.get<int>();
-        } else if (key == "singular_layers_when") {
-            const std::string v = value.is_string() ? value.get<std::string>() : "";
-            if (v != "needed" && v != "always")
-                throw std::invalid_argument("parameter 'singular_layers_when' must be \"needed\" or \"always\"");
-            o.layers.always = v == "always";
         }
         else if (key == "front_order" || key == "algorithm") {
             const std::string v = value.is_string() ? value.get<std::string>() : "";
@@ -220,7 +214,8 @@ capmesh_status mesh(const capmesh_mesh_request* request, const capmesh_mesh_sink
                 results[i].status = f.ok ? CAPMESH_OK : CAPMESH_FAILURE;
                 results[i].triangles = f.triangles;
                 results[i].seconds = f.seconds;
-                std::snprintf(results[i].message, sizeof results[i].message, "%s", f.error.c_str());
+                const std::string note = f.ok ? (f.rebuilt.empty() ? "" : "rebuilt: " + f.rebuilt) : f.error;
+                std::snprintf(results[i].message, sizeof results[i].message, "%s", note.c_str());
             }
             if ((s = sink->add_face_results(sink->sink_data, results.data(), results.size())) != CAPMESH_OK) return s;
         }
@@ -278,7 +273,7 @@ const capmesh_plugin_descriptor k_descriptor = {
     "org.capmesh.afront",
     "afront",
     "0.1.0",
-    "Parametric surface mesher with 3D sizes (advancing front in progress)",
+    "Parametric advancing-front surface mesher with 3D sizes and singular layers",
     CAPMESH_PLUGIN_MESHER,
     CAPMESH_CAP_MESHER_SURFACE | CAPMESH_CAP_MESHER_PARALLEL,
 };

@@ -378,49 +378,35 @@ TEST_CASE("the cylinder at a fiftieth of its diagonal keeps every angle above 40
     CHECK(gamma_sum / static_cast<double>(m.triangles.size()) >= 0.99);
 }
 
-TEST_CASE("a face under 100 triangles keeps the better of its two front orders' meshes", "[smoke][mesher]") {
+TEST_CASE("each face is built once; a folded front mesh is built again and says so", "[smoke][mesher]") {
     host::HostServices services;
     host::PluginRegistry registry(services.table());
     registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
-    auto model = host::load_model(registry, (fs::path(CAPMESH_SOURCE_DIR) / "examples/models/fighter.json").string(), "", "");
-    const KernelView k(model->k(), model->model());
-    MeshOptions layers;
-    layers.sizes.h = 0.4;
-    layers.slide_edge_nodes = false;  // each face's mesh as the face mesher left it
-    MeshOptions shortest = layers;
-    shortest.front_order = FrontOrder::shortest;
-    const SurfaceMesh a = mesh_surface(k, layers), b = mesh_surface(k, shortest);
-    struct FaceStats {
-        int triangles = 0, slivers = 0;
-        double sum = 0;
+    auto mesh = [&](const char* name, double h) {
+        auto model = host::load_model(registry, (fs::path(CAPMESH_SOURCE_DIR) / "examples/models" / name).string(), "", "");
+        const KernelView k(model->k(), model->model());
+        MeshOptions o;
+        o.sizes.h = h;
+        return mesh_surface(k, o);
     };
-    auto per_face = [](const SurfaceMesh& m) {
-        std::map<int, FaceStats> out;
-        for (size_t t = 0; t < m.triangles.size(); ++t) {
-            const auto& x = m.triangles[t];
-            const P3 &p = m.nodes.p[static_cast<size_t>(x[0])], &q = m.nodes.p[static_cast<size_t>(x[1])],
-                     &r = m.nodes.p[static_cast<size_t>(x[2])];
-            FaceStats& f = out[m.triangle_face[t]];
-            ++f.triangles;
-            f.sum += gamma_quality(p, q, r);
-            f.slivers += min_angle_deg(p, q, r) < 10;
-        }
-        return out;
-    };
-    const auto fa = per_face(a), fb = per_face(b);
-    int small = 0, differ = 0;
-    for (const auto& [face, s] : fa) {
-        if (s.triangles >= 100) continue;
-        ++small;
-        REQUIRE(fb.count(face));
-        const FaceStats& o = fb.at(face);
-        differ += s.triangles != o.triangles || s.sum != o.sum;
-        // The default's mesh has fewer slivers, or as few and a mean gamma
-        // at least as high as the shortest-first mesh.
-        CHECK((s.slivers < o.slivers || (s.slivers == o.slivers && s.sum / s.triangles >= o.sum / o.triangles - 1e-12)));
+    // The fighter's twelve faces, singular ones included, are each built once.
+    for (const FaceResult& f : mesh("fighter.json", 0.4).faces) {
+        INFO("fighter face " << f.face << ": " << f.rebuilt);
+        CHECK(f.ok);
+        CHECK(f.rebuilt.empty());
     }
-    CHECK(small >= 4);
-    CHECK(differ >= 1);  // layers won somewhere
+    // The blade's skin, at 1/50 of its diagonal, folds against the surface
+    // near its tip once the front is done: it is built again from the refined
+    // parametric mesh, and its result says why and which mesh it kept.
+    const SurfaceMesh blade = mesh("blade.json", 0);
+    int rebuilt = 0;
+    for (const FaceResult& f : blade.faces) {
+        if (f.rebuilt.empty()) continue;
+        ++rebuilt;
+        CHECK(f.rebuilt.find("against the surface") != std::string::npos);
+        CHECK(f.rebuilt.find("kept the") != std::string::npos);
+    }
+    CHECK(rebuilt == 1);
 }
 
 namespace {
