@@ -20,6 +20,8 @@ add_library(capmesh_mesher STATIC
   shared_chords.cpp
   edge_node_sliding.cpp
   surface_mesher.cpp)
-target_include_directories(capmesh_mesher PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# The public surface is include/afront/afront.h; the rest is private (the unit
+# tests name the private folder themselves).
+target_include_directories(capmesh_mesher PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include" PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(capmesh_mesher PUBLIC capmesh_api capmesh_geom PRIVATE Eigen3::Eigen capmesh_warnings)

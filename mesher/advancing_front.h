@@ -10,24 +10,13 @@
 // valid triangles the background mesh already has there.
 #pragma once
 
+#include "afront/afront.h"
 #include "initial_mesh.h"
 
 #include <array>
 #include <vector>
 
 namespace capmesh::mesher {
-
-// The layers built at one collapsed side of the face (paper §4.2).
-struct SingularLayers {
-    std::array<double, 3> apex{};   // the singular point
-    double uv[2] = {0, 0};          // the middle of the collapsed side
-    int layers = 0;                 // complete layers built there
-};
-
-struct LayerOptions {
-    bool enabled = true;  // at every collapsed side (paper §4.2); off: the front alone meshes up to the singular points
-    int max_layers = 20;  // at most this many at each collapsed side
-};
 
 struct FrontStats {
     int triangles = 0;     // built by the front
@@ -37,11 +26,6 @@ struct FrontStats {
     int leftovers = 0;     // background triangles kept where the front gave up
     std::vector<SingularLayers> singular;  // one per collapsed side, when layering is on
 };
-
-// Which front edge goes next: the paper advises layers from the boundary
-// (all edges of layer n before layer n + 1, shortest first within a layer);
-// the classic alternative takes the shortest 3D edge of the whole front.
-enum class FrontOrder { layers, shortest };
 
 // `fm` holds the constrained triangulation of the face's boundary (no
 // interior vertices needed). On return it holds the front's mesh, with only

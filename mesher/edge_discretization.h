@@ -6,6 +6,7 @@
 // pcurves are subdivided by each face.
 #pragma once
 
+#include "afront/afront.h"
 #include "gradation.h"
 #include "geom/kernel_view.h"
 #include "size_field.h"
@@ -17,28 +18,6 @@
 namespace capmesh::mesher {
 
 using namespace geom;  // the shared geometry vocabulary (P3, quality, kernel view)
-
-// The mesh of the whole model's nodes: one table, shared by all faces.
-struct NodeTable {
-    std::vector<std::array<double, 3>> p;
-    std::vector<capmesh_kind> dim;  // CAPMESH_VERTEX, CAPMESH_EDGE or CAPMESH_FACE
-    std::vector<int> entity;
-    std::vector<double> param;      // t on an edge
-
-    int add(const std::array<double, 3>& x, capmesh_kind d, int e, double t) {
-        p.push_back(x);
-        dim.push_back(d);
-        entity.push_back(e);
-        param.push_back(t);
-        return static_cast<int>(p.size() - 1);
-    }
-    void truncate(size_t n) {
-        p.resize(n);
-        dim.resize(n);
-        entity.resize(n);
-        param.resize(n);
-    }
-};
 
 struct EdgeMesh {
     bool degenerate = false;

@@ -23,7 +23,7 @@
 
 #include "edge_discretization.h"
 #include "geom/kernel_view.h"
-#include "surface_mesher.h"
+#include "afront/afront.h"
 
 #include <vector>
 

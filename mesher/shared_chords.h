@@ -6,7 +6,7 @@
 // each skin keeps its own interior node and the mesh is manifold again.
 #pragma once
 
-#include "surface_mesher.h"
+#include "afront/afront.h"
 
 namespace capmesh::mesher {
 

@@ -5,6 +5,8 @@
 // simultaneous reduction (eqs. 11-12), then clamped and graded.
 #pragma once
 
+#include "afront/afront.h"
+
 #include <capmesh/kernel.h>
 
 #include <array>
@@ -14,31 +16,9 @@
 
 namespace capmesh::mesher {
 
-using Metric3 = std::array<double, 9>;  // symmetric 3x3, row-major
-
-struct MetricBox {
-    double lo[3], hi[3];
-    Metric3 metric;
-};
-
-struct SizeOptions {
-    double h = 0;                  // global target size; 0: 1/50 of the bounding-box diagonal
-    double h_min = 0;              // smallest size; 0: h / 100
-    double h_max = 0;              // largest size; 0: h (or the largest override)
-    std::map<int, double> face_h;  // per-face target sizes
-    std::map<int, double> edge_h;  // per-edge target sizes
-    double chordal_tolerance = 0;  // > 0: the distance from chord to surface stays below it
-    double max_angle_deg = 0;      // > 0: the surface turns at most this much per element
-    double gradation = 1.2;        // > 1: sizes grow by at most (ratio - 1) per unit length; <= 1: off
-    std::optional<Metric3> metric; // a constant anisotropic 3D metric
-    std::vector<MetricBox> boxes;  // metrics applying inside boxes
-};
-
 // Intersection of two metrics by simultaneous reduction: the largest metric
 // (smallest size) in every direction that both ask for.
 Metric3 intersect(const Metric3& a, const Metric3& b);
-// The isotropic metric of size h.
-Metric3 isotropic(double h);
 // The size a metric asks for in direction d (not necessarily unit).
 double size_along(const Metric3& m, const double d[3]);
 

@@ -1,4 +1,4 @@
-#include "surface_mesher.h"
+#include "afront/afront.h"
 
 #include "advancing_front.h"
 #include "check.h"

@@ -137,6 +137,7 @@ add_executable(capmesh_tests
   unit/mesher/test_optimize_3d.cpp
   unit/mesher/test_edge_node_sliding.cpp)
 target_link_libraries(capmesh_tests PRIVATE capmesh_host capmesh_nurbs_core capmesh_mesher Catch2::Catch2 capmesh_warnings)
+target_include_directories(capmesh_tests PRIVATE "${PROJECT_SOURCE_DIR}/mesher")  # the mesher's private headers, unit-tested
 target_compile_definitions(capmesh_tests PRIVATE
   CAPMESH_TEST_PLUGIN_ROOT="${TEST_PLUGIN_ROOT}"
   CAPMESH_BUNDLED_PLUGIN_DIR="${CAPMESH_PLUGIN_OUTPUT_DIR}"

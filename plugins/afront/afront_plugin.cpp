@@ -1,7 +1,7 @@
 // The mesher plugin org.capmesh.afront: a thin C-ABI wrapper over the
 // mesher library. Parses and checks its parameters, meshes through the
 // kernel it is handed, and emits the result into the host's sink.
-#include "surface_mesher.h"
+#include "afront/afront.h"
 
 #include <capmesh/capmesh.h>
 

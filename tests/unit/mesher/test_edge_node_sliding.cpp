@@ -2,7 +2,7 @@
 #include "model_loader.h"
 #include "plugin_registry.h"
 #include "geom/quality.h"
-#include "surface_mesher.h"
+#include "afront/afront.h"
 
 #include <catch2/catch.hpp>
 

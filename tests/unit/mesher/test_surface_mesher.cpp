@@ -5,7 +5,7 @@
 #include "model_builder.h"
 #include "model_io.h"
 #include "geom/quality.h"
-#include "surface_mesher.h"
+#include "afront/afront.h"
 
 #include <catch2/catch.hpp>
 
