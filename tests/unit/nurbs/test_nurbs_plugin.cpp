@@ -1,6 +1,7 @@
 // The NURBS kernel through its C ABI, loaded by the host registry like any plugin.
 #include "host_services.h"
 #include "plugin_registry.h"
+#include "geom/kernel_view.h"
 
 #include <capmesh/capmesh.h>
 
@@ -13,6 +14,7 @@
 
 using capmesh::host::HostServices;
 using capmesh::host::PluginRegistry;
+using capmesh::sized;
 namespace fs = std::filesystem;
 
 namespace {
@@ -43,12 +45,6 @@ struct NurbsPlugin {
     }
 };
 
-template <class T>
-T sized() {
-    T v{};
-    v.struct_size = sizeof(T);
-    return v;
-}
 
 }  // namespace
 
