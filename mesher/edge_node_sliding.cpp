@@ -1,5 +1,7 @@
 #include "edge_node_sliding.h"
 
+#include "geom/surface_facing.h"
+
 #include "geom/quality.h"
 
 #include <algorithm>
@@ -123,28 +125,19 @@ struct Slider {
         for (const auto& fc : coedges[static_cast<size_t>(m.nodes.entity[i])]) cache.edge_node.erase(NormalCache::key(node, fc.first));
     }
 
-    // Does triangle t face the outward normal at the surface point nearest
-    // its centroid? This is the host's inversion test, which the nodes'
-    // normals alone do not settle on a strongly curved patch. Seeded, as
-    // the host's, by the uv of a face node of the triangle, else of an edge
-    // node; true where no projection or normal is found (the host's too).
+    // Does triangle t face the way its surface does? The host's test
+    // (geom/surface_facing.h), which the nodes' normals alone do not settle
+    // on a strongly curved patch, seeded by the uv its nodes have on the face.
     bool centroid_agrees(int t, int moved, const double* at_moved, const P3& p_moved) const {
         const auto& x = m.triangles[static_cast<size_t>(t)];
         const int face = m.triangle_face[static_cast<size_t>(t)];
-        const P3 a = position(x[0], moved, p_moved), b = position(x[1], moved, p_moved), c = position(x[2], moved, p_moved);
-        const double centre[3] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
-        double seed[2];
-        bool seeded = false;
-        for (int v : x)
-            if (m.nodes.dim[static_cast<size_t>(v)] == CAPMESH_FACE) seeded = uv_on_face(face, v, moved, at_moved, seed) || seeded;
-        for (int v : x)
-            if (!seeded) seeded = uv_on_face(face, v, moved, at_moved, seed);
-        capmesh_face_projection pr{};
-        P3 n;
-        if (!CAPMESH_SUCCEEDED(k.kernel().project_face(k.model(), face, centre, seeded ? seed : nullptr, &pr)) ||
-            !CAPMESH_SUCCEEDED(k.kernel().face_normal(k.model(), face, pr.uv, n.data())))
-            return true;
-        return dot(triangle_normal(t, moved, p_moved), n) > 0;
+        double uv[3][2];
+        std::array<const double*, 3> seeds{};
+        for (size_t c = 0; c < 3; ++c)
+            if (uv_on_face(face, x[c], moved, at_moved, uv[c])) seeds[c] = uv[c];
+        return triangle_facing(k, face, position(x[0], moved, p_moved), position(x[1], moved, p_moved),
+                               position(x[2], moved, p_moved), seeds)
+                   .facing != geom::Facing::against;
     }
 
     P3 position(int node, int moved, const P3& p_moved) const {

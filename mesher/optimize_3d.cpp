@@ -2,6 +2,7 @@
 
 #include "predicates.h"
 #include "geom/quality.h"
+#include "geom/surface_facing.h"
 
 #include <algorithm>
 #include <cmath>
@@ -99,25 +100,15 @@ bool SurfaceAgreement::operator()(const KernelView& k, const FaceMesh& m, int a,
 }
 
 bool agrees_at_closest_point(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
-    const P3 pa = at(m, a), pb = at(m, b), pc = at(m, c);
-    const P3 t = cross(sub(pb, pa), sub(pc, pa));
-    const double centre[3] = {(pa[0] + pb[0] + pc[0]) / 3, (pa[1] + pb[1] + pc[1]) / 3, (pa[2] + pb[2] + pc[2]) / 3};
-    const double seed[2] = {(m.uv.uv(a)[0] + m.uv.uv(b)[0] + m.uv.uv(c)[0]) / 3,
-                            (m.uv.uv(a)[1] + m.uv.uv(b)[1] + m.uv.uv(c)[1]) / 3};
-    // Facing the surface at the projection from `from` (null: the kernel's
-    // search for the true closest point)? Nothing to compare with is agreement.
-    auto agrees_from = [&](const double* from) {
-        capmesh_face_projection pr{};
-        double n[3];
-        if (!CAPMESH_SUCCEEDED(k.kernel().project_face(k.model(), m.face, centre, from, &pr)) ||
-            !CAPMESH_SUCCEEDED(k.kernel().face_normal(k.model(), m.face, pr.uv, n)))
-            return true;
-        return k.face(m.face).sense * (t[0] * n[0] + t[1] * n[1] + t[2] * n[2]) > 0;
-    };
-    // As the host judges: the seeded projection can land on the other sheet
-    // of a part thinner than the triangle, so a disagreement there counts
-    // only when the true closest point disagrees too.
-    return agrees_from(seed) || agrees_from(nullptr);
+    // The host's test (geom/surface_facing.h), on the triangle as seen from
+    // outside, seeded by its corners' uv on this face.
+    P3 pa = at(m, a), pb = at(m, b), pc = at(m, c);
+    const double *ua = m.uv.uv(a), *ub = m.uv.uv(b), *uc = m.uv.uv(c);
+    if (k.face(m.face).sense < 0) {
+        std::swap(pb, pc);
+        std::swap(ub, uc);
+    }
+    return triangle_facing(k, m.face, pa, pb, pc, {ua, ub, uc}).facing != Facing::against;
 }
 
 namespace {
