@@ -1,0 +1,2 @@
+# ---- fuzz targets, replayed over their corpus ----------------------------------
+add_subdirectory(fuzz)

@@ -1,0 +1,45 @@
+# ---- Catch2 unit tests -------------------------------------------------------
+add_executable(capmesh_tests
+  catch_main.cpp
+  unit/test_plugin_registry.cpp
+  unit/test_json_schema_check.cpp
+  unit/test_plugin_search_path.cpp
+  unit/test_streamed_writing.cpp
+  unit/test_singular_quality.cpp
+  unit/test_sphere_kernel_contract.cpp
+  unit/nurbs/test_knots_and_curves.cpp
+  unit/nurbs/test_surfaces.cpp
+  unit/nurbs/test_projection.cpp
+  unit/nurbs/test_model_io.cpp
+  unit/nurbs/test_nurbs_plugin.cpp
+  unit/mesher/test_predicates.cpp
+  unit/geom/test_quality.cpp
+  unit/mesher/test_tri_mesh.cpp
+  unit/mesher/test_initial_meshes.cpp
+  unit/mesher/test_advancing_front.cpp
+  unit/geom/test_singularity_detection.cpp
+  unit/mesher/test_layer_stopping.cpp
+  unit/mesher/test_size_field.cpp
+  unit/mesher/test_surface_mesher.cpp
+  unit/mesher/test_optimize_3d.cpp
+  unit/mesher/test_edge_node_sliding.cpp)
+target_link_libraries(capmesh_tests PRIVATE capmesh_host capmesh_nurbs_core capmesh_mesher Catch2::Catch2 capmesh_warnings)
+target_include_directories(capmesh_tests PRIVATE "${PROJECT_SOURCE_DIR}/mesher")  # the mesher's private headers, unit-tested
+target_compile_definitions(capmesh_tests PRIVATE
+  CAPMESH_TEST_PLUGIN_ROOT="${TEST_PLUGIN_ROOT}"
+  CAPMESH_BUNDLED_PLUGIN_DIR="${CAPMESH_PLUGIN_OUTPUT_DIR}"
+  CAPMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(capmesh_tests example_sphere mixed_sphere capmesh_nurbs)
+if(TARGET capmesh_occ)
+  add_dependencies(capmesh_tests capmesh_occ)
+endif()
+foreach(t no_entry_no_entry future_abi_future_abi null_descriptor_field_null_id null_plugin_slot_null_deinit
+          null_kernel_slot_null_eval_face init_fails_init_fails duplicate_a_first duplicate_b_second
+          mixed_1_future_abi mixed_2_no_entry)
+  add_dependencies(capmesh_tests bad_${t})
+endforeach()
+catch_discover_tests(capmesh_tests)
+# CTest labels do not see Catch2 tags: one more entry runs the [smoke] cases
+# under the "smoke" label, which the sanitizer preset selects.
+add_test(NAME unit_smoke COMMAND capmesh_tests "[smoke]")
+set_tests_properties(unit_smoke PROPERTIES LABELS "smoke")
