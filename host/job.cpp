@@ -92,21 +92,8 @@ std::string lower_extension(const std::string& p) {
     return ext;
 }
 
-// The job's sizes as the afront-style parameters they stand for.
-void merge_sizes(const std::string& job, const json& sizes, json& params) {
-    auto set = [&](const std::string& from, const std::string& key, const json& value) {
-        if (params.contains(key))
-            fail(job, "/sizes/" + from, "also given as /mesher/parameters/" + key + "; give it once");
-        params[key] = value;
-    };
-    static const std::pair<const char*, const char*> kDirect[] = {
-        {"global", "size"}, {"min", "min_size"}, {"max", "max_size"}, {"gradation", "gradation"},
-        {"faces", "face_sizes"}, {"edges", "edge_sizes"}};
-    for (const auto& [from, key] : kDirect)
-        if (sizes.contains(from)) set(from, key, sizes.at(from));
-    if (sizes.contains("curvature"))
-        for (const auto& [k, v] : sizes.at("curvature").items()) set("curvature/" + k, k, v);
-    if (sizes.contains("boxes")) set("boxes", "size_boxes", sizes.at("boxes"));
+// What the schema cannot say about a job's sizes block.
+void check_sizes(const std::string& job, const json& sizes) {
     if (sizes.contains("min") && sizes.contains("max") && sizes["min"].get<double>() > sizes["max"].get<double>())
         fail(job, "/sizes/min", "is larger than /sizes/max");
     if (sizes.contains("boxes"))
@@ -159,7 +146,8 @@ Job load_job_text(const std::string& text, const std::string& path, const Plugin
         if (auto e = check_against_schema(r.parameters, plugin_schema, "/mesher/parameters"))
             fail(path, e->pointer, e->message + " (as " + mesher->descriptor->name + "'s parameter schema says)");
     if (j.contains("sizes")) {
-        merge_sizes(path, j["sizes"], r.parameters);
+        check_sizes(path, j["sizes"]);
+        r.sizes = j["sizes"];
         r.min_size = j["sizes"].value("min", 0.0);
     }
     if (j.contains("singularities"))
@@ -171,7 +159,7 @@ Job load_job_text(const std::string& text, const std::string& path, const Plugin
             }
     if (!plugin_schema.is_discarded())
         if (auto e = check_against_schema(r.parameters, plugin_schema, "/mesher/parameters"))
-            fail(path, "/sizes", "the mesher '" + std::string(mesher->descriptor->name) + "' does not take these sizes or singularity options: " +
+            fail(path, "/singularities", "the mesher '" + std::string(mesher->descriptor->name) + "' does not take these singularity options: " +
                                      e->pointer + ": " + e->message);
 
     // Outputs: format by name or extension, folder present, never the input, never twice.

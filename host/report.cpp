@@ -120,6 +120,7 @@ nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshD
             {"kernel", run.kernel},
             {"mesher", run.mesher},
             {"size", run.size},
+            {"sizes_ignored", run.sizes_ignored},
             {"threads", run.threads},
             {"seconds", run.seconds},
             {"status", run.status},

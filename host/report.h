@@ -20,6 +20,7 @@ struct RunInfo {
     std::string status;     // "ok", "degraded" or "failed"
     std::string message;    // the mesher's summary
     std::vector<std::string> face_names;  // the kernel's, by face index ("" where it has none)
+    std::vector<std::string> sizes_ignored;  // keys of the sizes block the mesher does not honour ("sizes.min")
 };
 
 // `singularities`: what the kernel reports (null when it reports none); each

@@ -15,6 +15,7 @@
 #include "singularity_list.h"
 #include "triangle_estimate.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -30,10 +31,8 @@
 namespace capmesh::host {
 
 double global_size(const capmesh::KernelView& view, const MeshRun& r) {
-    const double h = r.parameters.contains("size") ? r.parameters["size"].get<double>() : 0;
-    if (h > 0) return h;
-    // The mesher's documented default: 1/50 of the bounding-box diagonal.
-    return view.diagonal() / 50;
+    const double h = r.sizes.contains("global") ? r.sizes["global"].get<double>() : 0;
+    return h > 0 ? h : view.diagonal() / 50;
 }
 
 double minimum_size(const capmesh::KernelView& view, const MeshRun& r) {
@@ -42,7 +41,7 @@ double minimum_size(const capmesh::KernelView& view, const MeshRun& r) {
 
 std::optional<std::string> over_triangle_limit(const capmesh::KernelView& view, const MeshRun& r) {
     const double h = global_size(view, r);
-    const double estimate = estimate_triangles(view, h, r.parameters);
+    const double estimate = estimate_triangles(view, h, r.sizes);
     if (!(estimate > r.max_triangles)) return std::nullopt;
     char text[512];
     std::snprintf(text, sizeof text, "%s: about %.3g triangles at size %g, more than the limit of %.3g (raise the limit, or mesh coarser)",
@@ -74,6 +73,23 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
             std::cerr << where << "mesher parameter " << (e->pointer.empty() ? "/" : e->pointer) << ": " << e->message << "\n";
             return failed(kExitBadInput);
         }
+    // The sizes block goes to every mesher; the keys it does not honour are
+    // said once, here, and listed in the report.
+    std::vector<std::string> ignored;
+    {
+        const char* text = mesher->mesher->sizes_honoured ? mesher->mesher->sizes_honoured() : nullptr;
+        const auto honoured = nlohmann::json::parse(text ? text : "[]", nullptr, false);
+        for (const auto& [key, unused] : r.sizes.items()) {
+            (void)unused;
+            const bool known = honoured.is_array() && std::find(honoured.begin(), honoured.end(), key) != honoured.end();
+            if (!known) ignored.push_back("sizes." + key);
+        }
+        if (!ignored.empty()) {
+            std::string list;
+            for (const auto& k : ignored) list += (list.empty() ? "" : ", ") + k;
+            std::cerr << where << "the mesher '" << mesher->descriptor->name << "' ignores " << list << "\n";
+        }
+    }
     std::unique_ptr<LoadedModel> model;
     // Where a run's time goes, phase by phase, at -vv.
     const auto load_start = std::chrono::steady_clock::now();
@@ -115,7 +131,7 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
         watch_wake.notify_all();
         if (watchdog.joinable()) watchdog.join();
     };
-    const std::string params_text = r.parameters.dump();
+    const std::string params_text = r.parameters.dump(), sizes_text = r.sizes.dump();
     RunOutcome out;
     MeshData& data = out.mesh;
     MeshReceiver receiver(data);
@@ -127,6 +143,7 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
     request.parameters_json = params_text.c_str();
     request.host = host;
     request.threads = std::max(1, r.threads);
+    request.sizes_json = sizes_text.c_str();
     char message[1024] = "";
     const auto start = std::chrono::steady_clock::now();
     const capmesh_status status = mesher->mesher->mesh(&request, &sink, message, sizeof message);
@@ -155,6 +172,7 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
     info.kernel = model->plugin().descriptor->id;
     info.mesher = mesher->descriptor->id;
     info.size = h;
+    info.sizes_ignored = ignored;
     info.seconds = seconds;
     info.threads = std::max(1, r.threads);
     // The host's own measure decides, whatever the mesher said.

@@ -29,7 +29,8 @@ struct MeshRun {
     std::string model, kernel;     // kernel: id, short name, or empty (by extension)
     std::string kernel_options;    // JSON text, or empty
     std::string mesher = "afront";
-    nlohmann::json parameters = nlohmann::json::object();
+    nlohmann::json parameters = nlohmann::json::object();  // the mesher's own
+    nlohmann::json sizes = nlohmann::json::object();       // the standard sizes block (capmesh/mesher.h)
     int threads = 1;
     std::vector<MeshOutputSpec> outputs;
     std::string report;            // report.json path, or empty
@@ -43,7 +44,8 @@ struct MeshRun {
     double min_size = 0;           // the run's minimum size (--min-size, sizes.min); 0: global size / 100
 };
 
-// The global size the run asks for (the mesher's default when none).
+// The global size the run asks for: sizes.global, else the sizes contract's
+// default, 1/50 of the bounding-box diagonal.
 double global_size(const capmesh::KernelView& view, const MeshRun& run);
 // The run's minimum size: the one asked for, else the global size / 100.
 // The measure calls a sliver forced where a face is narrower than half of it.

@@ -5,7 +5,7 @@
 
 namespace capmesh::host {
 
-double estimate_triangles(const capmesh::KernelView& k, double h, const nlohmann::json& parameters) {
+double estimate_triangles(const capmesh::KernelView& k, double h, const nlohmann::json& sizes) {
     constexpr int kSamples = 24;
     double total = 0;
     for (int f = 0; f < k.count(CAPMESH_FACE); ++f) {
@@ -23,7 +23,7 @@ double estimate_triangles(const capmesh::KernelView& k, double h, const nlohmann
             }
         double hf = h;
         const std::string key = std::to_string(f);
-        if (parameters.contains("face_sizes") && parameters["face_sizes"].contains(key)) hf = parameters["face_sizes"][key].get<double>();
+        if (sizes.contains("faces") && sizes["faces"].contains(key)) hf = sizes["faces"][key].get<double>();
         total += area / (std::sqrt(3.0) / 4 * hf * hf);
     }
     return total;

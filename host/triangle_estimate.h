@@ -10,7 +10,7 @@
 
 namespace capmesh::host {
 
-// `h` is the global size; `parameters` may hold "face_sizes".
-double estimate_triangles(const capmesh::KernelView& k, double h, const nlohmann::json& parameters);
+// `h` is the global size; `sizes` (the standard block) may hold per-face sizes.
+double estimate_triangles(const capmesh::KernelView& k, double h, const nlohmann::json& sizes);
 
 }  // namespace capmesh::host

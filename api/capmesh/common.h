@@ -28,7 +28,7 @@ extern "C" {
  * grows each time slots are appended. A plugin built against minor m runs on a
  * host of the same major and any minor (the host reads struct_size). */
 #define CAPMESH_ABI_MAJOR 1
-#define CAPMESH_ABI_MINOR 0
+#define CAPMESH_ABI_MINOR 1
 
 typedef struct capmesh_abi_version {
     uint32_t major;

@@ -35,7 +35,10 @@ typedef struct capmesh_triangle {
     int32_t face;
 } capmesh_triangle;
 
-/* One edge segment, oriented along increasing edge parameter. */
+/* One edge segment, oriented along increasing edge parameter. Its nodes need
+ * not be the triangles' nodes: the host judges the mesh by geometry (a
+ * boundary edge of the triangles on a model edge used by one face is free,
+ * else a crack), and writes the segments as given. */
 typedef struct capmesh_segment {
     int64_t nodes[2];
     int32_t edge;
@@ -102,6 +105,21 @@ typedef struct capmesh_mesh_request {
     int32_t threads;              /* threads the mesher may use, >= 1                      */
     const int32_t* faces;         /* the faces to mesh, or NULL for all faces              */
     size_t face_count;            /* length of `faces`                                     */
+
+    /* --- ABI 1.1 --- */
+
+    /* The sizes the job asks for, the same block for every mesher, as a JSON
+     * object (borrowed; NULL or "" from a 1.0 host: the mesher's defaults):
+     *   "global": the target size; absent: 1/50 of the model's bounding-box diagonal
+     *   "min", "max": the sizes no element goes under or over
+     *   "gradation": > 1, how fast sizes may grow away from small features
+     *   "faces", "edges": {"INDEX": size} overrides
+     *   "curvature": {"chordal_tolerance": d, "max_angle_deg": a}
+     *   "boxes": [{"min": [x,y,z], "max": [x,y,z], "size": h}]
+     * A mesher honours the keys its sizes_honoured() lists; the host tells the
+     * user about the others. Parameters of the mesher's own, in
+     * parameters_json, are its business. */
+    const char* sizes_json;
 } capmesh_mesh_request;
 
 typedef struct capmesh_mesher capmesh_mesher;
@@ -127,6 +145,13 @@ struct capmesh_mesher {
     /* [any-thread] An extension table by id, or NULL. Static and plugin-owned.
      * Required (may always return NULL). */
     const void* (*get_extension)(const char* extension_id);
+
+    /* --- ABI 1.1 --- */
+
+    /* [any-thread] The keys of the request's sizes block this mesher honours,
+     * as a JSON array of strings ("global", "min", ...). Static and
+     * plugin-owned. Optional: NULL (or a 1.0 mesher) honours none. */
+    const char* (*sizes_honoured)(void);
 };
 
 /* The frozen ABI 1.0 sizes: the smallest struct_size a host accepts. */

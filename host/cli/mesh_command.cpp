@@ -76,15 +76,10 @@ int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& o, HostSe
         std::cerr << "capmesh: mesh: --min-size " << o.min_size << " is larger than --max-size " << o.max_size << "\n";
         return kExitBadInput;
     }
-    for (const auto& [value, key] : {std::pair{o.size, "size"}, std::pair{o.min_size, "min_size"},
-                                     std::pair{o.max_size, "max_size"}, std::pair{o.gradation, "gradation"}})
-        if (value > 0) {
-            if (run.parameters.contains(key)) {
-                std::cerr << "capmesh: mesh: the parameter " << key << " is given twice (an option and --param or --mesher-options)\n";
-                return kExitBadInput;
-            }
-            run.parameters[key] = value;
-        }
+    // The sizes go to every mesher in the standard block (capmesh/mesher.h).
+    for (const auto& [value, key] : {std::pair{o.size, "global"}, std::pair{o.min_size, "min"},
+                                     std::pair{o.max_size, "max"}, std::pair{o.gradation, "gradation"}})
+        if (value > 0) run.sizes[key] = value;
     run.min_size = o.min_size;
     run.strict = o.strict;
     run.max_triangles = o.max_triangles;

@@ -54,8 +54,9 @@ int run_picture_uv(const PluginRegistry& registry, const PictureUvOptions& o, co
         const auto v = nlohmann::json::parse(kv.substr(eq + 1), nullptr, false);
         params[kv.substr(0, eq)] = v.is_discarded() ? nlohmann::json(kv.substr(eq + 1)) : v;
     }
-    if (o.size > 0) params["size"] = o.size;
-    const std::string text = params.dump();
+    nlohmann::json sizes = nlohmann::json::object();
+    if (o.size > 0) sizes["global"] = o.size;
+    const std::string text = params.dump(), sizes_text = sizes.dump();
     MeshData data;
     MeshReceiver receiver(data);
     const capmesh_mesh_sink sink = receiver.sink();
@@ -69,6 +70,7 @@ int run_picture_uv(const PluginRegistry& registry, const PictureUvOptions& o, co
     request.threads = 1;
     request.faces = faces;
     request.face_count = 1;
+    request.sizes_json = sizes_text.c_str();
     char message[1024] = "";
     const capmesh_status status = mesher->mesher->mesh(&request, &sink, message, sizeof message);
     if (!CAPMESH_SUCCEEDED(status)) {

@@ -25,21 +25,8 @@ const char* const kSchema = R"({
   "type": "object",
   "additionalProperties": false,
   "properties": {
-    "size": {"type": "number", "exclusiveMinimum": 0, "description": "global target size; default 1/50 of the bounding-box diagonal"},
-    "min_size": {"type": "number", "exclusiveMinimum": 0},
-    "max_size": {"type": "number", "exclusiveMinimum": 0},
-    "face_sizes": {"type": "object", "additionalProperties": {"type": "number", "exclusiveMinimum": 0}, "description": "face index -> size"},
-    "edge_sizes": {"type": "object", "additionalProperties": {"type": "number", "exclusiveMinimum": 0}, "description": "edge index -> size"},
-    "chordal_tolerance": {"type": "number", "minimum": 0},
-    "max_angle_deg": {"type": "number", "minimum": 0, "maximum": 180},
-    "gradation": {"type": "number", "minimum": 1, "default": 1.2, "description": "sizes grow by at most (ratio - 1) per unit length away from small features and refined places; 1 turns grading off"},
     "optimize_passes": {"type": "integer", "minimum": 0, "maximum": 50, "default": 4, "description": "swap and smoothing passes per face, each stopping early once nothing changes; a face still holding a triangle under 10 degrees gets two more; 0 turns the optimization off"},
     "slide_edge_nodes": {"type": "boolean", "default": true, "description": "once every face is meshed, slide the nodes inside model edges along them where that raises the gamma of the triangles on both sides, and smooth the face nodes beside them again"},
-    "size_boxes": {"type": "array", "description": "sizes inside axis-aligned boxes",
-                   "items": {"type": "object", "additionalProperties": false, "required": ["min", "max", "size"],
-                             "properties": {"min": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
-                                            "max": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
-                                            "size": {"type": "number", "exclusiveMinimum": 0}}}},
     "front_order": {"enum": ["layers", "shortest"], "default": "layers", "description": "layers from the boundary (paper section 3.2), or the shortest 3D front edge first"},
     "algorithm": {"enum": ["front", "refined-delaunay"], "default": "front", "description": "the advancing front (a face whose front mesh folds against the surface is built again from the refined initial mesh, and the report says so), or the refined initial mesh alone"},
     "singular_layers": {"type": "boolean", "default": true, "description": "build semi-structured layers at collapsed sides (paper section 4.2) before the front"},
@@ -53,25 +40,66 @@ void say(char* message, size_t capacity, const std::string& text) {
     if (message && capacity) std::snprintf(message, capacity, "%s", text.c_str());
 }
 
+// The keys of the request's sizes block (capmesh/mesher.h) this mesher honours.
+const char* sizes_honoured() {
+    return R"(["global", "min", "max", "gradation", "faces", "edges", "curvature", "boxes"])";
+}
+
+// Reads the request's sizes block into the size options; throws
+// std::invalid_argument naming the bad entry (the host checks the block
+// against its job schema; a host of another make may not).
+void read_sizes(const char* text, SizeOptions& sizes) {
+    if (!text || !*text) return;
+    const auto j = nlohmann::json::parse(text, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) throw std::invalid_argument("the sizes block is not a JSON object");
+    auto positive = [](const nlohmann::json& v, const std::string& what) {
+        if (!v.is_number() || !(v.get<double>() > 0)) throw std::invalid_argument("sizes." + what + " must be a positive number");
+        return v.get<double>();
+    };
+    for (const auto& [key, value] : j.items()) {
+        if (key == "global") sizes.h = positive(value, key);
+        else if (key == "min") sizes.h_min = positive(value, key);
+        else if (key == "max") sizes.h_max = positive(value, key);
+        else if (key == "gradation") {
+            if (!value.is_number() || !(value.get<double>() >= 1)) throw std::invalid_argument("sizes.gradation must be a number >= 1");
+            sizes.gradation = value.get<double>();
+        } else if (key == "faces" || key == "edges") {
+            if (!value.is_object()) throw std::invalid_argument("sizes." + key + " must map indices to sizes");
+            for (const auto& [id, h] : value.items())
+                (key == "faces" ? sizes.face_h : sizes.edge_h)[std::stoi(id)] = positive(h, key + "/" + id);
+        } else if (key == "curvature") {
+            if (!value.is_object()) throw std::invalid_argument("sizes.curvature must be an object");
+            for (const auto& [c, v] : value.items()) {
+                if (!v.is_number() || !(v.get<double>() >= 0)) throw std::invalid_argument("sizes.curvature." + c + " must be a number >= 0");
+                if (c == "chordal_tolerance") sizes.chordal_tolerance = v.get<double>();
+                else if (c == "max_angle_deg") sizes.max_angle_deg = v.get<double>();
+                else throw std::invalid_argument("unknown sizes.curvature." + c);
+            }
+        } else if (key == "boxes") {
+            if (!value.is_array()) throw std::invalid_argument("sizes.boxes must be an array of boxes");
+            for (const auto& b : value) {
+                MetricBox box{};
+                for (int c = 0; c < 3; ++c) {
+                    box.lo[c] = b.at("min").at(static_cast<size_t>(c)).get<double>();
+                    box.hi[c] = b.at("max").at(static_cast<size_t>(c)).get<double>();
+                }
+                box.metric = isotropic(positive(b.at("size"), "boxes/size"));
+                sizes.boxes.push_back(box);
+            }
+        } else {
+            throw std::invalid_argument("unknown sizes." + key);
+        }
+    }
+}
+
 // Reads the parameters; throws std::invalid_argument naming the bad one.
 MeshOptions parse(const char* text) {
     MeshOptions o;
     if (!text || !*text) return o;
     const auto j = nlohmann::json::parse(text, nullptr, false);
     if (j.is_discarded() || !j.is_object()) throw std::invalid_argument("the mesher parameters are not a JSON object");
-    auto positive = [&](const std::string& key) {
-        const auto& v = j.at(key);
-        if (!v.is_number() || !(v.get<double>() > 0)) throw std::invalid_argument("parameter '" + key + "' must be a positive number");
-        return v.get<double>();
-    };
     for (const auto& [key, value] : j.items()) {
-        if (key == "size") o.sizes.h = positive(key);
-        else if (key == "min_size") o.sizes.h_min = positive(key);
-        else if (key == "max_size") o.sizes.h_max = positive(key);
-        else if (key == "chordal_tolerance") o.sizes.chordal_tolerance = value.get<double>();
-        else if (key == "max_angle_deg") o.sizes.max_angle_deg = value.get<double>();
-        else if (key == "gradation") o.sizes.gradation = value.get<double>();
-        else if (key == "optimize_passes") o.optimize_passes = value.get<int>();
+        if (key == "optimize_passes") o.optimize_passes = value.get<int>();
         else if (key == "slide_edge_nodes") {
             if (!value.is_boolean()) throw std::invalid_argument("parameter 'slide_edge_nodes' must be true or false");
             o.slide_edge_nodes = value.get<bool>();
@@ -93,27 +121,6 @@ MeshOptions parse(const char* text) {
             else
                 throw std::invalid_argument("parameter '" + key + "' must be " +
                                             (key == "front_order" ? "\"layers\" or \"shortest\"" : "\"front\" or \"refined-delaunay\""));
-        }
-        else if (key == "size_boxes") {
-            if (!value.is_array()) throw std::invalid_argument("parameter 'size_boxes' must be an array of boxes");
-            for (const auto& b : value) {
-                MetricBox box{};
-                for (int c = 0; c < 3; ++c) {
-                    box.lo[c] = b.at("min").at(static_cast<size_t>(c)).get<double>();
-                    box.hi[c] = b.at("max").at(static_cast<size_t>(c)).get<double>();
-                }
-                const double h = b.at("size").get<double>();
-                if (!(h > 0)) throw std::invalid_argument("parameter 'size_boxes': a box size must be positive");
-                box.metric = isotropic(h);
-                o.sizes.boxes.push_back(box);
-            }
-        } else if (key == "face_sizes" || key == "edge_sizes") {
-            if (!value.is_object()) throw std::invalid_argument("parameter '" + key + "' must map indices to sizes");
-            for (const auto& [id, h] : value.items()) {
-                if (!h.is_number() || !(h.get<double>() > 0))
-                    throw std::invalid_argument("parameter '" + key + "/" + id + "' must be a positive number");
-                (key == "face_sizes" ? o.sizes.face_h : o.sizes.edge_h)[std::stoi(id)] = h.get<double>();
-            }
         } else {
             throw std::invalid_argument("unknown parameter '" + key + "'");
         }
@@ -128,6 +135,7 @@ capmesh_status mesh(const capmesh_mesh_request* request, const capmesh_mesh_sink
             return CAPMESH_BAD_INPUT;
         }
         MeshOptions o = parse(request->parameters_json);
+        if (CAPMESH_HAS_SLOT(request, capmesh_mesh_request, sizes_json)) read_sizes(request->sizes_json, o.sizes);
         o.threads = std::max(1, request->threads);
         if (request->faces)
             o.faces.assign(request->faces, request->faces + request->face_count);
@@ -260,7 +268,7 @@ capmesh_status mesh(const capmesh_mesh_request* request, const capmesh_mesh_sink
 
 const void* no_extension(const char*) { return nullptr; }
 
-const capmesh_mesher k_mesher = {sizeof(capmesh_mesher), parameter_schema, mesh, no_extension};
+const capmesh_mesher k_mesher = {sizeof(capmesh_mesher), parameter_schema, mesh, no_extension, sizes_honoured};
 
 capmesh_status init(const capmesh_host*, char*, size_t) { return CAPMESH_OK; }
 void deinit() {}

@@ -1,7 +1,8 @@
-// The plugin registry built against a header with one kernel slot appended
-// (ABI 1.1, made by tests/CMakeLists.txt): a plugin built for 1.0 still loads,
+// The plugin registry built against the headers of the next minor, with one
+// kernel slot appended (made by tests/areas/abi_evolution.cmake): a plugin
+// built for this minor, whose kernel table has the 1.0 size, still loads,
 // and the slot it never knew reads as NULL in the registry's copy of its
-// table; a plugin built for 1.1 loads with its slot.
+// table; a plugin built for the next minor loads with its slot.
 //   abi_newer_host PLUGIN_DIR_1_0 PLUGIN_DIR_1_1
 #include "plugin_registry.h"
 
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: abi_newer_host PLUGIN_DIR_1_0 PLUGIN_DIR_1_1\n");
         return 2;
     }
-    static_assert(CAPMESH_ABI_MINOR == 1, "built against the header with the appended slot");
+    static_assert(CAPMESH_ABI_MINOR == CAPMESH_NEXT_ABI_MINOR, "built against the header with the appended slot");
     static_assert(sizeof(capmesh_kernel) > CAPMESH_KERNEL_SIZE_1_0, "the appended slot grew the table");
     capmesh_host host{};
     host.struct_size = sizeof host;
@@ -40,10 +41,10 @@ int main(int argc, char** argv) {
     capmesh::host::PluginRegistry older(&host);
     older.load_directory(argv[1]);
     const auto* a = older.find("sphere", CAPMESH_PLUGIN_KERNEL);
-    expect(a != nullptr, "a plugin built for ABI 1.0 loads on a 1.1 host");
+    expect(a != nullptr, "a plugin of this minor loads on a host of the next");
     if (a) {
         expect(a->kernel->struct_size == CAPMESH_KERNEL_SIZE_1_0, "its table's copy says the 1.0 size");
-        expect(!CAPMESH_HAS_SLOT(a->kernel, capmesh_kernel, appended_slot), "CAPMESH_HAS_SLOT says the 1.1 slot is absent");
+        expect(!CAPMESH_HAS_SLOT(a->kernel, capmesh_kernel, appended_slot), "CAPMESH_HAS_SLOT says the appended slot is absent");
         expect(a->kernel->appended_slot == nullptr, "the slot it never knew is NULL in the registry's copy");
         expect(a->kernel->count != nullptr, "its 1.0 slots are there");
     }
@@ -52,9 +53,9 @@ int main(int argc, char** argv) {
     capmesh::host::PluginRegistry newer(&host);
     newer.load_directory(argv[2]);
     const auto* b = newer.find("sphere", CAPMESH_PLUGIN_KERNEL);
-    expect(b != nullptr, "a plugin built for ABI 1.1 loads on a 1.1 host");
+    expect(b != nullptr, "a plugin built for the next minor loads on its host");
     if (b) {
-        expect(CAPMESH_HAS_SLOT(b->kernel, capmesh_kernel, appended_slot), "CAPMESH_HAS_SLOT finds its 1.1 slot");
+        expect(CAPMESH_HAS_SLOT(b->kernel, capmesh_kernel, appended_slot), "CAPMESH_HAS_SLOT finds its appended slot");
         expect(b->kernel->appended_slot && b->kernel->appended_slot(nullptr) == 42, "and the slot answers");
     }
     for (const auto& r : newer.rejected()) std::printf("rejected %s: %s\n", r.path.c_str(), r.reason.c_str());

@@ -15,11 +15,13 @@ if(_at LESS 0)
   message(FATAL_ERROR "tests/CMakeLists.txt: the kernel table's last slot is no longer get_extension; update the ABI test")
 endif()
 string(REPLACE "${_last_slot}"
-  "    const void* (*get_extension)(const char* extension_id);\n\n    /* --- ABI 1.1 (appended by the ABI test) --- */\n    int32_t (*appended_slot)(const capmesh_model* model);\n};"
+  "    const void* (*get_extension)(const char* extension_id);\n\n    /* --- the next minor (appended by the ABI test) --- */\n    int32_t (*appended_slot)(const capmesh_model* model);\n};"
   _kernel_h "${_kernel_h}")
 file(WRITE "${_newer_api}/capmesh/kernel.h" "${_kernel_h}")
 file(READ "${PROJECT_SOURCE_DIR}/api/capmesh/common.h" _common_h)
-string(REPLACE "#define CAPMESH_ABI_MINOR 0" "#define CAPMESH_ABI_MINOR 1" _common_h "${_common_h}")
+string(REGEX MATCH "#define CAPMESH_ABI_MINOR ([0-9]+)" _ "${_common_h}")
+math(EXPR CAPMESH_NEXT_ABI_MINOR "${CMAKE_MATCH_1} + 1")
+string(REGEX REPLACE "#define CAPMESH_ABI_MINOR [0-9]+" "#define CAPMESH_ABI_MINOR ${CAPMESH_NEXT_ABI_MINOR}" _common_h "${_common_h}")
 file(WRITE "${_newer_api}/capmesh/common.h" "${_common_h}")
 
 capmesh_add_plugin(sphere_newer_abi third_party_kernel/sphere_kernel.c OUTPUT_DIRECTORY "${TEST_PLUGIN_ROOT}/sphere_newer_abi")
@@ -31,6 +33,7 @@ target_link_libraries(sphere_newer_abi PRIVATE m capmesh_warnings)
 add_executable(abi_newer_host abi/newer_host.cpp "${PROJECT_SOURCE_DIR}/host/plugin_registry.cpp"
   "${PROJECT_SOURCE_DIR}/host/json_schema_check.cpp")
 target_include_directories(abi_newer_host BEFORE PRIVATE "${_newer_api}" "${PROJECT_SOURCE_DIR}/host")
+target_compile_definitions(abi_newer_host PRIVATE CAPMESH_NEXT_ABI_MINOR=${CAPMESH_NEXT_ABI_MINOR})
 target_link_libraries(abi_newer_host PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} capmesh_warnings)
 add_test(NAME abi_older_plugin_on_newer_host
   COMMAND abi_newer_host "${TEST_PLUGIN_ROOT}/sphere" "${TEST_PLUGIN_ROOT}/sphere_newer_abi")

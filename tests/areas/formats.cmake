@@ -41,8 +41,9 @@ add_cli_test(option_picture_uv_size_0 ARGS picture-uv "${_models}/cone.json" --f
   --size 0 RC 2 STDERR "--size: must be greater than 0, not 0")
 add_cli_test(option_picture_uv_window_inf ARGS picture-uv "${_models}/cone.json" --face 0 -o "${CMAKE_BINARY_DIR}/tests/never.svg"
   --window 0,inf,0,1 RC 2 STDERR "--window: must be a finite number, not 'inf'")
-add_cli_test(option_size_given_twice ARGS mesh "${_models}/plane.json" -o "${_never}" --size 1 --param size=2
-  RC 2 STDERR "the parameter size is given twice")
+# Sizes go in the standard block (--size, sizes.global), not as a mesher parameter.
+add_cli_test(option_size_as_mesher_parameter ARGS mesh "${_models}/plane.json" -o "${_never}" --param size=2
+  RC 2 STDERR "mesher parameter /size: unknown key \"size\"")
 
 add_cli_test(mesh_unknown_format ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh" --format ply
   RC 2 STDERR "--format ply: unknown format \\(known: msh41, msh41-binary, msh22, vtu, stl, stl-ascii, obj\\)")

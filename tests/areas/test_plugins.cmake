@@ -6,6 +6,11 @@ target_link_libraries(example_sphere PRIVATE m capmesh_warnings)
 # A second mesher, in plain C against the headers alone: a uv grid.
 capmesh_add_plugin(grid_mesher grid_mesher/grid_mesher.c OUTPUT_DIRECTORY "${TEST_PLUGIN_ROOT}/grid")
 target_link_libraries(grid_mesher PRIVATE m capmesh_warnings)
+# The same mesher as an ABI 1.0 plugin: no sizes_honoured, no sizes block read.
+capmesh_add_plugin(grid_mesher_1_0 grid_mesher/grid_mesher.c OUTPUT_DIRECTORY "${TEST_PLUGIN_ROOT}/grid_1_0")
+set_target_properties(grid_mesher_1_0 PROPERTIES OUTPUT_NAME grid_mesher)
+target_compile_definitions(grid_mesher_1_0 PRIVATE GRID_ABI_1_0)
+target_link_libraries(grid_mesher_1_0 PRIVATE m capmesh_warnings)
 
 # The same kernel broken one way per build, each in its own folder.
 foreach(mutation NORMAL_SIGN LOOP_CLOCKWISE PCURVE_DIRECTION VERTEX BOUNDING_BOX)

@@ -10,7 +10,9 @@ that are wrong in known ways:
     hole, so cracks, boundary edges off the model's edges and a mesh area 2 %
     above the face's, each named, exit 1; with --strict exit 4, nothing written;
   - the plate covered whole, hole and all: the hole's edges are followed by no
-    mesh edge and the area is too large, exit 1."""
+    mesh edge and the area is too large, exit 1;
+  - the standard sizes block: what a mesher does not honour is said and
+    reported, and the mesher built for ABI 1.0 still loads and meshes."""
 import json
 import os
 import subprocess
@@ -95,6 +97,28 @@ for isolate in ([], ["--isolate"]):
         expect(data == first, "job --isolate: the mesh differs from the run without it")
 report = json.load(open(os.path.join(work, "job.report.json")))
 expect(report["overall"]["triangles"] == 32, f"job: {report['overall']['triangles']} triangles, not 32")
+
+# 6. The sizes block goes to every mesher; the keys one does not honour are
+# said on stderr and listed in the report. afront honours them all.
+p, r, _ = run(["mesh", os.path.join(models, "square.json"), "--mesher", "grid", "--size", "0.1", "--min-size", "0.01"], "sized")
+expect(p.returncode == 0, f"sized: exit {p.returncode}")
+expect("the mesher 'grid' ignores sizes.global, sizes.min" in p.stderr, "sized: no line saying which sizes grid ignores")
+expect(r["sizes_ignored"] == ["sizes.global", "sizes.min"], f"sized: sizes_ignored {r['sizes_ignored']}")
+p, r, _ = run(["mesh", os.path.join(models, "square.json"), "--size", "0.1", "--min-size", "0.01"], "sized_afront")
+expect(p.returncode == 0 and r["sizes_ignored"] == [] and "ignores" not in p.stderr,
+       f"sized_afront: exit {p.returncode}, sizes_ignored {r['sizes_ignored'] if r else None}")
+expect(r["size"] == 0.1, f"sized_afront: measured against size {r['size']}, not 0.1")
+
+# 7. The same mesher built for ABI 1.0 (no sizes_honoured, no sizes block
+# read) loads on this host and meshes; its sizes are said to be ignored.
+plugins_1_0 = os.path.join(os.path.dirname(plugins), "grid_1_0")
+p = subprocess.run([capmesh, "--plugin-dir", plugins_1_0, "mesh", os.path.join(models, "square.json"), "--mesher", "grid",
+                    "--size", "0.1", "-o", os.path.join(work, "grid_1_0.msh")], capture_output=True, text=True, timeout=300)
+print(f"--- grid 1.0: exit {p.returncode}\n{p.stdout}{p.stderr}")
+expect(p.returncode == 0, f"grid 1.0: exit {p.returncode}")
+expect("the mesher 'grid' ignores sizes.global" in p.stderr, "grid 1.0: no line saying it ignores sizes.global")
+p = subprocess.run([capmesh, "--plugin-dir", plugins_1_0, "plugins"], capture_output=True, text=True, timeout=60)
+expect("org.example.grid" in p.stdout and " 1.0 " in p.stdout, "grid 1.0: not listed as an ABI 1.0 plugin")
 
 if problems:
     sys.exit("\n".join(problems))

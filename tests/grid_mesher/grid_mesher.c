@@ -269,7 +269,18 @@ static const void* grid_get_extension(const char* id) {
     return NULL;
 }
 
-static const capmesh_mesher k_mesher = {sizeof(capmesh_mesher), grid_parameter_schema, grid_mesh, grid_get_extension};
+/* It honours no key of the sizes block (its `divisions` parameter decides).
+ * Built with GRID_ABI_1_0, it is a mesher of ABI 1.0: its table stops before
+ * sizes_honoured, and it never reads the request's sizes_json. */
+#ifdef GRID_ABI_1_0
+static const capmesh_mesher k_mesher = {CAPMESH_MESHER_SIZE_1_0, grid_parameter_schema, grid_mesh, grid_get_extension, NULL};
+#define GRID_MINOR 0
+#else
+static const char* grid_sizes_honoured(void) { return "[]"; }
+static const capmesh_mesher k_mesher = {sizeof(capmesh_mesher), grid_parameter_schema, grid_mesh, grid_get_extension,
+                                        grid_sizes_honoured};
+#define GRID_MINOR CAPMESH_ABI_MINOR
+#endif
 
 static capmesh_status grid_init(const capmesh_host* host, char* error, size_t capacity) {
     (void)host, (void)error, (void)capacity;
@@ -284,7 +295,7 @@ static const capmesh_plugin_descriptor k_descriptor = {
     sizeof(capmesh_plugin_descriptor), "org.example.grid", "grid", "1.0.0",
     "a uv-grid surface mesher (deliberately poor; a test of the host)", CAPMESH_PLUGIN_MESHER, CAPMESH_CAP_MESHER_SURFACE};
 
-static const capmesh_plugin k_plugin = {sizeof(capmesh_plugin),        {CAPMESH_ABI_MAJOR, CAPMESH_ABI_MINOR},
+static const capmesh_plugin k_plugin = {sizeof(capmesh_plugin),        {CAPMESH_ABI_MAJOR, GRID_MINOR},
                                         &k_descriptor,                 grid_init,
                                         grid_deinit,                   grid_get_interface};
 

@@ -43,7 +43,7 @@ TEST_CASE("a valid C kernel plugin is loaded and found by id, name and extension
 TEST_CASE("bad plugins are rejected with a precise reason", "[smoke][registry]") {
     CHECK_THAT(only_rejection("not_a_library"), Catch::StartsWith("not a loadable shared library ("));
     CHECK(only_rejection("no_entry") == "no entry symbol 'capmesh_plugin_entry'");
-    CHECK(only_rejection("future_abi") == "built for ABI 99.0, newer than this host's ABI 1.0");
+    CHECK(only_rejection("future_abi") == "built for ABI 99.0, newer than this host's ABI 1." + std::to_string(CAPMESH_ABI_MINOR));
     CHECK(only_rejection("null_descriptor_field") == "required descriptor field 'id' is NULL");
     CHECK(only_rejection("null_plugin_slot") == "required slot 'deinit' is NULL");
     CHECK(only_rejection("null_kernel_slot") == "required kernel slot 'eval_face' is NULL");
