@@ -3,8 +3,8 @@
 // out-structs, vectors instead of (buffer, capacity) pairs, and names for
 // enums. Nothing is cached. Every kernel call's status is checked: the
 // accessors throw KernelFailure when the kernel fails, so a caller meshing
-// one face fails that face with the kernel's reason; a `try_` method returns
-// the status for a caller that has a way around the failure.
+// one face fails that face with the kernel's reason. A caller that has a way
+// around a failure calls the slot through kernel() and tests its status.
 #pragma once
 
 #include <capmesh/capmesh.h>
