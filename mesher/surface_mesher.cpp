@@ -27,8 +27,18 @@ namespace {
 // closest point of their 3D middles), then its worst gamma.
 struct FaceScore {
     int against = 0;
+    int slivers = 0;  // not against, with an angle under kSmallAngleDeg
+    int count = 0;
     double worst = 1;
+    double sum = 0;  // of gamma
+    double mean() const { return count > 0 ? sum / count : 0; }
+    int unusable() const { return against + slivers; }
 };
+
+// A face holding fewer triangles than this is a few triangles across: which
+// front edge goes first decides its shape, and neither order is better on
+// average (mesher/README.md), so it is also built shortest edge first.
+constexpr int kSmallFaceTriangles = 100;
 
 // `optimized` is what the optimizer found of the closest-point check on the
 // mesh as it left it.
@@ -47,9 +57,15 @@ FaceScore score(const KernelView& k, const FaceMesh& m, const OptimizeStats& opt
         if (!m.uv.alive(t)) continue;
         const auto& x = m.uv.tri(t);
         if (same_node(x.v[0], x.v[1]) || same_node(x.v[1], x.v[2]) || same_node(x.v[0], x.v[2])) continue;
-        s.worst = std::min(s.worst, gamma_quality(m.xyz[static_cast<size_t>(x.v[0])], m.xyz[static_cast<size_t>(x.v[1])],
-                                                  m.xyz[static_cast<size_t>(x.v[2])]));
-        s.against += !agreement(k, m, x.v[0], x.v[1], x.v[2]) || fails_at_closest(t, x.v);
+        const P3 &a = m.xyz[static_cast<size_t>(x.v[0])], &b = m.xyz[static_cast<size_t>(x.v[1])],
+                 &c = m.xyz[static_cast<size_t>(x.v[2])];
+        const double g = gamma_quality(a, b, c);
+        s.worst = std::min(s.worst, g);
+        s.sum += g;
+        ++s.count;
+        const bool against = !agreement(k, m, x.v[0], x.v[1], x.v[2]) || fails_at_closest(t, x.v);
+        s.against += against;
+        s.slivers += !against && min_angle_deg(a, b, c) < kSmallAngleDeg;
     }
     return s;
 }
@@ -93,17 +109,17 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
             OptimizeStats optimized;
             FaceScore strict_score(const KernelView& kv) const { return score(kv, m, optimized); }
         };
-        auto build = [&](bool use_front) {
+        auto build = [&](bool use_front, FrontOrder how) {
             Built b{initial_face_mesh(k, face, boundary, local, sizes, gradation, !use_front), {}};
-            if (use_front) singular = advance_front(k, b.m, sizes, gradation, order, layers).singular;
+            if (use_front) singular = advance_front(k, b.m, sizes, gradation, how, layers).singular;
             b.optimized = optimize_face_mesh(k, b.m, passes);
             return b;
         };
-        Built best = build(front);
+        Built best = build(front, order);
         if (front) {
             const FaceScore a = best.strict_score(k);
             if (a.against > 0) {
-                Built alt = build(false);
+                Built alt = build(false, order);
                 const FaceScore b = alt.strict_score(k);
                 const bool refined_better = b.against < a.against || (b.against == a.against && b.worst > a.worst);
                 out.result.rebuilt = "the front's mesh had " + std::to_string(a.against) +
@@ -113,6 +129,22 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
                     best = std::move(alt);
                     for (auto& s : singular) s.layers = 0;  // the refined mesh has none
                 }
+            }
+        }
+        // A small face without layers is built shortest edge first too, and
+        // keeps the mesh with fewer unusable triangles, then the higher mean.
+        const bool layered = std::any_of(singular.begin(), singular.end(), [](const SingularLayers& l) { return l.layers > 0; });
+        if (front && out.result.rebuilt.empty() && order == FrontOrder::layers && !layered) {
+            const FaceScore a = best.strict_score(k);
+            if (a.count < kSmallFaceTriangles) {
+                const auto kept_singular = singular;
+                Built alt = build(true, FrontOrder::shortest);
+                const FaceScore b = alt.strict_score(k);
+                const bool shortest_better = b.unusable() < a.unusable() || (b.unusable() == a.unusable() && b.mean() > a.mean());
+                out.result.rebuilt = "a small face (" + std::to_string(a.count) + " triangles): built in both front orders, kept the " +
+                                     (shortest_better ? "shortest-first mesh" : "layered one");
+                if (shortest_better) best = std::move(alt);
+                else singular = kept_singular;
             }
         }
         FaceMesh& fm = best.m;
