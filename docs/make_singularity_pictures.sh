@@ -12,17 +12,17 @@ trap 'rm -rf "$work"' EXIT
 for layers in true false; do
   tag=$([ $layers = true ] && echo layers || echo plain)
   # The blade at the paper's density; its tip is at (0, 0, 1.15).
-  "$capmesh" mesh "$models/blade.json" --size 0.004 --param singular_layers=$layers -q \
+  "$capmesh" mesh "$models/blade.json" --size 0.004 --param singularities.layers=$layers -q \
     -o "$work/blade.msh" --picture "$here/blade_tip_$tag.png" --zoom 0,0,1.15,0.014
-  "$capmesh" picture-uv "$models/blade.json" --face 0 --size 0.004 --param singular_layers=$layers \
+  "$capmesh" picture-uv "$models/blade.json" --face 0 --size 0.004 --param singularities.layers=$layers \
     --window 0,1,0.97,1 -o "$here/blade_tip_uv_$tag.svg"
 done
 for layers in true false; do
   tag=$([ $layers = true ] && echo layers || echo plain)
   # The fighter at h = 0.2, as examples/singularities/paper_fighter.job.json;
   # the fin's tip is at (9.8, 0, 2.23), on faces 10 and 11.
-  "$capmesh" mesh "$models/fighter.json" --size 0.2 --param singular_layers=$layers -q \
+  "$capmesh" mesh "$models/fighter.json" --size 0.2 --param singularities.layers=$layers -q \
     -o "$work/fighter.msh" --picture "$here/fighter_fin_tip_$tag.png" --zoom 9.8,0,2.23,0.6
-  "$capmesh" picture-uv "$models/fighter.json" --face 10 --size 0.2 --param singular_layers=$layers \
+  "$capmesh" picture-uv "$models/fighter.json" --face 10 --size 0.2 --param singularities.layers=$layers \
     --window 0,1,0.6,1 -o "$here/fighter_fin_tip_uv_$tag.svg"
 done

@@ -52,6 +52,7 @@ add_executable(capmesh
   cli/inspect_command.cpp
   cli/check_kernel_command.cpp
   cli/mesh_command.cpp
+  cli/mesher_param.cpp
   cli/option_checks.cpp
   cli/progress_display.cpp
   cli/picture_uv_command.cpp)

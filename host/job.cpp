@@ -150,17 +150,17 @@ Job load_job_text(const std::string& text, const std::string& path, const Plugin
         r.sizes = j["sizes"];
         r.min_size = j["sizes"].value("min", 0.0);
     }
-    if (j.contains("singularities"))
-        for (const auto& [from, key] : {std::pair{"layers", "singular_layers"}, std::pair{"max_layers", "max_singular_layers"}})
-            if (j["singularities"].contains(from)) {
-                if (r.parameters.contains(key))
-                    fail(path, std::string("/singularities/") + from, std::string("also given as /mesher/parameters/") + key + "; give it once");
-                r.parameters[key] = j["singularities"][from];
-            }
-    if (!plugin_schema.is_discarded())
-        if (auto e = check_against_schema(r.parameters, plugin_schema, "/mesher/parameters"))
-            fail(path, "/singularities", "the mesher '" + std::string(mesher->descriptor->name) + "' does not take these singularity options: " +
-                                     e->pointer + ": " + e->message);
+    // The job's singularities block goes to the mesher as its `singularities`
+    // parameter (api/README.md); a mesher whose schema lacks it does not take it.
+    if (j.contains("singularities")) {
+        if (r.parameters.contains("singularities"))
+            fail(path, "/singularities", "also given as /mesher/parameters/singularities; give it once");
+        r.parameters["singularities"] = j["singularities"];
+        if (!plugin_schema.is_discarded())
+            if (auto e = check_against_schema(r.parameters, plugin_schema, "/mesher/parameters"))
+                fail(path, "/singularities", "the mesher '" + std::string(mesher->descriptor->name) +
+                                                 "' does not take these singularity options: " + e->pointer + ": " + e->message);
+    }
 
     // Outputs: format by name or extension, folder present, never the input, never twice.
     std::set<std::string> seen;

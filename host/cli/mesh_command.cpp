@@ -1,4 +1,5 @@
 #include "mesh_command.h"
+#include "mesher_param.h"
 
 #include "exit_codes.h"
 #include "run_job.h"
@@ -62,16 +63,11 @@ int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& o, HostSe
             return kExitBadInput;
         }
     }
-    for (const std::string& kv : o.params) {
-        const auto eq = kv.find('=');
-        if (eq == std::string::npos || eq == 0) {
-            std::cerr << "capmesh: mesh: --param " << kv << ": expected KEY=VALUE\n";
+    for (const std::string& kv : o.params)
+        if (const auto wrong = set_mesher_param(run.parameters, kv)) {
+            std::cerr << "capmesh: mesh: --param " << kv << ": " << *wrong << "\n";
             return kExitBadInput;
         }
-        const std::string value = kv.substr(eq + 1);
-        nlohmann::json v = nlohmann::json::parse(value, nullptr, false);
-        run.parameters[kv.substr(0, eq)] = v.is_discarded() ? nlohmann::json(value) : v;
-    }
     if (o.min_size > 0 && o.max_size > 0 && o.min_size > o.max_size) {
         std::cerr << "capmesh: mesh: --min-size " << o.min_size << " is larger than --max-size " << o.max_size << "\n";
         return kExitBadInput;

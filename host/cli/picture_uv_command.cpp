@@ -1,4 +1,5 @@
 #include "picture_uv_command.h"
+#include "mesher_param.h"
 
 #include "atomic_file.h"
 #include "exit_codes.h"
@@ -45,15 +46,11 @@ int run_picture_uv(const PluginRegistry& registry, const PictureUvOptions& o, co
         return kExitBadInput;
     }
     nlohmann::json params = nlohmann::json::object();
-    for (const std::string& kv : o.params) {
-        const auto eq = kv.find('=');
-        if (eq == std::string::npos || eq == 0) {
-            std::cerr << "capmesh: picture-uv: --param " << kv << ": expected KEY=VALUE\n";
+    for (const std::string& kv : o.params)
+        if (const auto wrong = set_mesher_param(params, kv)) {
+            std::cerr << "capmesh: picture-uv: --param " << kv << ": " << *wrong << "\n";
             return kExitBadInput;
         }
-        const auto v = nlohmann::json::parse(kv.substr(eq + 1), nullptr, false);
-        params[kv.substr(0, eq)] = v.is_discarded() ? nlohmann::json(kv.substr(eq + 1)) : v;
-    }
     nlohmann::json sizes = nlohmann::json::object();
     if (o.size > 0) sizes["global"] = o.size;
     const std::string text = params.dump(), sizes_text = sizes.dump();

@@ -19,7 +19,7 @@ namespace {
 using capmesh::KernelView;
 using namespace capmesh::mesher;
 
-const char* const kSchema = R"({
+const char* const kSchema = R"json({
   "$schema": "https://json-schema.org/draft/2020-12/schema",
   "title": "afront mesher parameters",
   "type": "object",
@@ -29,10 +29,17 @@ const char* const kSchema = R"({
     "slide_edge_nodes": {"type": "boolean", "default": true, "description": "once every face is meshed, slide the nodes inside model edges along them where that raises the gamma of the triangles on both sides, and smooth the face nodes beside them again"},
     "front_order": {"enum": ["layers", "shortest"], "default": "layers", "description": "layers from the boundary (paper section 3.2), or the shortest 3D front edge first"},
     "algorithm": {"enum": ["front", "refined-delaunay"], "default": "front", "description": "the advancing front (a face whose front mesh folds against the surface is built again from the refined initial mesh, and the report says so), or the refined initial mesh alone"},
-    "singular_layers": {"type": "boolean", "default": true, "description": "build semi-structured layers at collapsed sides (paper section 4.2) before the front"},
-    "max_singular_layers": {"type": "integer", "minimum": 1, "maximum": 200, "default": 20, "description": "at most this many layers at each collapsed side"}
+    "singularities": {
+      "type": "object",
+      "additionalProperties": false,
+      "description": "the job's singularities block: semi-structured layers at collapsed sides and points (paper section 4.2)",
+      "properties": {
+        "layers": {"type": "boolean", "default": true, "description": "build the layers before the front; false leaves the front alone up to the singular points"},
+        "max_layers": {"type": "integer", "minimum": 1, "maximum": 200, "default": 20, "description": "at most this many layers at each collapsed side"}
+      }
+    }
   }
-})";
+})json";
 
 const char* parameter_schema() { return kSchema; }
 
@@ -104,13 +111,20 @@ MeshOptions parse(const char* text) {
             if (!value.is_boolean()) throw std::invalid_argument("parameter 'slide_edge_nodes' must be true or false");
             o.slide_edge_nodes = value.get<bool>();
         }
-        else if (key == "singular_layers") {
-            if (!value.is_boolean()) throw std::invalid_argument("parameter 'singular_layers' must be true or false");
-            o.layers.enabled = value.get<bool>();
-        } else if (key == "max_singular_layers") {
-            if (!value.is_number_integer() || value.get<int>() < 1)
-                throw std::invalid_argument("parameter 'max_singular_layers' must be a positive integer");
-            o.layers.max_layers = value.get<int>();
+        else if (key == "singularities") {
+            if (!value.is_object()) throw std::invalid_argument("parameter 'singularities' must be an object");
+            for (const auto& [k, v] : value.items()) {
+                if (k == "layers") {
+                    if (!v.is_boolean()) throw std::invalid_argument("parameter 'singularities.layers' must be true or false");
+                    o.layers.enabled = v.get<bool>();
+                } else if (k == "max_layers") {
+                    if (!v.is_number_integer() || v.get<int>() < 1)
+                        throw std::invalid_argument("parameter 'singularities.max_layers' must be a positive integer");
+                    o.layers.max_layers = v.get<int>();
+                } else {
+                    throw std::invalid_argument("unknown parameter 'singularities." + k + "'");
+                }
+            }
         }
         else if (key == "front_order" || key == "algorithm") {
             const std::string v = value.is_string() ? value.get<std::string>() : "";

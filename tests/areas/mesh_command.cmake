@@ -13,6 +13,13 @@ add_cli_test(mesh_refined_delaunay ARGS mesh "${_models}/plane.json" -o "${CMAKE
 add_cli_test(mesh_bad_front_order ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh"
   --param front_order=sideways RC 2
   STDERR "capmesh: mesh: mesher parameter /front_order: must be one of \"layers\", \"shortest\", not \"sideways\"")
+# A dotted key sets one member of an object parameter; a wrong member is named.
+add_cli_test(mesh_param_dotted_key ARGS mesh "${_models}/cone.json" -o "${CMAKE_BINARY_DIR}/tests/cone_nolayers.msh"
+  --param singularities.layers=false --param singularities.max_layers=5 STDOUT "cone_nolayers.msh: [0-9]+ triangles.* 0 inverted")
+add_cli_test(mesh_param_dotted_key_unknown ARGS mesh "${_models}/cone.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh"
+  --param singularities.rings=3 RC 2 STDERR "mesher parameter /singularities/rings: unknown key")
+add_cli_test(mesh_param_dotted_key_not_object ARGS mesh "${_models}/cone.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh"
+  --param front_order=layers --param front_order.x=1 RC 2 STDERR "--param front_order.x=1: 'front_order' is not an object")
 add_cli_test(mesh_bad_param_syntax ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh"
   --param gradation RC 2 STDERR "--param gradation: expected KEY=VALUE")
 add_cli_test(mesh_unknown_mesher ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.msh" --mesher nope

@@ -120,6 +120,16 @@ expect("the mesher 'grid' ignores sizes.global" in p.stderr, "grid 1.0: no line 
 p = subprocess.run([capmesh, "--plugin-dir", plugins_1_0, "plugins"], capture_output=True, text=True, timeout=60)
 expect("org.example.grid" in p.stdout and " 1.0 " in p.stdout, "grid 1.0: not listed as an ABI 1.0 plugin")
 
+# 8. A job's singularities block is the mesher's `singularities` parameter;
+# grid's schema has none, so the job is refused and says why.
+job["singularities"] = {"layers": False}
+json.dump(job, open(job_path, "w"))
+p = subprocess.run([capmesh, "--plugin-dir", plugins, "run", job_path], capture_output=True, text=True, timeout=300)
+print(f"--- job with singularities: exit {p.returncode}\n{p.stdout}{p.stderr}")
+expect(p.returncode == 2 and "/singularities: the mesher 'grid' does not take these singularity options" in p.stderr,
+       f"job with singularities: exit {p.returncode}, not 2 with the reason")
+
+
 if problems:
     sys.exit("\n".join(problems))
 print("ok")
