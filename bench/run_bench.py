@@ -26,10 +26,14 @@ PRIMITIVES = ["plane", "cylinder", "torus", "cone", "sphere", "octant", "triangl
 
 def corpus(geometry, wanted):
     models = [(name, ROOT / "examples" / "models" / f"{name}.json", True) for name in PRIMITIVES]
+    only_primitives = wanted and set(wanted) <= set(PRIMITIVES)
     if not Path(geometry).is_dir():
-        raise SystemExit(f"bench: the geometry corpus is missing: expected CAD files in {geometry} (give --geometry)")
-    files = sorted(p for p in Path(geometry).iterdir() if p.suffix.lower() in (".step", ".stp", ".iges", ".igs", ".brep"))
-    if not files:
+        if not only_primitives:
+            raise SystemExit(f"bench: the geometry corpus is missing: expected CAD files in {geometry} (give --geometry)")
+        files = []
+    else:
+        files = sorted(p for p in Path(geometry).iterdir() if p.suffix.lower() in (".step", ".stp", ".iges", ".igs", ".brep"))
+    if not files and not only_primitives:
         raise SystemExit(f"bench: no CAD files in {geometry} (give --geometry)")
     models += [(p.stem.split("__", 1)[-1], p, False) for p in files]
     if wanted:

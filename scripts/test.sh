@@ -8,4 +8,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-default}"
 bash scripts/build.sh "$preset"
-ctest --preset "$preset"
+rc=0
+ctest --preset "$preset" || rc=$?
+# Tests that could not run here (the shared CAD corpus missing beside the
+# checkout) were counted as skipped above; say why, once per reason.
+case "$preset" in default) log=build ;; *) log="build-$preset" ;; esac
+log="$log/Testing/Temporary/LastTest.log"
+if [ -f "$log" ] && grep -q "^SKIPPED: " "$log"; then
+  echo "Skipped, and why:"
+  grep -h "^SKIPPED: " "$log" | sed 's/^SKIPPED: /  /' | sort | uniq -c
+fi
+exit "$rc"

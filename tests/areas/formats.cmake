@@ -11,7 +11,7 @@ if(CAPMESH_WITH_OCC)
     COMMAND "${CMAKE_COMMAND}" -DCAPMESH=$<TARGET_FILE:capmesh> -DMODEL=${GEOMETRY_CORPUS}/gmsh__Torus_1.brep
             -DOUT=${CMAKE_BINARY_DIR}/tests/torus_1.msh -DFORMAT=msh41-binary -DGMSH=${GMSH_EXECUTABLE}
             -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/mesh_read_back.cmake")
-  set_tests_properties(mesh_read_back_msh41_binary_corpus PROPERTIES LABELS "cli;writers")
+  set_tests_properties(mesh_read_back_msh41_binary_corpus PROPERTIES LABELS "cli;writers" SKIP_REGULAR_EXPRESSION "SKIPPED: needs ")
 endif()
 # Every numeric option refuses what means nothing, naming the option and the
 # value, before any work (exit 2).

@@ -51,7 +51,7 @@ foreach(row IN LISTS _singular_rows)
             "${_tree}/examples/singularities/${job}" ${angle} ${gamma} ${close} ${inverted} ${layers})
   set_tests_properties(singular_${job} PROPERTIES LABELS "singular" TIMEOUT 1800)
   if(job MATCHES "^occ_" AND NOT EXISTS "${GEOMETRY_CORPUS}")
-    set_tests_properties(singular_${job} PROPERTIES ENVIRONMENT "CAPMESH_MISSING=${GEOMETRY_CORPUS}")
+    set_tests_properties(singular_${job} PROPERTIES ENVIRONMENT "CAPMESH_MISSING=${GEOMETRY_CORPUS}" SKIP_RETURN_CODE 77)
   endif()
 endforeach()
 add_test(NAME singular_jobs_match_schema

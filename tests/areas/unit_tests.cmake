@@ -24,7 +24,8 @@ add_executable(capmesh_tests
   unit/mesher/test_optimize_3d.cpp
   unit/mesher/test_edge_node_sliding.cpp)
 target_link_libraries(capmesh_tests PRIVATE capmesh_host capmesh_nurbs_core capmesh_mesher Catch2::Catch2 capmesh_warnings)
-target_include_directories(capmesh_tests PRIVATE "${PROJECT_SOURCE_DIR}/mesher")  # the mesher's private headers, unit-tested
+target_include_directories(capmesh_tests PRIVATE "${PROJECT_SOURCE_DIR}/mesher"  # the mesher's private headers, unit-tested
+  "${CMAKE_CURRENT_SOURCE_DIR}/unit")
 target_compile_definitions(capmesh_tests PRIVATE
   CAPMESH_TEST_PLUGIN_ROOT="${TEST_PLUGIN_ROOT}"
   CAPMESH_BUNDLED_PLUGIN_DIR="${CAPMESH_PLUGIN_OUTPUT_DIR}"
@@ -38,7 +39,9 @@ foreach(t no_entry_no_entry future_abi_future_abi null_descriptor_field_null_id 
           mixed_1_future_abi mixed_2_no_entry)
   add_dependencies(capmesh_tests bad_${t})
 endforeach()
-catch_discover_tests(capmesh_tests)
+# A case that needs the shared corpus and finds none says "SKIPPED: ..."
+# (unit/shared_corpus.h) and is counted as skipped.
+catch_discover_tests(capmesh_tests PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: needs ")
 # CTest labels do not see Catch2 tags: one more entry runs the [smoke] cases
 # under the "smoke" label, which the sanitizer preset selects.
 add_test(NAME unit_smoke COMMAND capmesh_tests "[smoke]")

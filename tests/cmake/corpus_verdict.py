@@ -23,7 +23,7 @@ p = subprocess.run([capmesh, "mesh", model, "-o", msh, "--report", report, "--th
                    text=True, timeout=1200)
 print(f"capmesh mesh: exit {p.returncode}\n{p.stdout}{p.stderr}")
 if p.returncode == 4:
-    print("no mesh written (meshing failed): no verdict to compare")
+    print(f"SKIPPED: {name}: no mesh written (meshing failed), so no verdict to compare")
     sys.exit(77)
 if p.returncode not in (0, 1):
     sys.exit(f"capmesh mesh {name} exited with {p.returncode}")

@@ -4,6 +4,10 @@
 # Debian's gmsh for the MSH formats (nodes, elements = triangles + segments,
 # one physical name per face), the byte count for binary STL, the facets of
 # ASCII STL, the faces of OBJ and the cells of VTU.
+if(NOT EXISTS "${MODEL}")
+  message("SKIPPED: needs ${MODEL} (the shared CAD corpus beside the checkout), which is missing")
+  return()
+endif()
 execute_process(COMMAND "${CAPMESH}" mesh "${MODEL}" -o "${OUT}" --format "${FORMAT}"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 600)
 if(NOT rc EQUAL 0)

@@ -16,7 +16,8 @@ import subprocess
 import sys
 
 if os.environ.get("CAPMESH_MISSING"):
-    sys.exit(f"this case needs the geometry corpus at {os.environ['CAPMESH_MISSING']}, which is missing")
+    print(f"SKIPPED: needs the geometry corpus at {os.environ['CAPMESH_MISSING']}, which is missing")
+    sys.exit(77)
 capmesh, job_path, min_angle, gamma_mean, max_close = (sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4]),
                                                        int(sys.argv[5]))
 # MAX_INVERTED may be "ON/OFF": the bounds with layers and without.

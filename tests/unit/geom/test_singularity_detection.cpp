@@ -6,6 +6,7 @@
 #include "plugin_registry.h"
 #include "geom/singularity_detection.h"
 
+#include "shared_corpus.h"
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -63,8 +64,8 @@ TEST_CASE("detected singularities agree with the NURBS kernel's on every primiti
 
 TEST_CASE("poles and apexes of OpenCASCADE's cones and spheres are found, and none where there is none",
           "[mesher][singularities][corpus]") {
-    const fs::path corpus = fs::path(CAPMESH_SOURCE_DIR).parent_path() / "shared/geometry";
-    if (!fs::is_directory(corpus)) FAIL("the geometry corpus is missing: expected " << corpus.string());
+    CAPMESH_SKIP_WITHOUT_CORPUS();
+    const fs::path corpus = capmesh::test::shared_geometry();
     struct Case {
         const char* file;
         int degenerate_edges, collapsed_sides, collapsed_points;

@@ -9,6 +9,7 @@
 #include "model_loader.h"
 #include "plugin_registry.h"
 
+#include "shared_corpus.h"
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -23,15 +24,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<fs::path> models() {
+// The .json models in `dir`, or its CAD files.
+std::vector<fs::path> models_in(const fs::path& dir, bool cad) {
     std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(fs::path(CAPMESH_SOURCE_DIR) / "examples/models"))
-        if (e.path().extension() == ".json") files.push_back(e.path());
-    const fs::path corpus = fs::path(CAPMESH_SOURCE_DIR).parent_path() / "shared/geometry";
-    if (!fs::is_directory(corpus)) FAIL("the geometry corpus is missing: expected " << corpus.string());
-    for (const auto& e : fs::directory_iterator(corpus)) {
+    for (const auto& e : fs::directory_iterator(dir)) {
         const std::string ext = e.path().extension().string();
-        if (ext == ".brep" || ext == ".stp" || ext == ".step" || ext == ".igs" || ext == ".iges") files.push_back(e.path());
+        if (cad ? (ext == ".brep" || ext == ".stp" || ext == ".step" || ext == ".igs" || ext == ".iges") : ext == ".json")
+            files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());
     return files;
@@ -43,13 +42,10 @@ double diagonal(const KernelView& k) {
                      std::pow(info.bbox[5] - info.bbox[2], 2));
 }
 
-}  // namespace
-
-TEST_CASE("edges, boundaries and initial meshes of every model, at h = diagonal / 50", "[mesher][corpus]") {
-    host::HostServices services;
-    host::PluginRegistry registry(services.table());
-    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
-    for (const fs::path& file : models()) {
+// Segments in the size band, boundary nodes on the surface and shared by
+// the faces, and a valid initial mesh of every face.
+void check_initial_meshes(host::PluginRegistry& registry, const std::vector<fs::path>& files) {
+    for (const fs::path& file : files) {
         const auto start = std::chrono::steady_clock::now();
         auto model = host::load_model(registry, file.string(), "", "");
         const KernelView k(model->k(), model->model());
@@ -135,6 +131,23 @@ TEST_CASE("edges, boundaries and initial meshes of every model, at h = diagonal 
                                       << triangles << " triangles, " << segments << " edge segments (" << in_band
                                       << " in band, " << short_edges << " short edges), " << seconds << " s");
     }
+}
+
+}  // namespace
+
+TEST_CASE("edges, boundaries and initial meshes of every NURBS example, at h = diagonal / 50", "[mesher]") {
+    host::HostServices services;
+    host::PluginRegistry registry(services.table());
+    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
+    check_initial_meshes(registry, models_in(fs::path(CAPMESH_SOURCE_DIR) / "examples/models", false));
+}
+
+TEST_CASE("edges, boundaries and initial meshes of every corpus file, at h = diagonal / 50", "[mesher][corpus]") {
+    CAPMESH_SKIP_WITHOUT_CORPUS();
+    host::HostServices services;
+    host::PluginRegistry registry(services.table());
+    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
+    check_initial_meshes(registry, models_in(capmesh::test::shared_geometry(), true));
 }
 
 #include "model_builder.h"

@@ -4,6 +4,7 @@
 #include "model_loader.h"
 #include "plugin_registry.h"
 
+#include "shared_corpus.h"
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -24,7 +25,7 @@ struct OccFixture {
     }
 };
 const fs::path kBox = fs::path(CAPMESH_SOURCE_DIR) / "tests/data/box.step";
-fs::path corpus(const char* name) { return fs::path(CAPMESH_SOURCE_DIR).parent_path() / "shared/geometry" / name; }
+fs::path corpus(const char* name) { return capmesh::test::shared_geometry() / name; }
 }  // namespace
 
 TEST_CASE("occ: a STEP box: topology, unit, orientation", "[smoke][occ]") {
@@ -71,7 +72,7 @@ TEST_CASE("occ: options are checked", "[smoke][occ]") {
 TEST_CASE("occ: concurrent queries on one model give the serial answers", "[occ][threads]") {
     OccFixture f;
     const fs::path file = corpus("gmsh__sphere_Rhino3D_default.igs");
-    if (!fs::exists(file)) FAIL("the geometry corpus is missing: " << file.string());
+    CAPMESH_SKIP_WITHOUT(file);
     auto m = f.load(file);
     REQUIRE(m->k().thread_safety == CAPMESH_THREAD_CONCURRENT_QUERIES);
     const auto fi = KernelView(m->k(), m->model()).face(0);
@@ -99,7 +100,7 @@ TEST_CASE("occ: concurrent queries on one model give the serial answers", "[occ]
 TEST_CASE("occ: the local projection extension finds the foot point next to the seed", "[smoke][occ]") {
     OccFixture f;
     const fs::path file = corpus("gmsh__sphere_Rhino3D_default.igs");
-    if (!fs::exists(file)) FAIL("the geometry corpus is missing: " << file.string());
+    CAPMESH_SKIP_WITHOUT(file);
     auto m = f.load(file);
     const auto* ext = static_cast<const capmesh_kernel_local_projection*>(m->k().get_extension(CAPMESH_EXT_LOCAL_PROJECTION));
     REQUIRE(ext != nullptr);

@@ -1,5 +1,6 @@
 // `capmesh inspect --json` against counts computed here, independently, with
 // OpenCASCADE's own readers and TopExp, on every file of the shared corpus.
+#include "shared_corpus.h"
 #include <catch2/catch.hpp>
 
 #include <BRepTools.hxx>
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path corpus() { return fs::path(CAPMESH_SOURCE_DIR).parent_path() / "shared" / "geometry"; }
+fs::path corpus() { return capmesh::test::shared_geometry(); }
 
 TopoDS_Shape reference_read(const fs::path& file) {
     const std::string ext = file.extension().string();
@@ -74,10 +75,8 @@ nlohmann::json inspect(const fs::path& file, const std::string& options) {
 }  // namespace
 
 TEST_CASE("inspect counts agree with OpenCASCADE's TopExp on every corpus file", "[occ][corpus]") {
+    CAPMESH_SKIP_WITHOUT_CORPUS();
     const fs::path dir = corpus();
-    if (!fs::is_directory(dir))
-        FAIL("the geometry corpus is missing: expected the folder " << dir.string()
-                                                                    << " (../shared/geometry beside the checkout)");
     int files = 0;
     for (const auto& entry : fs::directory_iterator(dir)) {
         const std::string ext = entry.path().extension().string();
