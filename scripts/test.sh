@@ -16,6 +16,6 @@ case "$preset" in default) log=build ;; *) log="build-$preset" ;; esac
 log="$log/Testing/Temporary/LastTest.log"
 if [ -f "$log" ] && grep -q "^SKIPPED: " "$log"; then
   echo "Skipped, and why:"
-  grep -h "^SKIPPED: " "$log" | sed 's/^SKIPPED: /  /' | sort | uniq -c
+  grep -h "^SKIPPED: " "$log" | sed "s/^SKIPPED: /  /" | sort -u
 fi
 exit "$rc"

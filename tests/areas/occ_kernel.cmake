@@ -1,5 +1,5 @@
 # ---- OpenCASCADE kernel, inspect and check-kernel --------------------------------
-set(GEOMETRY_CORPUS "${PROJECT_SOURCE_DIR}/../shared/geometry")
+get_filename_component(GEOMETRY_CORPUS "${PROJECT_SOURCE_DIR}/../shared/geometry" ABSOLUTE)
 if(CAPMESH_WITH_OCC)
   find_package(OpenCASCADE REQUIRED)
   add_executable(capmesh_occ_tests catch_main.cpp unit/occ/test_occ_reference_counts.cpp unit/occ/test_occ_kernel.cpp)
