@@ -13,7 +13,13 @@ target_include_directories(capmesh_nurbs_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(capmesh_nurbs_core PUBLIC capmesh_api)
 target_link_libraries(capmesh_nurbs_core PUBLIC nlohmann_json::nlohmann_json PRIVATE capmesh_warnings)
 
+# The C tables, a static library: the plugin links it, and so do the unit
+# tests that call the kernel without loading a plugin.
+add_library(capmesh_nurbs_abi STATIC src/nurbs_abi.cpp)
+target_link_libraries(capmesh_nurbs_abi PUBLIC capmesh_nurbs_core PRIVATE capmesh_warnings)
+set_target_properties(capmesh_nurbs_abi PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
 capmesh_add_plugin(capmesh_nurbs src/nurbs_plugin.cpp OUTPUT_DIRECTORY "${CAPMESH_PLUGIN_OUTPUT_DIR}")
 set_target_properties(capmesh_nurbs PROPERTIES OUTPUT_NAME nurbs)
-target_link_libraries(capmesh_nurbs PRIVATE capmesh_nurbs_core capmesh_warnings)
+target_link_libraries(capmesh_nurbs PRIVATE capmesh_nurbs_abi capmesh_warnings)
 install(TARGETS capmesh_nurbs LIBRARY DESTINATION "${CAPMESH_PLUGIN_INSTALL_DIR}")

@@ -7,6 +7,7 @@
 #include "geom/singularity_detection.h"
 
 #include "shared_corpus.h"
+#include "static_nurbs.h"
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -19,6 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The OpenCASCADE kernel is a plugin: the corpus case loads it.
 host::PluginRegistry& registry() {
     static host::HostServices services;
     static host::PluginRegistry r(services.table());
@@ -38,7 +40,7 @@ TEST_CASE("detected singularities agree with the NURBS kernel's on every primiti
     for (const auto& e : fs::directory_iterator(fs::path(CAPMESH_SOURCE_DIR) / "examples/models")) {
         if (e.path().extension() != ".json") continue;
         INFO(e.path().filename().string());
-        auto model = host::load_model(registry(), e.path().string(), "", "");
+        auto model = test::load_nurbs(e.path());
         const KernelView k(model->k(), model->model());
         REQUIRE(k.singularities() != nullptr);
         for (int f = 0; f < k.count(CAPMESH_FACE); ++f) {

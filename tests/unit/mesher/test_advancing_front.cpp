@@ -5,11 +5,10 @@
 #include "check.h"
 #include "edge_discretization.h"
 #include "face_boundary.h"
-#include "host_services.h"
 #include "initial_mesh.h"
 #include "mesh_checker.h"
-#include "model_loader.h"
-#include "plugin_registry.h"
+
+#include "static_nurbs.h"
 
 #include <catch2/catch.hpp>
 
@@ -20,11 +19,8 @@ using namespace capmesh::mesher;
 namespace fs = std::filesystem;
 
 TEST_CASE("the front's mesh is valid after every step, on every face of the examples", "[mesher][singular]") {
-    host::HostServices services;
-    host::PluginRegistry registry(services.table());
-    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
     for (const char* name : {"sphere", "cone", "octant", "triangle", "torus", "blade", "fighter"}) {
-        auto model = host::load_model(registry, (fs::path(CAPMESH_SOURCE_DIR) / "examples/models" / (std::string(name) + ".json")).string(), "", "");
+        auto model = test::load_example(name);
         const KernelView k(model->k(), model->model());
         SizeOptions options;
         options.h = k.diagonal() / 25;  // coarse: the check after each step is linear in the mesh

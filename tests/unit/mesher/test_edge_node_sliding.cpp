@@ -1,8 +1,7 @@
-#include "host_services.h"
-#include "model_loader.h"
-#include "plugin_registry.h"
 #include "geom/quality.h"
 #include "afront/afront.h"
+
+#include "static_nurbs.h"
 
 #include <catch2/catch.hpp>
 
@@ -38,12 +37,9 @@ Summary summarize(const SurfaceMesh& m) {
 }  // namespace
 
 TEST_CASE("edge nodes slide along their edges, in order, and the face nodes beside them follow", "[smoke][mesher]") {
-    host::HostServices services;
-    host::PluginRegistry registry(services.table());
-    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
     // The trimmed plate with a hole, a few triangles across at this size:
     // its boundary nodes set most of its shapes.
-    auto model = host::load_model(registry, (fs::path(CAPMESH_SOURCE_DIR) / "examples/models/plane.json").string(), "", "");
+    auto model = test::load_example("plane");
     const KernelView k(model->k(), model->model());
     MeshOptions fixed;
     fixed.sizes.h = 0.25;

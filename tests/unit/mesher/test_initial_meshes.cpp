@@ -10,6 +10,7 @@
 #include "plugin_registry.h"
 
 #include "shared_corpus.h"
+#include "static_nurbs.h"
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -44,10 +45,11 @@ double diagonal(const KernelView& k) {
 
 // Segments in the size band, boundary nodes on the surface and shared by
 // the faces, and a valid initial mesh of every face.
-void check_initial_meshes(host::PluginRegistry& registry, const std::vector<fs::path>& files) {
+template <class Load>
+void check_initial_meshes(const std::vector<fs::path>& files, Load load) {
     for (const fs::path& file : files) {
         const auto start = std::chrono::steady_clock::now();
-        auto model = host::load_model(registry, file.string(), "", "");
+        auto model = load(file);
         const KernelView k(model->k(), model->model());
         const double diag = diagonal(k);
         const SizeField sizes(SizeOptions{}, diag);
@@ -136,10 +138,7 @@ void check_initial_meshes(host::PluginRegistry& registry, const std::vector<fs::
 }  // namespace
 
 TEST_CASE("edges, boundaries and initial meshes of every NURBS example, at h = diagonal / 50", "[mesher]") {
-    host::HostServices services;
-    host::PluginRegistry registry(services.table());
-    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
-    check_initial_meshes(registry, models_in(fs::path(CAPMESH_SOURCE_DIR) / "examples/models", false));
+    check_initial_meshes(models_in(fs::path(CAPMESH_SOURCE_DIR) / "examples/models", false), test::load_nurbs);
 }
 
 TEST_CASE("edges, boundaries and initial meshes of every corpus file, at h = diagonal / 50", "[mesher][corpus]") {
@@ -147,7 +146,8 @@ TEST_CASE("edges, boundaries and initial meshes of every corpus file, at h = dia
     host::HostServices services;
     host::PluginRegistry registry(services.table());
     registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
-    check_initial_meshes(registry, models_in(capmesh::test::shared_geometry(), true));
+    check_initial_meshes(models_in(capmesh::test::shared_geometry(), true),
+                         [&](const fs::path& file) { return host::load_model(registry, file.string(), "", ""); });
 }
 
 #include "model_builder.h"
@@ -181,14 +181,10 @@ TEST_CASE("a periodic face without a seam edge is cut into one loop", "[smoke][m
     b.face(tube, 1, {{{bottom, 1, line(0, 0)}}, {{top, -1, line(1, 1)}}}, "band");
     const std::string text = write_model(b.finish()).dump();
 
-    host::HostServices services;
-    host::PluginRegistry registry(services.table());
-    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
-    const auto* nurbs = registry.find("nurbs", CAPMESH_PLUGIN_KERNEL);
-    REQUIRE(nurbs);
+    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
     capmesh_model* m = nullptr;
-    REQUIRE(nurbs->kernel->load_memory(text.data(), text.size(), "band", nullptr, &m) == CAPMESH_OK);
-    const KernelView k(*nurbs->kernel, m);
+    REQUIRE(kernel->load_memory(text.data(), text.size(), "band", nullptr, &m) == CAPMESH_OK);
+    const KernelView k(*kernel, m);
     REQUIRE(k.face(0).periodic_u);
     CHECK(k.count(CAPMESH_EDGE) == 2);  // no seam edge
 
@@ -217,5 +213,5 @@ TEST_CASE("a periodic face without a seam edge is cut into one loop", "[smoke][m
     INFO((problems.empty() ? "" : problems.front()));
     CHECK(problems.empty());
     CHECK(fm.uv.triangle_count() > 100);
-    nurbs->kernel->release_model(m);
+    kernel->release_model(m);
 }

@@ -2,14 +2,13 @@
 // of the thread count, on the analytic NURBS models.
 #include "edge_discretization.h"
 #include "face_boundary.h"
-#include "host_services.h"
 #include "initial_mesh.h"
 #include "mesh_checker.h"
-#include "model_loader.h"
 #include "optimize_3d.h"
 #include "predicates.h"
-#include "plugin_registry.h"
 #include "geom/quality.h"
+
+#include "static_nurbs.h"
 
 #include <catch2/catch.hpp>
 
@@ -27,13 +26,8 @@ namespace {
 fs::path model_path(const char* name) { return fs::path(CAPMESH_SOURCE_DIR) / "examples/models" / name; }
 
 struct Loaded {
-    host::HostServices services;
-    host::PluginRegistry registry{services.table()};
-    std::unique_ptr<host::LoadedModel> model;
-    explicit Loaded(const char* name) {
-        registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
-        model = host::load_model(registry, model_path(name).string(), "", "");
-    }
+    std::unique_ptr<test::NurbsModel> model;
+    explicit Loaded(const char* name) : model(test::load_nurbs(model_path(name))) {}
     KernelView view() const { return KernelView(model->k(), model->model()); }
 };
 

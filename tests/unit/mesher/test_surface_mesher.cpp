@@ -1,11 +1,10 @@
-#include "host_services.h"
-#include "model_loader.h"
-#include "plugin_registry.h"
 #include "geom/corner_angles.h"
 #include "model_builder.h"
 #include "model_io.h"
 #include "geom/quality.h"
 #include "afront/afront.h"
+
+#include "static_nurbs.h"
 
 #include <catch2/catch.hpp>
 
@@ -23,10 +22,7 @@ using namespace capmesh::geom;
 namespace fs = std::filesystem;
 
 TEST_CASE("the mesh does not depend on the number of threads", "[smoke][mesher][threads]") {
-    host::HostServices services;
-    host::PluginRegistry registry(services.table());
-    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
-    auto model = host::load_model(registry, (fs::path(CAPMESH_SOURCE_DIR) / "examples/models/fighter.json").string(), "", "");
+    auto model = test::load_example("fighter");
     const KernelView k(model->k(), model->model());
     MeshOptions one;
     one.sizes.h = 0.4;
@@ -42,10 +38,7 @@ TEST_CASE("the mesh does not depend on the number of threads", "[smoke][mesher][
 }
 
 TEST_CASE("the fighter's wing tips, shared by both skins, give a manifold mesh with their corners measured", "[mesher][singular]") {
-    host::HostServices services;
-    host::PluginRegistry registry(services.table());
-    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
-    auto model = host::load_model(registry, (fs::path(CAPMESH_SOURCE_DIR) / "examples/models/fighter.json").string(), "", "");
+    auto model = test::load_example("fighter");
     const KernelView k(model->k(), model->model());
     // Each wing tip is a corner across a collapsed side, between the leading
     // and the trailing edge, which both skins of the wing share. The tips
@@ -99,15 +92,11 @@ TEST_CASE("a sharp wedge is graded towards its apex, so only the apex triangle k
                    {slant, 1, line_pcurve(uv_b, uv_apex, 0, 1)}}},
                  "wedge");
     const std::string text = write_model(builder.finish()).dump();
-    host::HostServices services;
-    host::PluginRegistry registry(services.table());
-    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
-    const auto* nurbs = registry.find("nurbs", CAPMESH_PLUGIN_KERNEL);
-    REQUIRE(nurbs);
+    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
     capmesh_model* m = nullptr;
-    REQUIRE(nurbs->kernel->load_memory(text.data(), text.size(), "wedge", nullptr, &m) == CAPMESH_OK);
+    REQUIRE(kernel->load_memory(text.data(), text.size(), "wedge", nullptr, &m) == CAPMESH_OK);
     {
-        const KernelView k(*nurbs->kernel, m);
+        const KernelView k(*kernel, m);
         MeshOptions o;
         o.sizes.h = 1;
         o.slide_edge_nodes = false;  // the edges as discretized
@@ -148,7 +137,7 @@ TEST_CASE("a sharp wedge is graded towards its apex, so only the apex triangle k
         CHECK(small == at_apex);
         CHECK(small <= 2);
     }
-    nurbs->kernel->release_model(m);
+    kernel->release_model(m);
 }
 
 TEST_CASE("out of a cusp the first segment reaches where the face is wide enough, leaving one sliver", "[smoke][mesher]") {
@@ -170,15 +159,11 @@ TEST_CASE("out of a cusp the first segment reaches where the face is wide enough
                    {top, 1, Curve2(quadratic, {Vec2{{1, 1}}, Vec2{{0.5, 0}}, Vec2{{0, 0}}})}}},
                  "cusp");
     const std::string text = write_model(builder.finish()).dump();
-    host::HostServices services;
-    host::PluginRegistry registry(services.table());
-    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
-    const auto* nurbs = registry.find("nurbs", CAPMESH_PLUGIN_KERNEL);
-    REQUIRE(nurbs);
+    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
     capmesh_model* m = nullptr;
-    REQUIRE(nurbs->kernel->load_memory(text.data(), text.size(), "cusp", nullptr, &m) == CAPMESH_OK);
+    REQUIRE(kernel->load_memory(text.data(), text.size(), "cusp", nullptr, &m) == CAPMESH_OK);
     {
-        const KernelView k(*nurbs->kernel, m);
+        const KernelView k(*kernel, m);
         MeshOptions o;
         o.sizes.h = 1;
         const SurfaceMesh mesh = mesh_surface(k, o);
@@ -211,7 +196,7 @@ TEST_CASE("out of a cusp the first segment reaches where the face is wide enough
         CHECK(small == 1);
         CHECK(at_tip == 1);
     }
-    nurbs->kernel->release_model(m);
+    kernel->release_model(m);
 }
 
 TEST_CASE("out of a lens's blunt end the first segment stops before the curves close in", "[smoke][mesher]") {
@@ -236,15 +221,11 @@ TEST_CASE("out of a lens's blunt end the first segment stops before the curves c
                    {upper, 1, Curve2(cubic, {uv(10, 0), uv(3, 0.2), uv(0.05, 0.15), uv(0, 0)})}}},
                  "cap");
     const std::string text = write_model(builder.finish()).dump();
-    host::HostServices services;
-    host::PluginRegistry registry(services.table());
-    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
-    const auto* nurbs = registry.find("nurbs", CAPMESH_PLUGIN_KERNEL);
-    REQUIRE(nurbs);
+    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
     capmesh_model* m = nullptr;
-    REQUIRE(nurbs->kernel->load_memory(text.data(), text.size(), "cap", nullptr, &m) == CAPMESH_OK);
+    REQUIRE(kernel->load_memory(text.data(), text.size(), "cap", nullptr, &m) == CAPMESH_OK);
     {
-        const KernelView k(*nurbs->kernel, m);
+        const KernelView k(*kernel, m);
         MeshOptions o;
         o.sizes.h = 12;
         o.slide_edge_nodes = false;  // the edges as discretized
@@ -283,7 +264,7 @@ TEST_CASE("out of a lens's blunt end the first segment stops before the curves c
         }
         CHECK(at_blunt >= 1);
     }
-    nurbs->kernel->release_model(m);
+    kernel->release_model(m);
 }
 
 TEST_CASE("a lens between two curves sharing both ends is meshed at its width, not at the size", "[smoke][mesher]") {
@@ -304,15 +285,11 @@ TEST_CASE("a lens between two curves sharing both ends is meshed at its width, n
                    {arc, 1, Curve2(quadratic, {uv_trail, uv_crest, uv_lead})}}},
                  "section");
     const std::string text = write_model(builder.finish()).dump();
-    host::HostServices services;
-    host::PluginRegistry registry(services.table());
-    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
-    const auto* nurbs = registry.find("nurbs", CAPMESH_PLUGIN_KERNEL);
-    REQUIRE(nurbs);
+    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
     capmesh_model* m = nullptr;
-    REQUIRE(nurbs->kernel->load_memory(text.data(), text.size(), "lens", nullptr, &m) == CAPMESH_OK);
+    REQUIRE(kernel->load_memory(text.data(), text.size(), "lens", nullptr, &m) == CAPMESH_OK);
     {
-        const KernelView k(*nurbs->kernel, m);
+        const KernelView k(*kernel, m);
         MeshOptions o;
         o.sizes.h = 1;
         o.slide_edge_nodes = false;  // the edges as discretized
@@ -348,17 +325,14 @@ TEST_CASE("a lens between two curves sharing both ends is meshed at its width, n
         CHECK(count >= 6);
         CHECK(gamma > 0.8);
     }
-    nurbs->kernel->release_model(m);
+    kernel->release_model(m);
 }
 
 TEST_CASE("the cylinder at a fiftieth of its diagonal keeps every angle above 40 degrees, its corners too", "[smoke][mesher]") {
     // Next to each corner where the seam meets a rim, the ring of the
     // interior node gives a little of its gamma for the last degree: at
     // gamma's optimum that triangle opens 39.4 degrees (Gmsh's front 40.4).
-    host::HostServices services;
-    host::PluginRegistry registry(services.table());
-    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
-    auto model = host::load_model(registry, (fs::path(CAPMESH_SOURCE_DIR) / "examples/models/cylinder.json").string(), "", "");
+    auto model = test::load_example("cylinder");
     const KernelView k(model->k(), model->model());
     const auto info = k.info();
     const double diag = std::sqrt(std::pow(info.bbox[3] - info.bbox[0], 2) + std::pow(info.bbox[4] - info.bbox[1], 2) +
@@ -379,11 +353,8 @@ TEST_CASE("the cylinder at a fiftieth of its diagonal keeps every angle above 40
 }
 
 TEST_CASE("each face is built once; a folded front mesh is built again and says so", "[smoke][mesher]") {
-    host::HostServices services;
-    host::PluginRegistry registry(services.table());
-    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
     auto mesh = [&](const char* name, double h) {
-        auto model = host::load_model(registry, (fs::path(CAPMESH_SOURCE_DIR) / "examples/models" / name).string(), "", "");
+        auto model = test::load_example(name);
         const KernelView k(model->k(), model->model());
         MeshOptions o;
         o.sizes.h = h;
@@ -422,10 +393,7 @@ const char* refusing_last_error() { return "edge refused on purpose"; }
 }  // namespace
 
 TEST_CASE("a kernel failure on one edge fails only the faces it bounds, with the kernel's reason", "[smoke][mesher]") {
-    host::HostServices services;
-    host::PluginRegistry registry(services.table());
-    registry.load_directory(CAPMESH_BUNDLED_PLUGIN_DIR);
-    auto model = host::load_model(registry, (fs::path(CAPMESH_SOURCE_DIR) / "examples/models/fighter.json").string(), "", "");
+    auto model = test::load_example("fighter");
     capmesh_kernel failing = model->k();
     g_wrapped = &model->k();
     failing.eval_edge = eval_edge_failing_on_one;
