@@ -189,7 +189,10 @@ Job load_job_text(const std::string& text, const std::string& path, const Plugin
         const auto f = format.empty() ? format_from_extension(out) : format_from_name(format);
         if (!f)
             fail(path, at + "/path", "cannot tell the format from the extension (.msh, .vtu, .stl, .obj, .json, .svg, .png); give \"format\"");
-        r.outputs.push_back({out, *f});
+        const bool parametric = outputs[i].value("parametric", false);
+        if (parametric && *f != MeshFormat::msh41 && *f != MeshFormat::msh41_binary)
+            fail(path, at + "/parametric", std::string("only MSH 4.1 carries parametric coordinates, not ") + format_name(*f));
+        r.outputs.push_back({out, *f, parametric});
     }
     r.threads = j.value("threads", 1);
     if (j.contains("limits")) {

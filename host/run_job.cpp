@@ -270,7 +270,9 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServi
             pictures.push_back(render_picture(outcome.mesh, p, r.picture_focus ? &*r.picture_focus : nullptr));
         for (const auto& out : r.outputs)
             write_file_atomically(out.path, [&](const std::function<void(std::string_view)>& write) {
-                stream_mesh(output, out.format, write);
+                MeshOutput with = output;
+                with.parametric = out.parametric;
+                stream_mesh(with, out.format, write);
             });
         if (!r.report.empty()) write_file_atomically(r.report, outcome.report_text);
         for (size_t i = 0; i < r.pictures.size(); ++i) write_file_atomically(r.pictures[i], pictures[i]);

@@ -22,6 +22,7 @@ namespace capmesh::host {
 struct MeshOutputSpec {
     std::string path;
     MeshFormat format = MeshFormat::msh41;
+    bool parametric = false;  // MSH 4.1: nodes carry their parametric coordinates
 };
 
 struct MeshRun {

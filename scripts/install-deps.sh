@@ -8,6 +8,7 @@ packages=(
   libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev libocct-foundation-dev
   libtbb-dev libeigen3-dev libcgal-dev nlohmann-json3-dev libspdlog-dev libcli11-dev catch2 gmsh zlib1g-dev
   python3 python3-jsonschema
+  python3-meshio python3-gmsh  # the writers' tests read every file back with them
   clang libclang-rt-14-dev  # the "fuzz" preset: libFuzzer
 )
 

@@ -100,6 +100,8 @@ int main(int argc, char** argv) {
     mesh->add_option("-o,--output", mesh_options.output, "The mesh file to write (.msh, .vtu, .stl, .obj)")->required();
     mesh->add_option("--format", mesh_options.format,
                      "msh41, msh41-binary, msh22, vtu, stl, stl-ascii or obj (default: from the extension)");
+    mesh->add_flag("--msh-parametric", mesh_options.msh_parametric,
+                   "MSH 4.1: nodes on edges and faces also carry their parametric coordinates (t, or u v)");
     mesh->add_option("--size", mesh_options.size, "Target element size (default: bounding-box diagonal / 50)")
         ->check(finite_number(0));
     mesh->add_option("--min-size", mesh_options.min_size, "Smallest element size (default: the size / 100)")->check(finite_number(0));

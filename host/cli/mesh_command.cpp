@@ -40,7 +40,12 @@ int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& o, HostSe
     run.kernel_options = o.kernel_options;
     run.mesher = o.mesher;
     run.threads = o.threads;
-    run.outputs.push_back({o.output, *format});
+    if (o.msh_parametric && *format != MeshFormat::msh41 && *format != MeshFormat::msh41_binary) {
+        std::cerr << "capmesh: mesh: --msh-parametric: only MSH 4.1 carries parametric coordinates, not "
+                  << format_name(*format) << "\n";
+        return kExitBadInput;
+    }
+    run.outputs.push_back({o.output, *format, o.msh_parametric});
     run.report = o.report;
     run.pictures = o.pictures;
     if (!o.zoom.empty()) {

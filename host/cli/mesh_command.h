@@ -12,6 +12,7 @@ namespace capmesh::host {
 struct MeshCommandOptions {
     std::string model, output, kernel, kernel_options, mesher = "afront";
     std::string format;                  // empty: from the output's extension
+    bool msh_parametric = false;         // MSH 4.1 nodes with their parametric coordinates
     std::string report;                  // report.json path, or empty
     std::vector<std::string> pictures;   // --picture FILE.svg|png
     std::vector<double> zoom;            // --zoom X,Y,Z,R: the pictures show only that neighbourhood

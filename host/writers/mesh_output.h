@@ -17,6 +17,10 @@ struct MeshOutput {
     const MeshData& mesh;
     ModelCounts counts;
     std::vector<std::string> face_names;  // by face index; empty entries get "face_<index>"
+    // MSH 4.1: each node on an edge or face also carries its parametric
+    // coordinates (t, or u v), as Gmsh's Mesh.SaveParametric = 1. Off by
+    // default, as in Gmsh: readers such as meshio refuse parametric nodes.
+    bool parametric = false;
     std::string face_name(int face) const;
 };
 

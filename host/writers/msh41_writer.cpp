@@ -34,12 +34,16 @@ void emit_msh41(const MeshOutput& o, bool binary, std::string& text, const Recor
     }
     w.line("$EndMeshFormat");
 
-    // Physical groups: one per face that has triangles (always ASCII).
+    // Physical groups (always ASCII): one per face that has triangles, and
+    // one per edge that has segments, named "edge_<index>". Every element
+    // block then has a physical tag, which readers such as meshio require of
+    // all blocks or none.
     std::map<int, std::vector<size_t>> by_face, by_edge;
     for (size_t i = 0; i < m.triangles.size(); ++i) by_face[m.triangles[i].face + 1].push_back(i);
     for (size_t i = 0; i < m.segments.size(); ++i) by_edge[m.segments[i].edge + 1].push_back(i);
     w.line("$PhysicalNames");
-    w.line(std::to_string(by_face.size()));
+    w.line(std::to_string(by_edge.size() + by_face.size()));
+    for (const auto& [tag, list] : by_edge) w.line("1 " + std::to_string(tag) + " \"edge_" + std::to_string(tag - 1) + "\"");
     for (const auto& [tag, list] : by_face) {
         std::string name = o.face_name(tag - 1);
         std::replace(name.begin(), name.end(), '"', '\'');
@@ -79,7 +83,7 @@ void emit_msh41(const MeshOutput& o, bool binary, std::string& text, const Recor
             if (b[0] > b[3]) b = {0, 0, 0, 0, 0, 0};
             w.i32(e + 1);
             for (double x : b) w.f64(x);
-            const bool physical = d == 2 && by_face.count(e + 1);
+            const bool physical = (d == 2 ? by_face : by_edge).count(e + 1) > 0;
             w.size(physical ? 1 : 0);
             if (physical) w.i32(e + 1);
             w.size(0).end();  // bounding entities are not listed
@@ -93,13 +97,14 @@ void emit_msh41(const MeshOutput& o, bool binary, std::string& text, const Recor
     w.line("$Nodes");
     w.size(blocks.size()).size(m.nodes.size()).size(m.nodes.empty() ? 0 : 1).size(m.nodes.size()).end();
     for (const auto& [key, list] : blocks) {
-        w.i32(key.first).i32(key.second).i32(key.first > 0 ? 1 : 0).size(list.size()).end();
+        const bool parametric = o.parametric && key.first > 0;
+        w.i32(key.first).i32(key.second).i32(parametric ? 1 : 0).size(list.size()).end();
         for (size_t i : list) w.size(i + 1).end();
         for (size_t i : list) {
             const auto& n = m.nodes[i];
             w.f64(n.p[0]).f64(n.p[1]).f64(n.p[2]);
-            if (key.first >= 1) w.f64(n.param[0]);
-            if (key.first == 2) w.f64(n.param[1]);
+            if (parametric) w.f64(n.param[0]);
+            if (parametric && key.first == 2) w.f64(n.param[1]);
             w.end();
         }
     }

@@ -1,6 +1,7 @@
 // Gmsh MSH 4.1, ASCII or binary: physical names (one physical group per
 // face), entities (points, curves, surfaces with their physical tag), nodes
-// grouped by the entity they are classified on, with parametric coordinates,
+// grouped by the entity they are classified on (with parametric coordinates
+// when MeshOutput::parametric),
 // segments on curves and triangles on surfaces. Tags are 1-based (entity
 // index + 1).
 #pragma once

@@ -13,6 +13,18 @@ if(CAPMESH_WITH_OCC)
             -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/mesh_read_back.cmake")
   set_tests_properties(mesh_read_back_msh41_binary_corpus PROPERTIES LABELS "cli;writers" SKIP_REGULAR_EXPRESSION "SKIPPED: needs ")
 endif()
+# ... and by the readers users have: meshio for every format, Gmsh's Python
+# API for the MSH files, parametric coordinates or not.
+foreach(case "fighter;${_models}/fighter.json" "torus;${_models}/torus.json")
+  list(GET case 0 _name)
+  list(GET case 1 _model)
+  add_test(NAME mesh_read_back_meshio_gmsh_api_${_name}
+    COMMAND "${DEBIAN_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cmake/read_back_with_meshio.py" $<TARGET_FILE:capmesh>
+            "${_model}" "${CMAKE_BINARY_DIR}/tests/meshio_${_name}")
+  set_tests_properties(mesh_read_back_meshio_gmsh_api_${_name} PROPERTIES LABELS "cli;writers")
+endforeach()
+add_cli_test(mesh_msh_parametric_only_msh41 ARGS mesh "${_models}/plane.json" -o "${CMAKE_BINARY_DIR}/tests/never.vtu"
+  --msh-parametric RC 2 STDERR "--msh-parametric: only MSH 4.1 carries parametric coordinates, not vtu")
 # Every numeric option refuses what means nothing, naming the option and the
 # value, before any work (exit 2).
 set(_never "${CMAKE_BINARY_DIR}/tests/never.msh")
