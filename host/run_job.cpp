@@ -51,28 +51,28 @@ std::optional<std::string> over_triangle_limit(const capmesh::KernelView& view, 
 
 namespace {
 
-RunOutcome failed(int code) {
+// A run that ends before anything is written: its lines, the last saying why.
+RunOutcome failed(int code, std::string lines) {
     RunOutcome o;
     o.exit_code = code;
+    o.stderr_text = std::move(lines);
     return o;
 }
 
-// Everything that calls plugin code: load, estimate, mesh, measure, report.
+}  // namespace
+
 RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServices& services) {
     const capmesh_host* host = services.table();
     const std::string where = "capmesh: " + r.source + ": ";
+    std::string warnings;  // lines that do not stop the run, said first
     const LoadedPlugin* mesher = registry.find(r.mesher, CAPMESH_PLUGIN_MESHER);
-    if (!mesher) {
-        std::cerr << where << "no mesher plugin '" << r.mesher << "' is loaded (see capmesh plugins)\n";
-        return failed(kExitPluginError);
-    }
+    if (!mesher) return failed(kExitPluginError, where + "no mesher plugin '" + r.mesher + "' is loaded (see capmesh plugins)\n");
     // The parameters must satisfy the plugin's own schema.
     const auto schema = nlohmann::json::parse(mesher->mesher->parameter_schema(), nullptr, false);
     if (!schema.is_discarded())
-        if (auto e = check_against_schema(r.parameters, schema)) {
-            std::cerr << where << "mesher parameter " << (e->pointer.empty() ? "/" : e->pointer) << ": " << e->message << "\n";
-            return failed(kExitBadInput);
-        }
+        if (auto e = check_against_schema(r.parameters, schema))
+            return failed(kExitBadInput,
+                          where + "mesher parameter " + (e->pointer.empty() ? "/" : e->pointer) + ": " + e->message + "\n");
     // The sizes block goes to every mesher; the keys it does not honour are
     // said once, here, and listed in the report.
     std::vector<std::string> ignored;
@@ -87,7 +87,7 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
         if (!ignored.empty()) {
             std::string list;
             for (const auto& k : ignored) list += (list.empty() ? "" : ", ") + k;
-            std::cerr << where << "the mesher '" << mesher->descriptor->name << "' ignores " << list << "\n";
+            warnings += where + "the mesher '" + mesher->descriptor->name + "' ignores " + list + "\n";
         }
     }
     std::unique_ptr<LoadedModel> model;
@@ -100,16 +100,12 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
         model = load_model(registry, r.model, r.kernel, r.kernel_options);
         spdlog::debug("{}: loaded in {:.3f} s", r.model, since(load_start));
     } catch (const LoadError& e) {
-        std::cerr << "capmesh: " << e.what() << "\n";
-        return failed(e.exit_code);
+        return failed(e.exit_code, warnings + "capmesh: " + e.what() + "\n");
     }
     const capmesh::KernelView view(model->k(), model->model());
     const double h = global_size(view, r);
     // The triangle limit, before any work.
-    if (const auto problem = over_triangle_limit(view, r)) {
-        std::cerr << where << *problem << "\n";
-        return failed(kExitBadInput);
-    }
+    if (const auto problem = over_triangle_limit(view, r)) return failed(kExitBadInput, warnings + where + *problem + "\n");
     // The time limit: a watchdog asks the mesher to stop.
     std::atomic<bool> timed_out{false}, finished{false};
     std::mutex watch_mutex;
@@ -150,18 +146,16 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stop_watchdog();
     if (status == CAPMESH_CANCELLED && timed_out) {
-        std::cerr << where << "the time limit of " << r.time_limit_s << " s was reached; nothing written\n";
-        return failed(kExitMeshingFailed);
+        char limit[64];
+        std::snprintf(limit, sizeof limit, "%g", r.time_limit_s);
+        return failed(kExitMeshingFailed, warnings + where + "the time limit of " + limit + " s was reached; nothing written\n");
     }
-    if (status == CAPMESH_CANCELLED) {
-        std::cerr << where << "interrupted; nothing written\n";
-        return failed(kExitInterrupted);
-    }
-    if (!CAPMESH_SUCCEEDED(status)) {
-        std::cerr << where << r.model << ": " << message
-                  << (receiver.refusal().empty() ? "" : " (the host refused its output: " + receiver.refusal() + ")") << "\n";
-        return failed(status == CAPMESH_BAD_INPUT ? kExitBadInput : kExitMeshingFailed);
-    }
+    if (status == CAPMESH_CANCELLED) return failed(kExitInterrupted, warnings + where + "interrupted; nothing written\n");
+    if (!CAPMESH_SUCCEEDED(status))
+        return failed(status == CAPMESH_BAD_INPUT ? kExitBadInput : kExitMeshingFailed,
+                      warnings + where + r.model + ": " + message +
+                          (receiver.refusal().empty() ? "" : " (the host refused its output: " + receiver.refusal() + ")") + "\n");
+    out.stderr_text = warnings;
     out.counts = {view.count(CAPMESH_VERTEX), view.count(CAPMESH_EDGE), view.count(CAPMESH_FACE)};
     for (int f = 0; f < out.counts.faces; ++f) out.face_names.push_back(view.name(CAPMESH_FACE, f));
     spdlog::debug("{}: meshed in {:.3f} s", r.model, seconds);
@@ -219,18 +213,15 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
     if (degraded) {
         if (status == CAPMESH_DEGRADED && q.judged.defects.empty())
             out.stderr_text += where + r.model + ": the mesher says the mesh is degraded: " + message + "\n";
-        if (r.strict) {
-            std::cerr << out.stderr_text << where << r.model << ": the mesh is degraded and the run is strict; nothing written (exit 4)\n";
-            return failed(kExitMeshingFailed);
-        }
+        if (r.strict)
+            return failed(kExitMeshingFailed,
+                          out.stderr_text + where + r.model + ": the mesh is degraded and the run is strict; nothing written (exit 4)\n");
         out.exit_code = kExitDegraded;
         out.stderr_text += where + r.model + ": the mesh is written, degraded" +
                            (missing.empty() ? "" : " without face(s) " + missing) + " (exit 1)\n";
     }
     return out;
 }
-
-}  // namespace
 
 int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServices& services) {
     namespace fs = std::filesystem;
@@ -260,7 +251,10 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServi
         r.isolate ? run_isolated([&] { return compute_mesh_run(registry, r, services); }, where,
                                  r.time_limit_s > 0 ? r.time_limit_s + kGraceSeconds : 0)
                   : compute_mesh_run(registry, r, services);
-    if (outcome.exit_code != kExitOk && outcome.exit_code != kExitDegraded) return outcome.exit_code;
+    if (outcome.exit_code != kExitOk && outcome.exit_code != kExitDegraded) {
+        std::cerr << outcome.stderr_text;
+        return outcome.exit_code;
+    }
     MeshOutput output{outcome.mesh, outcome.counts, outcome.face_names};
     const auto write_start = std::chrono::steady_clock::now();
     try {

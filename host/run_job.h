@@ -10,6 +10,7 @@
 #include "writers/mesh_formats.h"
 
 #include "picture.h"
+#include "run_outcome.h"
 
 #include <nlohmann/json.hpp>
 
@@ -53,6 +54,13 @@ double global_size(const capmesh::KernelView& view, const MeshRun& run);
 double minimum_size(const capmesh::KernelView& view, const MeshRun& run);
 // Why the run would make more triangles than its limit, or nothing.
 std::optional<std::string> over_triangle_limit(const capmesh::KernelView& view, const MeshRun& run);
+
+// Everything of a run that calls plugin code (load, mesh, measure, report),
+// nothing written or printed: the mesh, the report, the summary, and on
+// stderr_text the lines to say, the last one saying why when the run failed
+// (exit_code other than kExitOk and kExitDegraded). The library's and the
+// Python module's entry point; `outputs` only name the summary's lines.
+RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& run, HostServices& services);
 
 // Returns the process exit code (host/exit_codes.h) and prints one line per
 // problem on stderr.
