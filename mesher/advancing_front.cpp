@@ -11,7 +11,7 @@ using front_detail::Front;
 using front_detail::FrontEdge;
 
 FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& sizes, const Gradation& gradation,
-                         FrontOrder order, const LayerOptions& layers, bool check_every_step) {
+                         FrontOrder order, const LayerOptions& layers, bool check_every_step, const FrontWatch& watch) {
     Front f(k, fm, sizes, gradation);
     f.order = order;
     std::vector<std::pair<int, int>> boundary_edges;  // directed, interior on the left, collapsed ones too
@@ -50,6 +50,10 @@ FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& siz
         if (!f.edges.count({fe.a, fe.b})) continue;  // already closed
         f.step(fe);
         check_now(iteration + 1);
+        if (iteration % FrontWatch::kWatchSteps == 0) {
+            if (watch.cancelled && watch.cancelled()) throw FrontCancelled();
+            if (watch.triangles) watch.triangles(f.stats.triangles);
+        }
     }
     for (int t = 0; t < fm.uv.triangle_slots(); ++t)
         if (fm.uv.alive(t) && !f.is_frozen(t)) ++f.stats.leftovers;

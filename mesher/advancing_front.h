@@ -14,9 +14,23 @@
 #include "initial_mesh.h"
 
 #include <array>
+#include <functional>
+#include <stdexcept>
 #include <vector>
 
 namespace capmesh::mesher {
+
+// What the front tells its caller while it runs, and how it is stopped.
+struct FrontWatch {
+    std::function<bool()> cancelled;       // polled every kWatchSteps steps; true stops the face (FrontCancelled)
+    std::function<void(int)> triangles;    // the triangles built so far, every kWatchSteps steps
+    static constexpr long kWatchSteps = 512;
+};
+
+class FrontCancelled : public std::runtime_error {
+public:
+    FrontCancelled() : std::runtime_error("cancelled") {}
+};
 
 struct FrontStats {
     int triangles = 0;     // built by the front
@@ -37,6 +51,6 @@ struct FrontStats {
 // tested; quadratic, so for tests only.
 FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& sizes, const Gradation& gradation,
                          FrontOrder order = FrontOrder::layers, const LayerOptions& layers = {},
-                         bool check_every_step = false);
+                         bool check_every_step = false, const FrontWatch& watch = {});
 
 }  // namespace capmesh::mesher

@@ -80,7 +80,7 @@ struct FaceOutput {
 
 FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>& edges, const NodeTable& shared,
                      const SizeField& sizes, const Gradation& gradation, int passes, bool front, FrontOrder order,
-                     const LayerOptions& layers) {
+                     const LayerOptions& layers, const FrontWatch& watch) {
     FaceOutput out;
     out.result.face = face;
     const auto start = std::chrono::steady_clock::now();
@@ -111,7 +111,7 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
         };
         auto build = [&](bool use_front, FrontOrder how) {
             Built b{initial_face_mesh(k, face, boundary, local, sizes, gradation, !use_front), {}};
-            if (use_front) singular = advance_front(k, b.m, sizes, gradation, how, layers).singular;
+            if (use_front) singular = advance_front(k, b.m, sizes, gradation, how, layers, false, watch).singular;
             b.optimized = optimize_face_mesh(k, b.m, passes);
             return b;
         };
@@ -229,8 +229,8 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     // face's size is guessed from its boundary: the square of its edges'
     // node count. The results go back in face order below.
     std::vector<size_t> by_size(faces.size());
+    std::vector<double> guess(faces.size(), 0);
     {
-        std::vector<double> guess(faces.size(), 0);
         for (size_t i = 0; i < faces.size(); ++i) {
             double boundary = 0;
             for (int e : k.adjacent(CAPMESH_FACE, faces[i], CAPMESH_EDGE))
@@ -240,18 +240,41 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
         for (size_t i = 0; i < by_size.size(); ++i) by_size[i] = i;
         std::stable_sort(by_size.begin(), by_size.end(), [&](size_t a, size_t b) { return guess[a] > guess[b]; });
     }
-    std::atomic<size_t> next{0}, done{0};
+    // Progress: each face weighs its guessed size; a face being built counts
+    // for the share of its triangles the front has built, against a disk's
+    // count for its boundary (about n^2 / (sqrt(3) pi) for n boundary nodes),
+    // held under 99 % until the face is done.
+    std::atomic<size_t> next{0};
     std::mutex progress_mutex;
+    double total_weight = 0, done_weight = 0;
+    for (double g : guess) total_weight += std::max(g, 1.0);
+    std::vector<double> running(faces.size(), 0);
+    auto report = [&] {  // under progress_mutex
+        double now = done_weight;
+        for (double r : running) now += r;
+        cb.progress(0.05 + 0.95 * std::min(1.0, now / total_weight), "meshing faces");
+    };
     auto worker = [&] {
         for (size_t n = next++; n < faces.size(); n = next++) {
             const size_t i = by_size[n];
             if (cb.cancelled && cb.cancelled()) return;
+            const double weight = std::max(guess[i], 1.0);
+            FrontWatch watch;
+            watch.cancelled = cb.cancelled;
+            if (cb.progress)
+                watch.triangles = [&, i, weight](int built) {
+                    const double expected = std::max(1.0, guess[i] / (std::sqrt(3.0) * M_PI));
+                    std::lock_guard<std::mutex> lock(progress_mutex);
+                    running[i] = weight * std::min(0.99, built / expected);
+                    report();
+                };
             results[i] = mesh_face(k, faces[i], edges, out.nodes, sizes, gradation, o.optimize_passes, o.advancing_front,
-                                   o.front_order, o.layers);
-            const size_t finished = ++done;
+                                   o.front_order, o.layers, watch);
             if (cb.progress) {
                 std::lock_guard<std::mutex> lock(progress_mutex);
-                cb.progress(0.05 + 0.95 * static_cast<double>(finished) / static_cast<double>(faces.size()), "meshing faces");
+                running[i] = 0;
+                done_weight += weight;
+                report();
             }
         }
     };
@@ -263,6 +286,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     } else {
         worker();
     }
+    if (cb.cancelled && cb.cancelled()) return out;  // the caller says so; what is half-built is dropped
     // Merge in face order, so the numbering does not depend on the threads.
     out.node_uv.assign(out.nodes.p.size() * 2, 0.0);
     for (size_t n = 0; n < out.nodes.p.size(); ++n) out.node_uv[2 * n] = out.nodes.param[n];
