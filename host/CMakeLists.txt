@@ -34,7 +34,9 @@ add_library(capmesh_host STATIC
   writers/vtu_writer.cpp
   writers/stl_obj_writers.cpp
   writers/mesh_formats.cpp
-  kernel_conformance.cpp)
+  kernel_conformance.cpp
+  model_inspection.cpp
+  plugin_listing.cpp)
 target_include_directories(capmesh_host PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
 target_compile_definitions(capmesh_host PRIVATE
@@ -58,3 +60,4 @@ add_executable(capmesh
   cli/picture_uv_command.cpp)
 target_link_libraries(capmesh PRIVATE capmesh_host CLI11::CLI11 capmesh_warnings)
 install(TARGETS capmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+add_subdirectory(python)

@@ -23,6 +23,8 @@ public:
     void set_progress(ProgressFn fn) { progress_ = std::move(fn); }
     void request_cancel() { cancelled_.store(true, std::memory_order_relaxed); }
     bool cancelled() const { return cancelled_.load(std::memory_order_relaxed); }
+    // For a caller that runs again after a cancelled run (the Python module).
+    void reset_cancel() { cancelled_.store(false, std::memory_order_relaxed); }
 
 private:
     static void log_slot(const capmesh_host* host, capmesh_log_level level, const char* message);

@@ -62,6 +62,21 @@ RunOutcome failed(int code, std::string lines) {
 }  // namespace
 
 RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServices& services) {
+    const auto load_start = std::chrono::steady_clock::now();
+    std::unique_ptr<LoadedModel> model;
+    try {
+        model = load_model(registry, r.model, r.kernel, r.kernel_options);
+    } catch (const LoadError& e) {
+        return failed(e.exit_code, std::string("capmesh: ") + e.what() + "\n");
+    }
+    spdlog::debug("{}: loaded in {:.3f} s", r.model,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count());
+    return compute_mesh_run(registry, *model, r, services);
+}
+
+RunOutcome compute_mesh_run(const PluginRegistry& registry, const LoadedModel& loaded, const MeshRun& r,
+                            HostServices& services) {
+    const LoadedModel* model = &loaded;
     const capmesh_host* host = services.table();
     const std::string where = "capmesh: " + r.source + ": ";
     std::string warnings;  // lines that do not stop the run, said first
@@ -90,18 +105,9 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& r, Ho
             warnings += where + "the mesher '" + mesher->descriptor->name + "' ignores " + list + "\n";
         }
     }
-    std::unique_ptr<LoadedModel> model;
-    // Where a run's time goes, phase by phase, at -vv.
-    const auto load_start = std::chrono::steady_clock::now();
     auto since = [](std::chrono::steady_clock::time_point t) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     };
-    try {
-        model = load_model(registry, r.model, r.kernel, r.kernel_options);
-        spdlog::debug("{}: loaded in {:.3f} s", r.model, since(load_start));
-    } catch (const LoadError& e) {
-        return failed(e.exit_code, warnings + "capmesh: " + e.what() + "\n");
-    }
     const capmesh::KernelView view(model->k(), model->model());
     const double h = global_size(view, r);
     // The triangle limit, before any work.

@@ -6,6 +6,7 @@
 
 #include "host_services.h"
 #include "geom/kernel_view.h"
+#include "model_loader.h"
 #include "plugin_registry.h"
 #include "writers/mesh_formats.h"
 
@@ -61,6 +62,10 @@ std::optional<std::string> over_triangle_limit(const capmesh::KernelView& view, 
 // (exit_code other than kExitOk and kExitDegraded). The library's and the
 // Python module's entry point; `outputs` only name the summary's lines.
 RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& run, HostServices& services);
+// The same on a model already loaded (run.model, run.kernel and
+// run.kernel_options then only name it in messages and the report).
+RunOutcome compute_mesh_run(const PluginRegistry& registry, const LoadedModel& model, const MeshRun& run,
+                            HostServices& services);
 
 // Returns the process exit code (host/exit_codes.h) and prints one line per
 // problem on stderr.

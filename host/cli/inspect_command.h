@@ -3,7 +3,7 @@
 // free edges, the bounding box, and the singularities the kernel reports.
 #pragma once
 
-#include "model_loader.h"
+#include "model_inspection.h"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -11,7 +11,6 @@
 
 namespace capmesh::host {
 
-nlohmann::json inspect_model(const LoadedModel& model, const std::string& path);
 void print_inspection(const nlohmann::json& report, std::ostream& out);
 
 }  // namespace capmesh::host

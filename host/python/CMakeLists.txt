@@ -1,0 +1,38 @@
+# The Python module `capmesh` (pybind11 over the host library), built when
+# Debian's pybind11-dev and python3-dev are there: build/python/capmesh/ is
+# the package (PYTHONPATH=build/python), `cmake --install` puts it in
+# Python's dist-packages.
+if(CAPMESH_SANITIZE)
+  # An instrumented extension cannot load into Debian's uninstrumented Python.
+  message(STATUS "capmesh: sanitizer build: the Python module is not built")
+  return()
+endif()
+find_program(CAPMESH_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT CAPMESH_PYTHON3)
+  message(STATUS "capmesh: no /usr/bin/python3: the Python module is not built")
+  return()
+endif()
+set(PYTHON_EXECUTABLE "${CAPMESH_PYTHON3}" CACHE FILEPATH "The Python the module is built for")
+find_package(pybind11 2.6 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(STATUS "capmesh: pybind11 not found (Debian: pybind11-dev): the Python module is not built")
+  return()
+endif()
+
+set(CAPMESH_PYTHON_PACKAGE_DIR "${CMAKE_BINARY_DIR}/python/capmesh")
+pybind11_add_module(capmesh_python module.cpp)
+set_target_properties(capmesh_python PROPERTIES OUTPUT_NAME _capmesh LIBRARY_OUTPUT_DIRECTORY "${CAPMESH_PYTHON_PACKAGE_DIR}")
+target_link_libraries(capmesh_python PRIVATE capmesh_host capmesh_warnings)
+# The plugins it loads by default: the build tree's, then an install's.
+include(GNUInstallDirs)
+target_compile_definitions(capmesh_python PRIVATE
+  CAPMESH_PYTHON_PLUGIN_DIRS="${CAPMESH_PLUGIN_OUTPUT_DIR}","${CMAKE_INSTALL_FULL_LIBDIR}/capmesh/plugins")
+configure_file(capmesh/__init__.py "${CAPMESH_PYTHON_PACKAGE_DIR}/__init__.py" COPYONLY)
+
+execute_process(COMMAND "${CAPMESH_PYTHON3}" -c "import sysconfig; print(sysconfig.get_path('purelib', 'deb_system'))"
+                OUTPUT_VARIABLE _site OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT _site)
+  set(_site "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+endif()
+install(TARGETS capmesh_python LIBRARY DESTINATION "${_site}/capmesh")
+install(FILES capmesh/__init__.py DESTINATION "${_site}/capmesh")
