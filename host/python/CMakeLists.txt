@@ -27,7 +27,13 @@ target_link_libraries(capmesh_python PRIVATE capmesh_host capmesh_warnings)
 include(GNUInstallDirs)
 target_compile_definitions(capmesh_python PRIVATE
   CAPMESH_PYTHON_PLUGIN_DIRS="${CAPMESH_PLUGIN_OUTPUT_DIR}","${CMAKE_INSTALL_FULL_LIBDIR}/capmesh/plugins")
-configure_file(capmesh/__init__.py "${CAPMESH_PYTHON_PACKAGE_DIR}/__init__.py" COPYONLY)
+foreach(file __init__.py batch.py)
+  configure_file(capmesh/${file} "${CAPMESH_PYTHON_PACKAGE_DIR}/${file}" COPYONLY)
+endforeach()
+# Where capmesh.batch finds the command: the build tree's, or the install's.
+file(GENERATE OUTPUT "${CAPMESH_PYTHON_PACKAGE_DIR}/_paths.py" CONTENT "CAPMESH_CLI = \"$<TARGET_FILE:capmesh>\"\n")
+file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py"
+     CONTENT "CAPMESH_CLI = \"${CMAKE_INSTALL_FULL_BINDIR}/capmesh\"\n")
 
 execute_process(COMMAND "${CAPMESH_PYTHON3}" -c "import sysconfig; print(sysconfig.get_path('purelib', 'deb_system'))"
                 OUTPUT_VARIABLE _site OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
@@ -35,4 +41,5 @@ if(NOT _site)
   set(_site "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
 endif()
 install(TARGETS capmesh_python LIBRARY DESTINATION "${_site}/capmesh")
-install(FILES capmesh/__init__.py DESTINATION "${_site}/capmesh")
+install(FILES capmesh/__init__.py capmesh/batch.py "${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py"
+        DESTINATION "${_site}/capmesh")
