@@ -9,7 +9,7 @@ packages=(
   libtbb-dev libeigen3-dev libcgal-dev nlohmann-json3-dev libspdlog-dev libcli11-dev catch2 gmsh zlib1g-dev
   python3 python3-jsonschema
   python3-meshio python3-gmsh  # the writers' tests read every file back with them
-  python3-dev pybind11-dev python3-numpy python3-pytest  # the Python module and its tests
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-distributed  # the Python module and its tests
   clang libclang-rt-14-dev  # the "fuzz" preset: libFuzzer
 )
 
