@@ -51,6 +51,37 @@ bool curve_direction(const KernelView& k, int coedge, bool at_start, P3& directi
     return false;
 }
 
+// At a cusp the tangents are opposite and the sign of the turn between
+// them is noise: the turn is read from the two pcurves instead, a little way
+// from the corner in uv, where the face is on the loop's left. +1: a left
+// turn (the corner is a spike of the face, near 0 degrees), -1: a right
+// turn (a slit into it, near 360), 0: no answer.
+int uv_turn_side(const KernelView& k, int coedge_in, int coedge_out) {
+    const capmesh_kernel& K = k.kernel();
+    auto uv_at = [&](int coedge, bool at_start, double fraction, double out[2]) {
+        const auto ci = k.coedge(coedge);
+        const auto ei = k.edge(ci.edge);
+        const bool low = (ci.sense > 0) == at_start;
+        const double span = ei.t_range[1] - ei.t_range[0];
+        const double t = low ? ei.t_range[0] + fraction * span : ei.t_range[1] - fraction * span;
+        capmesh_pcurve_eval pc{};
+        if (!CAPMESH_SUCCEEDED(K.eval_pcurve(k.model(), coedge, t, 0, &pc))) return false;
+        out[0] = pc.uv[0];
+        out[1] = pc.uv[1];
+        return true;
+    };
+    double corner[2], before[2], after[2];
+    if (!uv_at(coedge_out, true, 0, corner)) return 0;
+    for (double fraction : {1e-3, 1e-2, 1e-1}) {
+        if (!uv_at(coedge_in, false, fraction, before) || !uv_at(coedge_out, true, fraction, after)) return 0;
+        const double ax = corner[0] - before[0], ay = corner[1] - before[1];
+        const double bx = after[0] - corner[0], by = after[1] - corner[1];
+        const double turn = ax * by - ay * bx, scale = std::hypot(ax, ay) * std::hypot(bx, by);
+        if (scale > 0 && std::abs(turn) > 1e-9 * scale) return turn > 0 ? 1 : -1;
+    }
+    return 0;
+}
+
 }  // namespace
 
 std::vector<FaceCorner> face_corners(const KernelView& k) {
@@ -84,7 +115,10 @@ std::vector<FaceCorner> face_corners(const KernelView& k) {
                 if (!c.across_collapsed_side && end_direction(k, in, false, d_in, n_in) &&
                     end_direction(k, next, true, d_out, n_out)) {
                     const P3 nrm = n_out;
-                    const double turn = std::atan2(dot(nrm, cross(d_in, d_out)) / norm(nrm), dot(d_in, d_out));
+                    double turn = std::atan2(dot(nrm, cross(d_in, d_out)) / norm(nrm), dot(d_in, d_out));
+                    constexpr double kCuspWithin = 1.0 * 3.14159265358979323846 / 180;  // of a full reversal
+                    if (pi - std::abs(turn) < kCuspWithin)
+                        if (const int side = uv_turn_side(k, in, next)) turn = side * std::abs(turn);
                     c.angle_deg = (pi - turn) * 180 / pi;
                 } else if (curve_direction(k, in, false, d_in) && curve_direction(k, next, true, d_out)) {
                     // No tangent plane at the corner: the angle between the

@@ -14,6 +14,7 @@ add_executable(capmesh_tests
   unit/nurbs/test_nurbs_plugin.cpp
   unit/mesher/test_predicates.cpp
   unit/geom/test_quality.cpp
+  unit/geom/test_corner_angles.cpp
   unit/mesher/test_tri_mesh.cpp
   unit/mesher/test_initial_meshes.cpp
   unit/mesher/test_advancing_front.cpp
