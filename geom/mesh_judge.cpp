@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -388,10 +389,13 @@ Judgement judge_mesh(const MeshSoup& m, const KernelView& k, const JudgeOptions&
     }
     SegmentGrid vertex_grid(h);
     const int vertex_count = k.count(CAPMESH_VERTEX);
+    std::vector<std::optional<P3>> vertex_at(static_cast<size_t>(vertex_count));
     for (int v = 0; v < vertex_count; ++v) {
         double p[3];
-        if (CAPMESH_SUCCEEDED(k.kernel().eval_vertex(k.model(), v, p)))
+        if (CAPMESH_SUCCEEDED(k.kernel().eval_vertex(k.model(), v, p))) {
             vertex_grid.add({p[0], p[1], p[2]}, {p[0], p[1], p[2]}, static_cast<uint32_t>(v));
+            vertex_at[static_cast<size_t>(v)] = P3{p[0], p[1], p[2]};
+        }
     }
     auto corner_at = [&](const P3& p, int face) {
         double sharpest = 360;
@@ -410,11 +414,18 @@ Judgement judge_mesh(const MeshSoup& m, const KernelView& k, const JudgeOptions&
         };
         const auto first = edges.nearest(p, limit, on_face);
         if (first.edge < 0) return false;
+        // Near a corner both of its edges are close: a second edge sharing
+        // a vertex with the first counts only a minimum size or more away
+        // from that vertex, where the face between them is really that
+        // narrow (a needle face, a thin wedge), not merely near its corner.
         const auto& shared = edges.vertices(first.edge);
         const auto second = edges.nearest(p, limit - first.distance, [&](int e) {
             if (!on_face(e) || e == first.edge) return false;
             for (int v : edges.vertices(e))
-                if (std::find(shared.begin(), shared.end(), v) != shared.end()) return false;
+                if (std::find(shared.begin(), shared.end(), v) != shared.end()) {
+                    const auto& at = vertex_at[static_cast<size_t>(v)];
+                    if (!at || norm(sub(p, *at)) < o.min_size) return false;
+                }
             return true;
         });
         return second.edge >= 0;

@@ -15,6 +15,7 @@ add_executable(capmesh_tests
   unit/mesher/test_predicates.cpp
   unit/geom/test_quality.cpp
   unit/geom/test_corner_angles.cpp
+  unit/geom/test_mesh_judge_width.cpp
   unit/mesher/test_tri_mesh.cpp
   unit/mesher/test_initial_meshes.cpp
   unit/mesher/test_advancing_front.cpp
