@@ -438,6 +438,9 @@ int collapse_needles(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
 
 }  // namespace
 
+// A smoothing move under this share of its ring's reach counts as none.
+constexpr double kStillMove = 1e-4;
+
 OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
     OptimizeStats stats;
     TriMesh& t = m.uv;
@@ -452,6 +455,15 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
                 return true;
         return false;
     };
+    // Each pass revisits only what the one before changed: an edge whose
+    // four corners stayed put keeps its swap decision, and a vertex whose
+    // ring stayed put would go back to the same centroid. The first pass
+    // sees everything; a pass that changes nothing ends the loop.
+    std::vector<char> dirty(static_cast<size_t>(t.vertex_count()), 1), next(dirty.size(), 0);
+    auto touch = [&](int v) {
+        if (v >= 0 && static_cast<size_t>(v) < next.size()) next[static_cast<size_t>(v)] = 1;
+    };
+    auto is_dirty = [&](int v) { return v >= 0 && static_cast<size_t>(v) < dirty.size() && dirty[static_cast<size_t>(v)]; };
     for (int pass = 0; pass < passes || (passes > 0 && pass < passes + kSliverPasses && has_sliver()); ++pass) {
         int changed = 0;
         // Swaps: improve the worse of the two triangles sharing an edge.
@@ -466,6 +478,7 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
                 if (t.constrained(a, b)) continue;
                 const int j = t.edge_index(n, b, a);
                 const int d = t.tri(n).v[static_cast<size_t>(j)];
+                if (!is_dirty(a) && !is_dirty(b) && !is_dirty(c) && !is_dirty(d)) continue;
                 const double before = std::min(tri_quality(m, c, a, b), tri_quality(m, d, b, a));
                 const double after = std::min(tri_quality(m, c, a, d), tri_quality(m, c, d, b));
                 if (after <= before * 1.001) continue;
@@ -474,12 +487,14 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
                 if (t.swap(s, i)) {
                     ++stats.swaps;
                     ++changed;
+                    for (int w : {a, b, c, d}) touch(w);
                 }
             }
         }
         // Smoothing of interior vertices towards the 3D centroid of their ring.
         for (int v = 0; v < t.vertex_count(); ++v) {
             if (m.node[static_cast<size_t>(v)] >= 0 || t.vertex_triangle(v) == TriMesh::kNone) continue;
+            if (!is_dirty(v)) continue;
             const auto ring = t.ring(v);
             P3 centre{0, 0, 0};
             int count = 0;
@@ -536,9 +551,20 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
                 corners.forget(v);
             } else {
                 ++stats.moves;
-                ++changed;
+                // A move too small to change any decision (a vertex back at
+                // the centroid it already had) wakes nothing up.
+                double scale = 0;
+                for (int r : ring)
+                    for (int w : t.tri(r).v) scale = std::max(scale, norm(sub(at(m, w), old_p)));
+                if (norm(sub(at(m, v), old_p)) > kStillMove * scale) {
+                    ++changed;
+                    for (int r : ring)
+                        for (int w : t.tri(r).v) touch(w);
+                }
             }
         }
+        dirty.swap(next);
+        std::fill(next.begin(), next.end(), 0);
         if (changed == 0) break;
     }
     if (passes > 0)
