@@ -144,14 +144,17 @@ std::vector<std::vector<CuspEnd>> cusp_ends(const KernelView& k, int edge_count,
             auto& ends = out[static_cast<size_t>(e)];
             if (std::any_of(ends.begin(), ends.end(), [&](const CuspEnd& x) { return x.at_start == at_start; })) continue;
             // The gap, sampled out to the reach at the global size (the
-            // finest sizes are no larger) or the edge's middle.
+            // finest sizes are no larger) or the edge's far end: an edge
+            // shorter than the reach must reach as far as its partner does,
+            // or the corner's triangle joins two first nodes at different
+            // distances, a second sliver.
             CuspEnd end;
             end.at_start = at_start;
             const double t0 = ei.t_range[0], t1 = ei.t_range[1];
             std::array<double, 3> previous{};
             double arc = 0, seed = 0;
             bool seeded = false;
-            for (int i = 0; i <= kCuspSamples; ++i) {
+            for (int i = 0; i <= 2 * kCuspSamples; ++i) {
                 const double f = 0.5 * i / kCuspSamples;
                 capmesh_curve_eval cv{};
                 if (!CAPMESH_SUCCEEDED(k.kernel().eval_edge(k.model(), e, at_start ? t0 + f * (t1 - t0) : t1 - f * (t1 - t0), 0, &cv))) break;

@@ -199,6 +199,61 @@ TEST_CASE("out of a cusp the first segment reaches where the face is wide enough
     kernel->release_model(m);
 }
 
+TEST_CASE("out of a cusp an edge shorter than twice the reach reaches as far as its partner", "[smoke][mesher]") {
+    using namespace capmesh::nurbs;
+    // The cusp above, its straight side split at x = 3: the reach (2.59 at
+    // h = 1) lies past the middle of the short edge, which must still go as
+    // far, or the tip's triangle joins nodes at 1 and 2.59, a second sliver.
+    const KnotVector linear(1, {0, 0, 1, 1}, 2, false);
+    const KnotVector quadratic(2, {0, 0, 0, 1, 1, 1}, 3, false);
+    const NurbsSurface plane(linear, linear, {Vec3{{0, 0, 0}}, Vec3{{0, 4, 0}}, Vec3{{10, 0, 0}}, Vec3{{10, 4, 0}}});
+    const Vec3 tip{{0, 0, 0}}, split{{3, 0, 0}}, a{{10, 0, 0}}, b{{10, 4, 0}};
+    ModelBuilder builder;
+    const int first = builder.edge(Curve3(linear, {tip, split}), "first");
+    const int rest = builder.edge(Curve3(linear, {split, a}), "rest");
+    const int end = builder.edge(Curve3(linear, {a, b}), "end");
+    const int top = builder.edge(Curve3(quadratic, {b, Vec3{{5, 0, 0}}, tip}), "top");
+    builder.face(plane, 1,
+                 {{{first, 1, line_pcurve(Vec2{{0, 0}}, Vec2{{0.3, 0}}, 0, 1)},
+                   {rest, 1, line_pcurve(Vec2{{0.3, 0}}, Vec2{{1, 0}}, 0, 1)},
+                   {end, 1, line_pcurve(Vec2{{1, 0}}, Vec2{{1, 1}}, 0, 1)},
+                   {top, 1, Curve2(quadratic, {Vec2{{1, 1}}, Vec2{{0.5, 0}}, Vec2{{0, 0}}})}}},
+                 "cusp");
+    const std::string text = write_model(builder.finish()).dump();
+    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
+    capmesh_model* m = nullptr;
+    REQUIRE(kernel->load_memory(text.data(), text.size(), "cusp", nullptr, &m) == CAPMESH_OK);
+    {
+        const KernelView k(*kernel, m);
+        MeshOptions o;
+        o.sizes.h = 1;
+        const SurfaceMesh mesh = mesh_surface(k, o);
+        REQUIRE(mesh.faces.size() == 1);
+        REQUIRE(mesh.faces[0].ok);
+        for (int e : {first, top}) {
+            INFO("edge " << e);
+            double nearest = 1e300;
+            for (size_t s = 0; s < mesh.segments.size(); ++s) {
+                if (mesh.segment_edge[s] != e) continue;
+                for (int n : mesh.segments[s]) {
+                    const double d = norm(mesh.nodes.p[static_cast<size_t>(n)]);
+                    if (d > 1e-12) nearest = std::min(nearest, d);
+                }
+            }
+            CHECK(nearest > 2.4);
+            CHECK(nearest < 2.9);
+        }
+        int small = 0;
+        for (const auto& t : mesh.triangles) {
+            P3 p[3];
+            for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
+            small += min_angle_deg(p[0], p[1], p[2]) < 10;
+        }
+        CHECK(small == 1);
+    }
+    kernel->release_model(m);
+}
+
 TEST_CASE("out of a lens's blunt end the first segment stops before the curves close in", "[smoke][mesher]") {
     using namespace capmesh::nurbs;
     // A blade's rounded tip cap, flattened: two cubic curves leave the blunt
