@@ -26,10 +26,6 @@ P3 midpoint(const P3& a, const P3& b) { return {0.5 * (a[0] + b[0]), 0.5 * (a[1]
 P3 centroid(const P3& a, const P3& b, const P3& c) {
     return {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
 }
-double angle_at(const P3& o, const P3& x, const P3& y) {
-    const P3 u = sub(x, o), v = sub(y, o);
-    return std::atan2(norm(cross(u, v)), dot(u, v)) * 180 / kPi;
-}
 std::string figure(const char* format, double value) {
     char text[96];
     std::snprintf(text, sizeof text, format, value);

@@ -33,6 +33,12 @@ inline double gamma_quality(const P3& p, const P3& q, const P3& r) {
     return denom > 0 ? 4 * area2 * area2 / denom : 0;
 }
 
+// The angle at o between o -> x and o -> y, in degrees.
+inline double angle_at(const P3& o, const P3& x, const P3& y) {
+    const P3 u = sub(x, o), v = sub(y, o);
+    return std::atan2(norm(cross(u, v)), dot(u, v)) * 180 / M_PI;
+}
+
 // The smallest angle of the triangle, in degrees: the one facing the
 // shortest side (law of sines), from one atan2 (the optimizer asks for it
 // on every trial position of every ring).

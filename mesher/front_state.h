@@ -28,6 +28,12 @@ constexpr double kReuseRatio = 0.5;
 // A vertex closer than this (in units of the ideal side) to the ideal point
 // must be used: a new point there would make a short edge.
 constexpr double kTooClose = 0.6;
+// A boundary or front edge of the triangle the ideal point falls in,
+// closer than this to it, leaves no room for a new point either: in a wedge
+// narrower than a sliver (the projection clamps a point beyond the far side
+// onto it) the point would sit on that side's chord, two near-zero angles;
+// the edge waits, for a vertex to use or for the background triangles.
+constexpr double kTooCloseToEdge = 0.5 * kTooClose;
 // The ideal point is projected again (at most kPlacementPasses times) while
 // its height over the front edge is under kHeightReached of the one wanted.
 constexpr int kPlacementPasses = 3;
@@ -259,11 +265,38 @@ struct Front {
                 return;
             }
         }
-        if (!too_close) {
+        if (!too_close && !crowds_an_edge(uv, ideal, a, b, kTooCloseToEdge * side)) {
             const int v = insert_point(uv, ideal, a);
             if (v >= 0 && build(a, b, v, fe.layer)) return;
         }
         postpone(fe);
+    }
+
+    // Whether a constrained edge (the boundary, or the front) of the
+    // triangle that uv falls in, other than a -> b, passes within `limit` of x.
+    bool crowds_an_edge(const double uv[2], const P3& x, int a, int b, double limit) const {
+        int where = -1;
+        const int t = fm.uv.locate(uv, fm.uv.vertex_triangle(a), &where);
+        if (t == TriMesh::kNone) return false;
+        const auto& tri = fm.uv.tri(t);
+        for (int i = 0; i < 3; ++i) {
+            const int u = tri.v[static_cast<size_t>((i + 1) % 3)], w = tri.v[static_cast<size_t>((i + 2) % 3)];
+            if ((u == a && w == b) || (u == b && w == a) || !fm.uv.constrained(u, w)) continue;
+            // An edge out of a or b crowds only a wedge already thinner than
+            // a sliver there: at a wider corner the point near it is the
+            // ordinary way to close the corner.
+            const int shared = u == a || u == b ? u : w == a || w == b ? w : -1;
+            if (shared >= 0) {
+                const int other_end = shared == u ? w : u, other_front = shared == a ? b : a;
+                if (angle_at(p(shared), p(other_end), p(other_front)) >= kSmallAngleDeg) continue;
+            }
+            const P3 e = sub(p(w), p(u));
+            const double ee = dot(e, e);
+            const double f = ee > 0 ? std::clamp(dot(sub(x, p(u)), e) / ee, 0.0, 1.0) : 0.0;
+            const P3 q{p(u)[0] + f * e[0], p(u)[1] + f * e[1], p(u)[2] + f * e[2]};
+            if (norm(sub(x, q)) < limit) return true;
+        }
+        return false;
     }
 
     // A new vertex at uv (3D point xyz), inserted where the mesh is not yet
