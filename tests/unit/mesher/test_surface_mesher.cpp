@@ -140,28 +140,52 @@ TEST_CASE("a sharp wedge is graded towards its apex, so only the apex triangle k
     kernel->release_model(m);
 }
 
-TEST_CASE("out of a cusp the first segment reaches where the face is wide enough, leaving one sliver", "[smoke][mesher]") {
+namespace {
+
+// A plane face between y = 0 and y = x^2 / 25 (x in [0, 10]): the two
+// curves leave the origin tangent, a corner of 0 degrees. At h = 1 the face
+// is under a tenth of the size wide for its first 1.6. With `split` > 0 the
+// straight side is two edges, split at x = split.
+struct CuspFace {
+    std::string text;
+    int near_edge = -1, top = -1;  // the straight edge at the tip, and the curve
+};
+CuspFace cusp_face(double split) {
     using namespace capmesh::nurbs;
-    // A plane face between y = 0 and y = x^2 / 25 (x in [0, 10]): the two
-    // curves leave the origin tangent, a corner of 0 degrees. At h = 1 the
-    // face is under a tenth of the size wide for its first 1.6.
     const KnotVector linear(1, {0, 0, 1, 1}, 2, false);
     const KnotVector quadratic(2, {0, 0, 0, 1, 1, 1}, 3, false);
     const NurbsSurface plane(linear, linear, {Vec3{{0, 0, 0}}, Vec3{{0, 4, 0}}, Vec3{{10, 0, 0}}, Vec3{{10, 4, 0}}});
     const Vec3 tip{{0, 0, 0}}, a{{10, 0, 0}}, b{{10, 4, 0}};
     ModelBuilder builder;
-    const int bottom = builder.edge(Curve3(linear, {tip, a}), "bottom");
+    CuspFace c;
+    std::vector<ModelBuilder::Use> loop;
+    if (split > 0) {
+        const Vec3 mid{{split, 0, 0}};
+        c.near_edge = builder.edge(Curve3(linear, {tip, mid}), "first");
+        const int rest = builder.edge(Curve3(linear, {mid, a}), "rest");
+        loop.push_back({c.near_edge, 1, line_pcurve(Vec2{{0, 0}}, Vec2{{split / 10, 0}}, 0, 1)});
+        loop.push_back({rest, 1, line_pcurve(Vec2{{split / 10, 0}}, Vec2{{1, 0}}, 0, 1)});
+    } else {
+        c.near_edge = builder.edge(Curve3(linear, {tip, a}), "bottom");
+        loop.push_back({c.near_edge, 1, line_pcurve(Vec2{{0, 0}}, Vec2{{1, 0}}, 0, 1)});
+    }
     const int end = builder.edge(Curve3(linear, {a, b}), "end");
-    const int top = builder.edge(Curve3(quadratic, {b, Vec3{{5, 0, 0}}, tip}), "top");
-    builder.face(plane, 1,
-                 {{{bottom, 1, line_pcurve(Vec2{{0, 0}}, Vec2{{1, 0}}, 0, 1)},
-                   {end, 1, line_pcurve(Vec2{{1, 0}}, Vec2{{1, 1}}, 0, 1)},
-                   {top, 1, Curve2(quadratic, {Vec2{{1, 1}}, Vec2{{0.5, 0}}, Vec2{{0, 0}}})}}},
-                 "cusp");
-    const std::string text = write_model(builder.finish()).dump();
+    c.top = builder.edge(Curve3(quadratic, {b, Vec3{{5, 0, 0}}, tip}), "top");
+    loop.push_back({end, 1, line_pcurve(Vec2{{1, 0}}, Vec2{{1, 1}}, 0, 1)});
+    loop.push_back({c.top, 1, Curve2(quadratic, {Vec2{{1, 1}}, Vec2{{0.5, 0}}, Vec2{{0, 0}}})});
+    builder.face(plane, 1, {loop}, "cusp");
+    c.text = write_model(builder.finish()).dump();
+    return c;
+}
+
+// Meshed at h = 1: on both curves at the tip the node nearest it is where
+// the gap is tan 15 deg of the size (x^2 / 25 = 0.268, x = 2.59; the top
+// curve's chord that far is about as long), and the one triangle under 10
+// degrees is the tip's own.
+void check_cusp_reach(const CuspFace& c) {
     const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
     capmesh_model* m = nullptr;
-    REQUIRE(kernel->load_memory(text.data(), text.size(), "cusp", nullptr, &m) == CAPMESH_OK);
+    REQUIRE(kernel->load_memory(c.text.data(), c.text.size(), "cusp", nullptr, &m) == CAPMESH_OK);
     {
         const KernelView k(*kernel, m);
         MeshOptions o;
@@ -169,10 +193,8 @@ TEST_CASE("out of a cusp the first segment reaches where the face is wide enough
         const SurfaceMesh mesh = mesh_surface(k, o);
         REQUIRE(mesh.faces.size() == 1);
         REQUIRE(mesh.faces[0].ok);
-        // On both curves the node nearest the tip is where the gap is
-        // tan 15 deg of the size: x^2 / 25 = 0.268, x = 2.59 (the chord of
-        // the top curve that far is about as long).
-        for (int e : {bottom, top}) {
+        for (int e : {c.near_edge, c.top}) {
+            INFO("edge " << e);
             double nearest = 1e300;
             for (size_t s = 0; s < mesh.segments.size(); ++s) {
                 if (mesh.segment_edge[s] != e) continue;
@@ -184,7 +206,6 @@ TEST_CASE("out of a cusp the first segment reaches where the face is wide enough
             CHECK(nearest > 2.4);
             CHECK(nearest < 2.9);
         }
-        // The one triangle under 10 degrees is the tip's own.
         int small = 0, at_tip = 0;
         for (const auto& t : mesh.triangles) {
             P3 p[3];
@@ -199,59 +220,17 @@ TEST_CASE("out of a cusp the first segment reaches where the face is wide enough
     kernel->release_model(m);
 }
 
+}  // namespace
+
+TEST_CASE("out of a cusp the first segment reaches where the face is wide enough, leaving one sliver", "[smoke][mesher]") {
+    check_cusp_reach(cusp_face(0));
+}
+
 TEST_CASE("out of a cusp an edge shorter than twice the reach reaches as far as its partner", "[smoke][mesher]") {
-    using namespace capmesh::nurbs;
-    // The cusp above, its straight side split at x = 3: the reach (2.59 at
-    // h = 1) lies past the middle of the short edge, which must still go as
-    // far, or the tip's triangle joins nodes at 1 and 2.59, a second sliver.
-    const KnotVector linear(1, {0, 0, 1, 1}, 2, false);
-    const KnotVector quadratic(2, {0, 0, 0, 1, 1, 1}, 3, false);
-    const NurbsSurface plane(linear, linear, {Vec3{{0, 0, 0}}, Vec3{{0, 4, 0}}, Vec3{{10, 0, 0}}, Vec3{{10, 4, 0}}});
-    const Vec3 tip{{0, 0, 0}}, split{{3, 0, 0}}, a{{10, 0, 0}}, b{{10, 4, 0}};
-    ModelBuilder builder;
-    const int first = builder.edge(Curve3(linear, {tip, split}), "first");
-    const int rest = builder.edge(Curve3(linear, {split, a}), "rest");
-    const int end = builder.edge(Curve3(linear, {a, b}), "end");
-    const int top = builder.edge(Curve3(quadratic, {b, Vec3{{5, 0, 0}}, tip}), "top");
-    builder.face(plane, 1,
-                 {{{first, 1, line_pcurve(Vec2{{0, 0}}, Vec2{{0.3, 0}}, 0, 1)},
-                   {rest, 1, line_pcurve(Vec2{{0.3, 0}}, Vec2{{1, 0}}, 0, 1)},
-                   {end, 1, line_pcurve(Vec2{{1, 0}}, Vec2{{1, 1}}, 0, 1)},
-                   {top, 1, Curve2(quadratic, {Vec2{{1, 1}}, Vec2{{0.5, 0}}, Vec2{{0, 0}}})}}},
-                 "cusp");
-    const std::string text = write_model(builder.finish()).dump();
-    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
-    capmesh_model* m = nullptr;
-    REQUIRE(kernel->load_memory(text.data(), text.size(), "cusp", nullptr, &m) == CAPMESH_OK);
-    {
-        const KernelView k(*kernel, m);
-        MeshOptions o;
-        o.sizes.h = 1;
-        const SurfaceMesh mesh = mesh_surface(k, o);
-        REQUIRE(mesh.faces.size() == 1);
-        REQUIRE(mesh.faces[0].ok);
-        for (int e : {first, top}) {
-            INFO("edge " << e);
-            double nearest = 1e300;
-            for (size_t s = 0; s < mesh.segments.size(); ++s) {
-                if (mesh.segment_edge[s] != e) continue;
-                for (int n : mesh.segments[s]) {
-                    const double d = norm(mesh.nodes.p[static_cast<size_t>(n)]);
-                    if (d > 1e-12) nearest = std::min(nearest, d);
-                }
-            }
-            CHECK(nearest > 2.4);
-            CHECK(nearest < 2.9);
-        }
-        int small = 0;
-        for (const auto& t : mesh.triangles) {
-            P3 p[3];
-            for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
-            small += min_angle_deg(p[0], p[1], p[2]) < 10;
-        }
-        CHECK(small == 1);
-    }
-    kernel->release_model(m);
+    // The straight side split at x = 3: the reach lies past the middle of
+    // its short edge, which must still go as far, or the tip's triangle
+    // joins nodes at 1 and 2.59, a second sliver.
+    check_cusp_reach(cusp_face(3));
 }
 
 TEST_CASE("out of a lens's blunt end the first segment stops before the curves close in", "[smoke][mesher]") {
