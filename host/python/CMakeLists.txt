@@ -23,10 +23,13 @@ set(CAPMESH_PYTHON_PACKAGE_DIR "${CMAKE_BINARY_DIR}/python/capmesh")
 pybind11_add_module(capmesh_python module.cpp)
 set_target_properties(capmesh_python PROPERTIES OUTPUT_NAME _capmesh LIBRARY_OUTPUT_DIRECTORY "${CAPMESH_PYTHON_PACKAGE_DIR}")
 target_link_libraries(capmesh_python PRIVATE capmesh_host capmesh_warnings)
-# The plugins it loads by default: the build tree's, then an install's.
+# The plugins it loads by default: the build tree's, and an install's, found
+# from where the module itself lies (<prefix>/lib/python3/dist-packages/capmesh).
 include(GNUInstallDirs)
 target_compile_definitions(capmesh_python PRIVATE
-  CAPMESH_PYTHON_PLUGIN_DIRS="${CAPMESH_PLUGIN_OUTPUT_DIR}","${CMAKE_INSTALL_FULL_LIBDIR}/capmesh/plugins")
+  CAPMESH_PYTHON_PLUGIN_DIRS="${CAPMESH_PLUGIN_OUTPUT_DIR}"
+  CAPMESH_PLUGIN_INSTALL_DIR="${CAPMESH_PLUGIN_INSTALL_DIR}")
+target_link_libraries(capmesh_python PRIVATE ${CMAKE_DL_LIBS})
 foreach(file __init__.py batch.py)
   configure_file(capmesh/${file} "${CAPMESH_PYTHON_PACKAGE_DIR}/${file}" COPYONLY)
 endforeach()
@@ -35,11 +38,9 @@ file(GENERATE OUTPUT "${CAPMESH_PYTHON_PACKAGE_DIR}/_paths.py" CONTENT "CAPMESH_
 file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py"
      CONTENT "CAPMESH_CLI = \"${CMAKE_INSTALL_FULL_BINDIR}/capmesh\"\n")
 
-execute_process(COMMAND "${CAPMESH_PYTHON3}" -c "import sysconfig; print(sysconfig.get_path('purelib', 'deb_system'))"
-                OUTPUT_VARIABLE _site OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT _site)
-  set(_site "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
-endif()
+# Under the install prefix, where Debian's Python looks (/usr/lib/python3/dist-packages
+# for the prefix /usr; with another prefix, put <prefix>/lib/python3/dist-packages on PYTHONPATH).
+set(_site "lib/python3/dist-packages")
 install(TARGETS capmesh_python LIBRARY DESTINATION "${_site}/capmesh")
 install(FILES capmesh/__init__.py capmesh/batch.py "${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py"
         DESTINATION "${_site}/capmesh")

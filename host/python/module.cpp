@@ -24,6 +24,8 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <dlfcn.h>
+
 #include <atomic>
 #include <csignal>
 #include <filesystem>
@@ -64,7 +66,14 @@ Session& session(const std::vector<std::string>& extra_dirs = {}) {
         PluginSearchOptions search;
         for (const auto& d : extra_dirs) search.extra_dirs.emplace_back(d);
         search.use_default_dir = false;
-        for (const char* dir : {CAPMESH_PYTHON_PLUGIN_DIRS}) search.extra_dirs.emplace_back(dir);
+        // An installed module's own plugins first, then the build tree's.
+        Dl_info self{};
+        if (dladdr(reinterpret_cast<void*>(&session), &self) && self.dli_fname) {
+            // <prefix>/lib/python3/dist-packages/capmesh/_capmesh.so -> <prefix>
+            const fs::path prefix = fs::absolute(self.dli_fname).parent_path().parent_path().parent_path().parent_path().parent_path();
+            search.extra_dirs.push_back(prefix / CAPMESH_PLUGIN_INSTALL_DIR);
+        }
+        search.extra_dirs.emplace_back(CAPMESH_PYTHON_PLUGIN_DIRS);
         for (const auto& dir : plugin_search_path(search))
             if (fs::is_directory(dir)) s.registry->load_directory(dir);
     } else {

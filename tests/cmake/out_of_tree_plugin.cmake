@@ -30,6 +30,16 @@ string(JSON rejected LENGTH "${last_out}" rejected)
 if(NOT count EQUAL 1 OR NOT id STREQUAL "org.example.sphere" OR NOT rejected EQUAL 0)
   message(FATAL_ERROR "the installed capmesh did not load the out-of-tree plugin:\n${last_out}")
 endif()
+# The installed Python module, when built, imports from the prefix and
+# finds the plugins installed beside it.
+if(EXISTS "${prefix}/lib/python3/dist-packages/capmesh/__init__.py")
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E env "PYTHONPATH=${prefix}/lib/python3/dist-packages" /usr/bin/python3 -c "import capmesh, json; print(json.dumps([p['path'] for p in capmesh.plugins()['plugins']]))"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "${prefix}/")
+    message(FATAL_ERROR "the installed Python module did not load the installed plugins (${rc}):\n${out}\n${err}")
+  endif()
+  message(STATUS "installed Python module: ${out}")
+endif()
 # The installed capmesh also finds its bundled plugins with no environment variable.
 run("${prefix}/bin/capmesh" plugins --json)
 message(STATUS "out-of-tree plugin loaded by the installed capmesh:\n${last_out}")
