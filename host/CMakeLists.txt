@@ -46,6 +46,21 @@ target_link_libraries(capmesh_host
   PRIVATE ZLIB::ZLIB
   PRIVATE capmesh_warnings)
 
+# libcapmesh: the public C++ API (include/capmesh/host.hpp), the host
+# inside. Beside the bundled plugins: <libdir>/libcapmesh.so finds
+# <libdir>/capmesh/plugins, in the build tree as in an install.
+add_library(capmesh_library SHARED host_api.cpp)
+set_target_properties(capmesh_library PROPERTIES OUTPUT_NAME capmesh EXPORT_NAME capmesh
+  LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON VERSION "${PROJECT_VERSION}" SOVERSION 0)
+target_include_directories(capmesh_library PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_link_libraries(capmesh_library PRIVATE capmesh_host ${CMAKE_DL_LIBS} capmesh_warnings)
+# Only the API is exported; the host inside stays private.
+target_link_options(capmesh_library PRIVATE "LINKER:--exclude-libs,ALL")
+install(TARGETS capmesh_library EXPORT capmeshTargets LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+install(FILES include/capmesh/host.hpp DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/capmesh")
+
 add_executable(capmesh
   cli/main.cpp
   cli/cli_context.cpp

@@ -10,6 +10,9 @@ namespace capmesh::host {
 
 std::unique_ptr<LoadedModel> load_model(const PluginRegistry& registry, const std::string& path,
                                         const std::string& kernel, const std::string& options_json) {
+    // The same line whichever kernel would have read it.
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw LoadError(kExitBadInput, path + ": no such file");
     const LoadedPlugin* plugin = nullptr;
     if (!kernel.empty()) {
         plugin = registry.find(kernel, CAPMESH_PLUGIN_KERNEL);

@@ -22,14 +22,11 @@ endif()
 set(CAPMESH_PYTHON_PACKAGE_DIR "${CMAKE_BINARY_DIR}/python/capmesh")
 pybind11_add_module(capmesh_python module.cpp)
 set_target_properties(capmesh_python PROPERTIES OUTPUT_NAME _capmesh LIBRARY_OUTPUT_DIRECTORY "${CAPMESH_PYTHON_PACKAGE_DIR}")
-target_link_libraries(capmesh_python PRIVATE capmesh_host capmesh_warnings)
-# The plugins it loads by default: the build tree's, and an install's, found
-# from where the module itself lies (<prefix>/lib/python3/dist-packages/capmesh).
+target_link_libraries(capmesh_python PRIVATE capmesh_library capmesh_warnings)
+# Installed, the module finds libcapmesh (and through it the plugins) in
+# <prefix>/<libdir>, from <prefix>/lib/python3/dist-packages/capmesh.
 include(GNUInstallDirs)
-target_compile_definitions(capmesh_python PRIVATE
-  CAPMESH_PYTHON_PLUGIN_DIRS="${CAPMESH_PLUGIN_OUTPUT_DIR}"
-  CAPMESH_PLUGIN_INSTALL_DIR="${CAPMESH_PLUGIN_INSTALL_DIR}")
-target_link_libraries(capmesh_python PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(capmesh_python PROPERTIES INSTALL_RPATH "$ORIGIN/../../../../${CMAKE_INSTALL_LIBDIR}")
 foreach(file __init__.py batch.py)
   configure_file(capmesh/${file} "${CAPMESH_PYTHON_PACKAGE_DIR}/${file}" COPYONLY)
 endforeach()

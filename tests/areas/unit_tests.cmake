@@ -48,3 +48,12 @@ catch_discover_tests(capmesh_tests PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: 
 # under the "smoke" label, which the sanitizer preset selects.
 add_test(NAME unit_smoke COMMAND capmesh_tests "[smoke]")
 set_tests_properties(unit_smoke PROPERTIES LABELS "smoke")
+# libcapmesh, linked alone as a user links it (the unit tests above link the
+# host's static library, which would be in twice).
+add_executable(capmesh_api_tests catch_main.cpp unit/test_host_api.cpp)
+target_link_libraries(capmesh_api_tests PRIVATE capmesh_library Catch2::Catch2 nlohmann_json::nlohmann_json capmesh_warnings)
+target_compile_definitions(capmesh_api_tests PRIVATE CAPMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(capmesh_api_tests capmesh_afront capmesh_nurbs)
+catch_discover_tests(capmesh_api_tests)
+add_test(NAME api_smoke COMMAND capmesh_api_tests "[smoke]")
+set_tests_properties(api_smoke PROPERTIES LABELS "smoke")

@@ -30,6 +30,20 @@ string(JSON rejected LENGTH "${last_out}" rejected)
 if(NOT count EQUAL 1 OR NOT id STREQUAL "org.example.sphere" OR NOT rejected EQUAL 0)
   message(FATAL_ERROR "the installed capmesh did not load the out-of-tree plugin:\n${last_out}")
 endif()
+# A program built against the installed library (capmesh::capmesh) meshes
+# with the installed plugins, and reports errors with their exit codes.
+run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}/../third_party_app" -B "${WORK_DIR}/app" -G Ninja
+    "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release)
+run("${CMAKE_COMMAND}" --build "${WORK_DIR}/app")
+run("${WORK_DIR}/app/mesh_one" "${SOURCE_DIR}/../../examples/models/cone.json" "${WORK_DIR}/app/cone.msh")
+if(NOT last_out MATCHES "^[0-9]+ triangles" OR NOT EXISTS "${WORK_DIR}/app/cone.msh")
+  message(FATAL_ERROR "the program on the installed library did not mesh:\n${last_out}")
+endif()
+execute_process(COMMAND "${WORK_DIR}/app/mesh_one" "${WORK_DIR}/no-such.json" "${WORK_DIR}/app/x.msh"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "no-such.json: no such file")
+  message(FATAL_ERROR "a missing model: exit ${rc}, '${err}'")
+endif()
 # The installed Python module, when built, imports from the prefix and
 # finds the plugins installed beside it.
 if(EXISTS "${prefix}/lib/python3/dist-packages/capmesh/__init__.py")
