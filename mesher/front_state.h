@@ -9,6 +9,7 @@
 #include "optimize_3d.h"
 #include "predicates.h"
 #include "geom/quality.h"
+#include "geom/segment_grid.h"
 #include "surface_eval.h"
 #include "vector_growth.h"
 
@@ -265,19 +266,20 @@ struct Front {
                 return;
             }
         }
-        if (!too_close && !crowds_an_edge(uv, ideal, a, b, kTooCloseToEdge * side)) {
-            const int v = insert_point(uv, ideal, a);
-            if (v >= 0 && build(a, b, v, fe.layer)) return;
+        if (!too_close) {
+            int where = -1;
+            const int t = fm.uv.locate(uv, fm.uv.vertex_triangle(a), &where);
+            if (t != TriMesh::kNone && !crowds_an_edge(t, ideal, a, b, kTooCloseToEdge * side)) {
+                const int v = insert_located(t, where, uv, ideal);
+                if (v >= 0 && build(a, b, v, fe.layer)) return;
+            }
         }
         postpone(fe);
     }
 
-    // Whether a constrained edge (the boundary, or the front) of the
-    // triangle that uv falls in, other than a -> b, passes within `limit` of x.
-    bool crowds_an_edge(const double uv[2], const P3& x, int a, int b, double limit) const {
-        int where = -1;
-        const int t = fm.uv.locate(uv, fm.uv.vertex_triangle(a), &where);
-        if (t == TriMesh::kNone) return false;
+    // Whether a constrained edge (the boundary, or the front) of triangle t,
+    // where the ideal point x falls, other than a -> b, passes within `limit` of x.
+    bool crowds_an_edge(int t, const P3& x, int a, int b, double limit) const {
         const auto& tri = fm.uv.tri(t);
         for (int i = 0; i < 3; ++i) {
             const int u = tri.v[static_cast<size_t>((i + 1) % 3)], w = tri.v[static_cast<size_t>((i + 2) % 3)];
@@ -290,11 +292,7 @@ struct Front {
                 const int other_end = shared == u ? w : u, other_front = shared == a ? b : a;
                 if (angle_at(p(shared), p(other_end), p(other_front)) >= kSmallAngleDeg) continue;
             }
-            const P3 e = sub(p(w), p(u));
-            const double ee = dot(e, e);
-            const double f = ee > 0 ? std::clamp(dot(sub(x, p(u)), e) / ee, 0.0, 1.0) : 0.0;
-            const P3 q{p(u)[0] + f * e[0], p(u)[1] + f * e[1], p(u)[2] + f * e[2]};
-            if (norm(sub(x, q)) < limit) return true;
+            if (point_segment_distance(x, p(u), p(w)) < limit) return true;
         }
         return false;
     }
@@ -305,7 +303,11 @@ struct Front {
     int insert_point(const double uv[2], const P3& xyz, int hint) {
         int where = -1;
         const int t = fm.uv.locate(uv, fm.uv.vertex_triangle(hint), &where);
-        if (t == TriMesh::kNone || where >= 3 || is_frozen(t)) return -1;
+        return t == TriMesh::kNone ? -1 : insert_located(t, where, uv, xyz);
+    }
+    // The same, uv already located in triangle t (`where` as TriMesh::locate says).
+    int insert_located(int t, int where, const double uv[2], const P3& xyz) {
+        if (where >= 3 || is_frozen(t)) return -1;
         const bool on_edge = where >= 0;
         const auto& x = fm.uv.tri(t);
         if (on_edge && fm.uv.constrained(x.v[static_cast<size_t>((where + 1) % 3)], x.v[static_cast<size_t>((where + 2) % 3)]))
