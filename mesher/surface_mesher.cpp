@@ -246,14 +246,10 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     // held under 99 % until the face is done.
     std::atomic<size_t> next{0};
     std::mutex progress_mutex;
-    double total_weight = 0, done_weight = 0;
+    double total_weight = 0, reached = 0;  // reached: the finished faces' weight plus the running faces' shares
     for (double g : guess) total_weight += std::max(g, 1.0);
     std::vector<double> running(faces.size(), 0);
-    auto report = [&] {  // under progress_mutex
-        double now = done_weight;
-        for (double r : running) now += r;
-        cb.progress(0.05 + 0.95 * std::min(1.0, now / total_weight), "meshing faces");
-    };
+    auto report = [&] { cb.progress(0.05 + 0.95 * std::min(1.0, reached / total_weight), "meshing faces"); };  // under progress_mutex
     auto worker = [&] {
         for (size_t n = next++; n < faces.size(); n = next++) {
             const size_t i = by_size[n];
@@ -265,15 +261,17 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
                 watch.triangles = [&, i, weight](int built) {
                     const double expected = std::max(1.0, guess[i] / (std::sqrt(3.0) * M_PI));
                     std::lock_guard<std::mutex> lock(progress_mutex);
-                    running[i] = weight * std::min(0.99, built / expected);
+                    const double share = weight * std::min(0.99, built / expected);
+                    reached += share - running[i];
+                    running[i] = share;
                     report();
                 };
             results[i] = mesh_face(k, faces[i], edges, out.nodes, sizes, gradation, o.optimize_passes, o.advancing_front,
                                    o.front_order, o.layers, watch);
             if (cb.progress) {
                 std::lock_guard<std::mutex> lock(progress_mutex);
+                reached += weight - running[i];
                 running[i] = 0;
-                done_weight += weight;
                 report();
             }
         }
