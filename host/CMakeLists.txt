@@ -36,6 +36,7 @@ add_library(capmesh_host STATIC
   writers/mesh_formats.cpp
   kernel_conformance.cpp
   model_inspection.cpp
+  model_factory.cpp
   plugin_listing.cpp)
 target_include_directories(capmesh_host PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")

@@ -5,6 +5,7 @@
 #include "exit_codes.h"
 #include "geom/quality.h"
 #include "host_services.h"
+#include "model_factory.h"
 #include "model_inspection.h"
 #include "model_loader.h"
 #include "plugin_listing.h"
@@ -12,8 +13,6 @@
 #include "plugin_search_path.h"
 #include "run_job.h"
 #include "writers/mesh_formats.h"
-
-#include <capmesh/ext/model_factory.h>
 
 #include <nlohmann/json.hpp>
 
@@ -125,18 +124,11 @@ Mesh Session::mesh(const Model& model, const MeshSettings& s) {
 }
 
 std::string Session::make_model_text(const std::string& kind, const std::string& parameters_json, const std::string& kernel) {
-    const LoadedPlugin* k = impl_->registry.find(kernel, CAPMESH_PLUGIN_KERNEL);
-    if (!k) fail("capmesh: make-model: no kernel plugin '" + kernel + "' is loaded (see capmesh plugins)", kExitPluginError);
-    const auto* factory = static_cast<const capmesh_kernel_model_factory*>(
-        k->kernel->get_extension ? k->kernel->get_extension(CAPMESH_EXT_MODEL_FACTORY) : nullptr);
-    if (!factory) fail("capmesh: make-model: kernel '" + kernel + "' cannot make models", kExitPluginError);
-    const char* text = nullptr;
-    size_t size = 0;
-    const capmesh_status status = factory->make(kind.c_str(), parameters_json.c_str(), &text, &size);
-    if (status != CAPMESH_OK)
-        fail(std::string("capmesh: make-model: ") + k->kernel->last_error(),
-             status == CAPMESH_BAD_INPUT ? kExitBadInput : kExitPluginError);
-    return std::string(text, size);
+    try {
+        return host::make_model_text(impl_->registry, kernel, kind, parameters_json);
+    } catch (const LoadError& e) {
+        fail(std::string("capmesh: ") + e.what(), e.exit_code);
+    }
 }
 
 const std::string& Model::path() const { return impl_->path; }

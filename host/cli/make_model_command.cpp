@@ -2,6 +2,7 @@
 
 #include "atomic_file.h"
 #include "exit_codes.h"
+#include "model_factory.h"
 
 #include <capmesh/ext/model_factory.h>
 
@@ -14,16 +15,12 @@
 namespace capmesh::host {
 
 int run_make_model(const PluginRegistry& registry, const MakeModelOptions& o) {
-    const LoadedPlugin* kernel = registry.find(o.kernel, CAPMESH_PLUGIN_KERNEL);
-    if (!kernel) {
-        std::cerr << "capmesh: make-model: no kernel plugin '" << o.kernel << "' is loaded (see capmesh plugins)\n";
-        return kExitPluginError;
-    }
-    const auto* factory =
-        static_cast<const capmesh_kernel_model_factory*>(kernel->kernel->get_extension(CAPMESH_EXT_MODEL_FACTORY));
-    if (!factory) {
-        std::cerr << "capmesh: make-model: kernel '" << o.kernel << "' cannot make models\n";
-        return kExitPluginError;
+    const capmesh_kernel_model_factory* factory = nullptr;
+    try {
+        factory = &model_factory(registry, o.kernel);
+    } catch (const LoadError& e) {
+        std::cerr << "capmesh: " << e.what() << "\n";
+        return e.exit_code;
     }
     if (o.list) {
         const auto catalog = nlohmann::json::parse(factory->catalog());
@@ -62,14 +59,14 @@ int run_make_model(const PluginRegistry& registry, const MakeModelOptions& o) {
         }
         params[flag.substr(2)] = value;
     }
-    const char* text = nullptr;
-    size_t size = 0;
-    const capmesh_status status = factory->make(o.kind.c_str(), params.dump().c_str(), &text, &size);
-    if (status != CAPMESH_OK) {
-        std::cerr << "capmesh: make-model: " << kernel->kernel->last_error() << "\n";
-        return status == CAPMESH_BAD_INPUT ? kExitBadInput : kExitPluginError;
+    std::string text;
+    try {
+        text = make_model_text(registry, o.kernel, o.kind, params.dump());
+    } catch (const LoadError& e) {
+        std::cerr << "capmesh: " << e.what() << "\n";
+        return e.exit_code;
     }
-    write_file_atomically(o.output, std::string_view(text, size));
+    write_file_atomically(o.output, text);
     std::cout << "wrote " << o.kind << " to " << o.output << "\n";
     return kExitOk;
 }
