@@ -74,6 +74,10 @@ add_executable(capmesh
   cli/option_checks.cpp
   cli/progress_display.cpp
   cli/picture_uv_command.cpp)
-target_link_libraries(capmesh PRIVATE capmesh_host CLI11::CLI11 capmesh_warnings)
+# The command is libcapmesh's client; the developer commands (check-kernel,
+# picture-uv) and the option checks also use the host's own code.
+target_link_libraries(capmesh PRIVATE capmesh_library capmesh_host CLI11::CLI11 capmesh_warnings)
+file(RELATIVE_PATH _lib_from_bin "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(capmesh PROPERTIES INSTALL_RPATH "$ORIGIN/${_lib_from_bin}")
 install(TARGETS capmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 add_subdirectory(python)

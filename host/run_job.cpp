@@ -24,7 +24,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 
 #include <spdlog/spdlog.h>
 
@@ -229,27 +228,20 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const LoadedModel& l
     return out;
 }
 
-int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServices& services) {
+RunLines execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServices& services) {
     namespace fs = std::filesystem;
     const std::string where = "capmesh: " + r.source + ": ";
+    auto refuse = [](int code, std::string line) { return RunLines{code, "", std::move(line)}; };
     std::error_code ec;
     for (const auto& p : r.pictures) {
         const std::string ext = fs::path(p).extension().string();
-        if (ext != ".svg" && ext != ".png") {
-            std::cerr << where << p << ": a picture is .svg or .png\n";
-            return kExitBadInput;
-        }
-        if (!fs::is_directory(fs::absolute(p).parent_path(), ec)) {
-            std::cerr << where << p << ": the output folder does not exist\n";
-            return kExitBadInput;
-        }
+        if (ext != ".svg" && ext != ".png") return refuse(kExitBadInput, where + p + ": a picture is .svg or .png\n");
+        if (!fs::is_directory(fs::absolute(p).parent_path(), ec))
+            return refuse(kExitBadInput, where + p + ": the output folder does not exist\n");
     }
-    for (const auto& out : r.outputs) {
-        if (fs::exists(out.path, ec) && fs::equivalent(out.path, r.model, ec)) {
-            std::cerr << where << "the output " << out.path << " is the input model\n";
-            return kExitBadInput;
-        }
-    }
+    for (const auto& out : r.outputs)
+        if (fs::exists(out.path, ec) && fs::equivalent(out.path, r.model, ec))
+            return refuse(kExitBadInput, where + "the output " + out.path + " is the input model\n");
     // Isolated, the child gets the time limit plus a grace period to stop by
     // itself before it is killed (a plugin that never polls cancellation).
     constexpr double kGraceSeconds = 10;
@@ -257,10 +249,7 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServi
         r.isolate ? run_isolated([&] { return compute_mesh_run(registry, r, services); }, where,
                                  r.time_limit_s > 0 ? r.time_limit_s + kGraceSeconds : 0)
                   : compute_mesh_run(registry, r, services);
-    if (outcome.exit_code != kExitOk && outcome.exit_code != kExitDegraded) {
-        std::cerr << outcome.stderr_text;
-        return outcome.exit_code;
-    }
+    if (outcome.exit_code != kExitOk && outcome.exit_code != kExitDegraded) return refuse(outcome.exit_code, outcome.stderr_text);
     MeshOutput output{outcome.mesh, outcome.counts, outcome.face_names};
     const auto write_start = std::chrono::steady_clock::now();
     try {
@@ -279,13 +268,9 @@ int execute_mesh_run(const PluginRegistry& registry, const MeshRun& r, HostServi
         spdlog::debug("{}: written in {:.3f} s", r.model,
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count());
     } catch (const std::exception& e) {
-        std::cerr << where << e.what() << "\n";
-        return kExitBadInput;
+        return refuse(kExitBadInput, where + e.what() + "\n");
     }
-    if (!r.quiet) std::fputs(outcome.stdout_text.c_str(), stdout);
-    std::fflush(stdout);
-    std::cerr << outcome.stderr_text;
-    return outcome.exit_code;
+    return RunLines{outcome.exit_code, r.quiet ? "" : outcome.stdout_text, outcome.stderr_text};
 }
 
 }  // namespace capmesh::host

@@ -67,8 +67,13 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const MeshRun& run, 
 RunOutcome compute_mesh_run(const PluginRegistry& registry, const LoadedModel& model, const MeshRun& run,
                             HostServices& services);
 
-// Returns the process exit code (host/exit_codes.h) and prints one line per
-// problem on stderr.
-int execute_mesh_run(const PluginRegistry& registry, const MeshRun& run, HostServices& services);
+// A whole run, outputs written atomically: the process exit code
+// (host/exit_codes.h), the summary for stdout (empty when quiet) and one line
+// per problem for stderr. Nothing is printed.
+struct RunLines {
+    int exit_code = 0;
+    std::string stdout_text, stderr_text;
+};
+RunLines execute_mesh_run(const PluginRegistry& registry, const MeshRun& run, HostServices& services);
 
 }  // namespace capmesh::host

@@ -4,7 +4,6 @@
 #include "exit_codes.h"
 #include "check_kernel_command.h"
 #include "inspect_command.h"
-#include "job.h"
 #include "make_model_command.h"
 #include "mesh_command.h"
 #include "option_checks.h"
@@ -23,8 +22,10 @@
 #endif
 
 #include <csignal>
+#include <cstdio>
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <string>
 
 using namespace capmesh::host;
@@ -33,10 +34,18 @@ namespace {
 
 // Ctrl-C asks the running job to stop (through the cancellation host
 // service); a second Ctrl-C kills the process the default way.
-HostServices* g_services = nullptr;
+capmesh::Session* g_session = nullptr;
 extern "C" void on_interrupt(int) {
-    if (g_services) g_services->request_cancel();
+    if (g_session) g_session->request_cancel();
     std::signal(SIGINT, SIG_DFL);
+}
+
+// What a run says, where the command would have said it.
+int print_result(const capmesh::RunResult& r) {
+    std::fputs(r.summary.c_str(), stdout);
+    std::fflush(stdout);
+    std::fputs(r.messages.c_str(), stderr);
+    return r.exit_code;
 }
 
 }  // namespace
@@ -162,69 +171,54 @@ int main(int argc, char** argv) {
 
     try {
         configure_logging(global);
-        HostServices services;
-        g_services = &services;
+        // The library does the work; the developer commands below the
+        // library's (check-kernel, picture-uv) use the host directly.
+        capmesh::SessionOptions where;
+        where.plugin_dirs = global.plugin_dirs;
+        where.bundled = !global.no_default_plugins;
+        const bool uses_library = plugins->parsed() || make->parsed() || inspect->parsed() || mesh->parsed() ||
+                                  run->parsed() || validate->parsed();
+        std::optional<capmesh::Session> session;
+        if (uses_library) session.emplace(where);
+        g_session = session ? &*session : nullptr;
         std::signal(SIGINT, on_interrupt);
         ProgressDisplay progress(!global.quiet && stderr_is_terminal());
-        services.set_progress([&progress](double f, const std::string& stage) { progress.update(f, stage); });
+        const capmesh::ProgressFn show = [&progress](double f, const std::string& stage) {
+            progress.update(f, stage);
+            return true;
+        };
         if (plugins->parsed()) {
-            auto registry = load_plugins(global, services);
-            if (json) print_plugins_json(*registry, std::cout);
-            else print_plugins_table(*registry, std::cout);
+            const auto listing = nlohmann::json::parse(session->plugins_json());
+            if (json) std::cout << listing.dump(2) << "\n";
+            else print_plugins_table(listing, std::cout);
             return kExitOk;
         }
         if (make->parsed()) {
-            auto registry = load_plugins(global, services);
             make_model.params = make->remaining();
-            return run_make_model(*registry, make_model);
+            return run_make_model(*session, make_model);
         }
         if (inspect->parsed()) {
-            auto registry = load_plugins(global, services);
             try {
-                auto model = load_model(*registry, model_path, kernel_name, kernel_options);
-                const auto report = inspect_model(*model, model_path);
+                const auto report = nlohmann::json::parse(session->load(model_path, kernel_name, kernel_options).inspect_json());
                 if (inspect_json) std::cout << report.dump(2) << "\n";
                 else print_inspection(report, std::cout);
                 return kExitOk;
-            } catch (const LoadError& e) {
-                std::cerr << "capmesh: " << e.what() << "\n";
-                return e.exit_code;
+            } catch (const capmesh::Error& e) {
+                std::cerr << e.what() << "\n";
+                return e.exit_code();
             }
         }
         if (mesh->parsed()) {
-            auto registry = load_plugins(global, services);
             mesh_options.isolate = global.isolate;
-            return run_mesh(*registry, mesh_options, services);
+            return print_result(run_mesh(*session, mesh_options, show));
         }
-        if (run->parsed() || validate->parsed()) {
-            auto registry = load_plugins(global, services);
-            try {
-                Job job = load_job(job_path, *registry);
-                if (validate->parsed()) {
-                    // Loading is not meshing: it checks the model and the kernel options too.
-                    try {
-                        auto model = load_model(*registry, job.run.model, job.run.kernel, job.run.kernel_options);
-                        if (const auto problem = over_triangle_limit(capmesh::KernelView(model->k(), model->model()), job.run)) {
-                            std::cerr << "capmesh: " << job_path << ": /model/path: " << *problem << "\n";
-                            return kExitBadInput;
-                        }
-                    } catch (const LoadError& e) {
-                        std::cerr << "capmesh: " << job_path << ": /model: " << e.what() << "\n";
-                        return e.exit_code;
-                    }
-                    const size_t outputs = job.run.outputs.size() + !job.run.report.empty() + job.run.pictures.size();
-                    std::cout << job_path << ": valid (" << outputs << (outputs == 1 ? " output" : " outputs") << ")\n";
-                    return kExitOk;
-                }
-                if (!job.log_level.empty() && global.verbosity == 0) spdlog::set_level(spdlog::level::from_str(job.log_level));
-                job.run.quiet = global.quiet;
-                job.run.isolate = job.run.isolate || global.isolate;
-                return execute_mesh_run(*registry, job.run, services);
-            } catch (const JobError& e) {
-                std::cerr << "capmesh: " << e.what() << "\n";
-                return e.exit_code;
-            }
+        if (validate->parsed()) return print_result(session->validate_job(job_path));
+        if (run->parsed()) {
+            capmesh::RunResult result = session->run_job(job_path, show, global.isolate, global.verbosity == 0);
+            if (global.quiet) result.summary.clear();  // a job's outputs are its files
+            return print_result(result);
         }
+        HostServices services;
         if (check->parsed()) {
             auto registry = load_plugins(global, services);
             try {

@@ -2,9 +2,6 @@
 
 #include "atomic_file.h"
 #include "exit_codes.h"
-#include "model_factory.h"
-
-#include <capmesh/ext/model_factory.h>
 
 #include <nlohmann/json.hpp>
 
@@ -14,16 +11,15 @@
 
 namespace capmesh::host {
 
-int run_make_model(const PluginRegistry& registry, const MakeModelOptions& o) {
-    const capmesh_kernel_model_factory* factory = nullptr;
-    try {
-        factory = &model_factory(registry, o.kernel);
-    } catch (const LoadError& e) {
-        std::cerr << "capmesh: " << e.what() << "\n";
-        return e.exit_code;
-    }
+int run_make_model(capmesh::Session& session, const MakeModelOptions& o) {
     if (o.list) {
-        const auto catalog = nlohmann::json::parse(factory->catalog());
+        nlohmann::json catalog;
+        try {
+            catalog = nlohmann::json::parse(session.model_catalog_json(o.kernel));
+        } catch (const capmesh::Error& e) {
+            std::cerr << e.what() << "\n";
+            return e.exit_code();
+        }
         for (const auto& entry : catalog) {
             std::cout << entry["kind"].get<std::string>() << ": " << entry["description"].get<std::string>() << "\n   ";
             for (const auto& [name, value] : entry["parameters"].items()) std::cout << " --" << name << " " << value;
@@ -61,10 +57,10 @@ int run_make_model(const PluginRegistry& registry, const MakeModelOptions& o) {
     }
     std::string text;
     try {
-        text = make_model_text(registry, o.kernel, o.kind, params.dump());
-    } catch (const LoadError& e) {
-        std::cerr << "capmesh: " << e.what() << "\n";
-        return e.exit_code;
+        text = session.make_model_text(o.kind, params.dump(), o.kernel);
+    } catch (const capmesh::Error& e) {
+        std::cerr << e.what() << "\n";
+        return e.exit_code();
     }
     write_file_atomically(o.output, text);
     std::cout << "wrote " << o.kind << " to " << o.output << "\n";

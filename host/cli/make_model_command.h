@@ -3,7 +3,7 @@
 // model-factory extension. `--list` prints the catalogue.
 #pragma once
 
-#include "plugin_registry.h"
+#include <capmesh/host.hpp>
 
 #include <string>
 #include <vector>
@@ -18,6 +18,6 @@ struct MakeModelOptions {
     bool list = false;
 };
 
-int run_make_model(const PluginRegistry& registry, const MakeModelOptions& options);
+int run_make_model(capmesh::Session& session, const MakeModelOptions& options);
 
 }  // namespace capmesh::host

@@ -1,8 +1,7 @@
 // `capmesh mesh MODEL --size H -o out.msh [--threads N] [--kernel ID] [--mesher ID]`
 #pragma once
 
-#include "host_services.h"
-#include "plugin_registry.h"
+#include <capmesh/host.hpp>
 
 #include <string>
 #include <vector>
@@ -23,10 +22,10 @@ struct MeshCommandOptions {
     double size = 0, min_size = 0, max_size = 0, gradation = 0;  // 0: not given
     int threads = 1;
     bool strict = false;                 // --strict: a degraded mesh is exit 4, nothing written
-    bool quiet = false;
     bool isolate = false;
 };
 
-int run_mesh(const PluginRegistry& registry, const MeshCommandOptions& options, HostServices& services);
+// The whole run through the library; the options' problems as a refused run.
+capmesh::RunResult run_mesh(capmesh::Session& session, const MeshCommandOptions& options, const capmesh::ProgressFn& progress);
 
 }  // namespace capmesh::host

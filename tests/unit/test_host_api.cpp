@@ -86,3 +86,58 @@ TEST_CASE("the C++ API makes a kernel's analytic model", "[api][smoke]") {
     CHECK(mesh.triangle_count() > 100);
     fs::remove(file);
 }
+
+TEST_CASE("the C++ API runs a whole run and a job file as the command does", "[api][smoke]") {
+    capmesh::Session session;
+    const fs::path dir = fs::temp_directory_path() / "capmesh_api_run";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    capmesh::RunRequest request;
+    request.model = (kModels / "cone.json").string();
+    request.settings.sizes_json = R"({"global": 0.25})";
+    request.outputs = {{(dir / "cone.msh").string(), "", false}, {(dir / "cone.stl").string(), "stl", false}};
+    request.report = (dir / "cone.report.json").string();
+    request.pictures = {(dir / "cone.svg").string()};
+    const capmesh::RunResult ok = session.run(request);
+    CHECK(ok.exit_code == 0);
+    CHECK(ok.summary.find("cone.msh: ") != std::string::npos);
+    CHECK(ok.messages.empty());
+    for (const char* name : {"cone.msh", "cone.stl", "cone.report.json", "cone.svg"}) CHECK(fs::file_size(dir / name) > 0);
+
+    // A problem is the result's, with nothing written.
+    capmesh::RunRequest wrong = request;
+    wrong.outputs = {{(dir / "x.msh").string(), "ply", false}};
+    const capmesh::RunResult refused = session.run(wrong);
+    CHECK(refused.exit_code == 2);
+    CHECK(refused.messages.find("unknown format 'ply'") != std::string::npos);
+    wrong = request;
+    wrong.model = "/no/such/model.json";
+    wrong.outputs = {{(dir / "y.msh").string(), "", false}};
+    CHECK(session.run(wrong).exit_code == 2);
+    CHECK(!fs::exists(dir / "x.msh"));
+    CHECK(!fs::exists(dir / "y.msh"));
+
+    const fs::path job = dir / "cone.job.json";
+    std::ofstream(job) << nlohmann::json{{"capmesh_job", 1},
+                                         {"model", {{"path", request.model}}},
+                                         {"sizes", {{"global", 0.25}}},
+                                         {"outputs", {{{"path", (dir / "job.vtu").string()}}}}}
+                              .dump();
+    const capmesh::RunResult valid = session.validate_job(job.string());
+    CHECK(valid.exit_code == 0);
+    CHECK(valid.summary == job.string() + ": valid (1 output)\n");
+    CHECK(!fs::exists(dir / "job.vtu"));
+    double last = -1;
+    const capmesh::RunResult ran = session.run_job(job.string(), [&](double f, const std::string&) {
+        last = f;
+        return true;
+    });
+    CHECK(ran.exit_code == 0);
+    CHECK(last > 0);
+    CHECK(fs::file_size(dir / "job.vtu") > 0);
+    std::ofstream(dir / "broken.job.json") << "{\"model\": ";
+    const capmesh::RunResult broken = session.run_job((dir / "broken.job.json").string());
+    CHECK(broken.exit_code == 2);
+    CHECK(broken.messages.find("broken.job.json") != std::string::npos);
+    fs::remove_all(dir);
+}

@@ -40,6 +40,10 @@ private:
     int exit_code_;
 };
 
+// Called as a run goes (fraction in [0, 1], the stage), from any thread, one
+// call at a time; returning false stops the run (Error, or exit code 130).
+using ProgressFn = std::function<bool(double fraction, const std::string& stage)>;
+
 struct MeshSettings {
     std::string mesher = "afront";     // plugin id or short name
     std::string parameters_json = "{}";  // the mesher's own parameters
@@ -48,9 +52,7 @@ struct MeshSettings {
     bool strict = false;                 // a degraded mesh throws instead
     double max_triangles = 50e6;         // refused before meshing above this estimate
     double time_limit_s = 0;             // > 0: stop after this long (Error, exit code 4)
-    // Called as the run goes (fraction in [0, 1], the stage), from any
-    // thread, one call at a time; returning false stops the run (Error, 130).
-    std::function<bool(double fraction, const std::string& stage)> progress;
+    ProgressFn progress;
 };
 
 class CAPMESH_CXX_API Model {
@@ -97,11 +99,45 @@ private:
     std::shared_ptr<Impl> impl_;
 };
 
+// Where a session finds its plugins, searched in this order.
+struct SessionOptions {
+    std::vector<std::string> plugin_dirs;  // first
+    bool environment = true;               // then the folders of CAPMESH_PLUGIN_PATH (':'-separated)
+    bool bundled = true;                   // then the plugins installed beside the library
+};
+
+// One file a run writes; `format` by name, or empty for the extension's.
+struct RunOutput {
+    std::string path;
+    std::string format;
+    bool parametric = false;  // MSH 4.1 only
+};
+
+// A whole run, as `capmesh mesh` does it: load, mesh, judge, and write
+// every output, report and picture atomically (all or, on failure, none).
+struct RunRequest {
+    std::string model, kernel, kernel_options;  // kernel: id, name, or empty (by extension)
+    MeshSettings settings;
+    std::vector<RunOutput> outputs;
+    std::string report;                 // the quality report (JSON) file, or empty
+    std::vector<std::string> pictures;  // .svg or .png pictures coloured by quality
+    std::vector<double> zoom;           // empty, or X Y Z R: the pictures show that ball only
+    bool isolate = false;               // the plugin work in a child process: a crash is exit 3
+};
+
+// How a run ended, as the command would say it: the exit code, the summary
+// (stdout) and one line per problem, the last saying why it failed (stderr).
+struct RunResult {
+    int exit_code = 0;
+    std::string summary, messages;
+};
+
 class CAPMESH_CXX_API Session {
 public:
     // Plugins from `plugin_dirs`, then CAPMESH_PLUGIN_PATH, then the ones
     // installed beside the library.
     explicit Session(const std::vector<std::string>& plugin_dirs = {});
+    explicit Session(const SessionOptions& options);
     ~Session();
     Session(const Session&) = delete;
     Session& operator=(const Session&) = delete;
@@ -113,8 +149,26 @@ public:
     // A kernel's analytic model (`capmesh make-model`): the model text.
     std::string make_model_text(const std::string& kind, const std::string& parameters_json = "{}",
                                 const std::string& kernel = "nurbs");
+    // The kernel's analytic models: [{"kind", "description", "parameters"}].
+    std::string model_catalog_json(const std::string& kernel = "nurbs");
+
+    // A run or a job file (schemas/job.schema.json) from start to written
+    // files. A run's problems do not throw: they are in the result. A job's
+    // own log level applies unless `job_log_level` is false; `isolate` adds
+    // to the job's.
+    RunResult run(const RunRequest& request);
+    RunResult run_job(const std::string& job_path, const ProgressFn& progress = {}, bool isolate = false,
+                      bool job_log_level = true);
+    // The job checked against the schema, the plugins and its model, without
+    // meshing: summary "<job>: valid (N outputs)".
+    RunResult validate_job(const std::string& job_path);
+    // Stops the run in progress (Error or exit code 130). Safe from a signal
+    // handler and from any thread; a run started later sees it too, until
+    // it has ended.
+    void request_cancel();
 
 private:
+    class ProgressScope;
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
