@@ -4,3 +4,11 @@ if(CAPMESH_WITH_OCC)
     "$<TARGET_FILE_DIR:capmesh>" "${_models}" "${CMAKE_BINARY_DIR}/tests/bench")
   set_tests_properties(bench_tools PROPERTIES LABELS "cli;bench")
 endif()
+# The STEP exports shipped in examples/models/step/ (the occ kernel's curved
+# models without the shared corpus) are today's.
+if(CAPMESH_WITH_OCC)
+  add_test(NAME step_exports_current
+    COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/cmake/step_exports_current.py" $<TARGET_FILE:capmesh>
+            $<TARGET_FILE:nurbs-to-step> "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/tests/step_exports")
+  set_tests_properties(step_exports_current PROPERTIES LABELS "smoke;cli;occ")
+endif()

@@ -31,7 +31,8 @@ set_tests_properties(job_reports_match_schema PROPERTIES LABELS "smoke;jobs"
 # The singularity cases of the paper (examples/singularities/), each run with
 # and without layers and held, around every singular point, to the row of
 # tests/data/singular_thresholds.tsv. The OpenCASCADE cases read
-# ../shared/geometry through a link beside the copied tree.
+# ../shared/geometry through a link beside the copied tree (occ_*), or the
+# STEP exports of the NURBS examples shipped in examples/models/step (step_*).
 file(COPY "${PROJECT_SOURCE_DIR}/examples/singularities" DESTINATION "${_tree}/examples" PATTERN ".gitignore" EXCLUDE)
 if(EXISTS "${PROJECT_SOURCE_DIR}/../shared")
   file(CREATE_LINK "${PROJECT_SOURCE_DIR}/../shared" "${CMAKE_BINARY_DIR}/tests/shared" SYMBOLIC)
@@ -46,6 +47,9 @@ foreach(row IN LISTS _singular_rows)
   list(GET fields 3 close)
   list(GET fields 4 inverted)
   list(GET fields 5 layers)
+  if(job MATCHES "^(occ|step)_" AND NOT CAPMESH_WITH_OCC)
+    continue()  # read through the occ kernel, which this build has not
+  endif()
   add_test(NAME singular_${job}
     COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/cmake/singular_case.py" $<TARGET_FILE:capmesh>
             "${_tree}/examples/singularities/${job}" ${angle} ${gamma} ${close} ${inverted} ${layers})

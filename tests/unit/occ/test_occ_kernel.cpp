@@ -4,7 +4,6 @@
 #include "model_loader.h"
 #include "plugin_registry.h"
 
-#include "shared_corpus.h"
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -25,7 +24,9 @@ struct OccFixture {
     }
 };
 const fs::path kBox = fs::path(CAPMESH_SOURCE_DIR) / "tests/data/box.step";
-fs::path corpus(const char* name) { return capmesh::test::shared_geometry() / name; }
+// The NURBS sphere's STEP export (scripts/make_step_exports.sh): one curved
+// B-spline face with two poles, without the shared corpus.
+const fs::path kSphere = fs::path(CAPMESH_SOURCE_DIR) / "examples/models/step/sphere.step";
 }  // namespace
 
 TEST_CASE("occ: a STEP box: topology, unit, orientation", "[smoke][occ]") {
@@ -71,9 +72,7 @@ TEST_CASE("occ: options are checked", "[smoke][occ]") {
 
 TEST_CASE("occ: concurrent queries on one model give the serial answers", "[occ][threads]") {
     OccFixture f;
-    const fs::path file = corpus("gmsh__sphere_Rhino3D_default.igs");
-    CAPMESH_SKIP_WITHOUT(file);
-    auto m = f.load(file);
+    auto m = f.load(kSphere);
     REQUIRE(m->k().thread_safety == CAPMESH_THREAD_CONCURRENT_QUERIES);
     const auto fi = KernelView(m->k(), m->model()).face(0);
     auto work = [&](std::vector<double>& out) {
@@ -99,9 +98,7 @@ TEST_CASE("occ: concurrent queries on one model give the serial answers", "[occ]
 
 TEST_CASE("occ: the local projection extension finds the foot point next to the seed", "[smoke][occ]") {
     OccFixture f;
-    const fs::path file = corpus("gmsh__sphere_Rhino3D_default.igs");
-    CAPMESH_SKIP_WITHOUT(file);
-    auto m = f.load(file);
+    auto m = f.load(kSphere);
     const auto* ext = static_cast<const capmesh_kernel_local_projection*>(m->k().get_extension(CAPMESH_EXT_LOCAL_PROJECTION));
     REQUIRE(ext != nullptr);
     REQUIRE(ext->struct_size >= sizeof(capmesh_kernel_local_projection));
