@@ -8,7 +8,9 @@ add_library(capmesh_nurbs_core STATIC
   src/model.cpp
   src/model_io.cpp
   src/model_builder.cpp
-  src/primitives.cpp)
+  src/primitives.cpp
+  src/curve_fit.cpp
+  src/surface_cut.cpp)
 target_include_directories(capmesh_nurbs_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/../common")
 target_link_libraries(capmesh_nurbs_core PUBLIC capmesh_api)
 target_link_libraries(capmesh_nurbs_core PUBLIC nlohmann_json::nlohmann_json PRIVATE capmesh_warnings)

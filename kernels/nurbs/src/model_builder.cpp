@@ -40,8 +40,20 @@ int ModelBuilder::vertex(const Vec3& p) {
     return static_cast<int>(m_.vertices.size() - 1);
 }
 
-int ModelBuilder::edge(const Curve3& c, const std::string& name) {
-    const double t0 = c.start(), t1 = c.end();
+int ModelBuilder::edge(const Curve3& c, const std::string& name) { return edge(c, c.start(), c.end(), name); }
+
+int ModelBuilder::degenerate_edge(const Vec3& p, double t0, double t1, const std::string& name) {
+    Edge d;
+    d.degenerate = true;
+    d.t0 = t0;
+    d.t1 = t1;
+    d.v0 = d.v1 = vertex(p);
+    d.name = name;
+    m_.edges.push_back(d);
+    return static_cast<int>(m_.edges.size() - 1);
+}
+
+int ModelBuilder::edge(const Curve3& c, double t0, double t1, const std::string& name) {
     auto same = [&](const Edge& e) {
         if (!e.curve) return false;
         for (int s = 0; s <= 6; ++s) {
@@ -65,6 +77,10 @@ int ModelBuilder::edge(const Curve3& c, const std::string& name) {
 
 int ModelBuilder::patch_face(const NurbsSurface& s, int sense, const std::string& name,
                              const std::string side_names[4]) {
+    return face(s, sense, {patch_loop(s, side_names)}, name);
+}
+
+std::vector<ModelBuilder::Use> ModelBuilder::patch_loop(const NurbsSurface& s, const std::string side_names[4]) {
     const double u0 = s.u_knots().start(), u1 = s.u_knots().end();
     const double v0 = s.v_knots().start(), v1 = s.v_knots().end();
     const Vec2 corner[4] = {{{u0, v0}}, {{u1, v0}}, {{u1, v1}}, {{u0, v1}}};
@@ -79,22 +95,10 @@ int ModelBuilder::patch_face(const NurbsSurface& s, int sense, const std::string
         // A side collapsed to one point (its control row coincides) is degenerate.
         bool collapsed = true;
         for (const auto& p : c.poles()) collapsed = collapsed && distance(p, c.poles().front()) <= m_.tolerance;
-        int e;
-        if (collapsed) {
-            Edge d;
-            d.degenerate = true;
-            d.t0 = c.start();
-            d.t1 = c.end();
-            d.v0 = d.v1 = vertex(c.poles().front());
-            d.name = label;
-            m_.edges.push_back(d);
-            e = static_cast<int>(m_.edges.size() - 1);
-        } else {
-            e = edge(c, label);
-        }
+        const int e = collapsed ? degenerate_edge(c.poles().front(), c.start(), c.end(), label) : edge(c, label);
         loop.push_back({e, use_sense, line_pcurve(a, b, c.start(), c.end())});
     }
-    return face(s, sense, {loop}, name);
+    return loop;
 }
 
 int ModelBuilder::face(const NurbsSurface& s, int sense, std::vector<std::vector<Use>> loops, const std::string& name) {

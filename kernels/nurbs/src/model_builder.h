@@ -22,6 +22,10 @@ public:
     // An edge along `curve` over its whole domain, reusing an existing edge
     // with the same geometry in the same direction.
     int edge(const Curve3& curve, const std::string& name = "");
+    // The same over [t0, t1] of the curve's domain.
+    int edge(const Curve3& curve, double t0, double t1, const std::string& name = "");
+    // A degenerate edge at p (a collapsed side) over the parameter range [t0, t1].
+    int degenerate_edge(const Vec3& p, double t0, double t1, const std::string& name = "");
     // A four-sided face: its loop runs along the sides of the parameter
     // rectangle. `sense` orients it (+1: outward = du x dv). Side names label
     // the edges created for them.
@@ -34,6 +38,8 @@ public:
         Curve2 pcurve;
     };
     int face(const NurbsSurface& s, int sense, std::vector<std::vector<Use>> loops, const std::string& name);
+    // The loop along the sides of the parameter rectangle, as patch_face makes it.
+    std::vector<Use> patch_loop(const NurbsSurface& s, const std::string side_names[4] = nullptr);
 
     Model& model() { return m_; }
     // Finalizes and returns the model; throws std::logic_error if it is invalid
