@@ -17,3 +17,12 @@ add_test(NAME cli_make_model_failure_writes_nothing
   COMMAND sh -c "! test -e '${CMAKE_BINARY_DIR}/tests/never.json'")
 set_tests_properties(cli_make_model_failure_writes_nothing PROPERTIES
   DEPENDS "cli_make_model_unknown_kind;cli_make_model_bad_value;cli_make_model_not_a_number")
+# The fighter is one closed solid across its parameter ranges, through the
+# NURBS kernel and, as STEP, through OpenCASCADE.
+if(CAPMESH_WITH_OCC)
+  set(_fighter_step $<TARGET_FILE:nurbs-to-step>)
+endif()
+add_test(NAME fighter_watertight
+  COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/cmake/fighter_watertight.py" $<TARGET_FILE:capmesh>
+          "${CMAKE_BINARY_DIR}/tests/fighter_watertight" ${_fighter_step})
+set_tests_properties(fighter_watertight PROPERTIES LABELS "cli;nurbs" TIMEOUT 1200)

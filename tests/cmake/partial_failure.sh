@@ -12,7 +12,7 @@ rm -f partial.msh partial.json partial.err
 rc=$?
 cat partial.err
 [ "$rc" -eq 1 ] || { echo "expected exit 1, got $rc"; exit 1; }
-grep -q 'face 3 (wing_right_lower) is missing from the mesh: .*broken on purpose' partial.err || { echo "no per-face failure line"; exit 1; }
+grep -q 'face 3 (wing_left_lower) is missing from the mesh: .*broken on purpose' partial.err || { echo "no per-face failure line"; exit 1; }
 grep -q 'the mesh is written, degraded without face(s) 3 (exit 1)' partial.err || { echo "no verdict line"; exit 1; }
 [ -s partial.msh ] || { echo "partial.msh not written"; exit 1; }
 python3 - <<'PY' || exit 1

@@ -32,7 +32,7 @@ def test_the_three_line_example():
     nodes, triangles, faces = mesh.nodes, mesh.triangles, mesh.face_of_triangle
     assert nodes.dtype == np.float64 and nodes.shape[1] == 3
     assert triangles.dtype == np.int64 and triangles.shape[1] == 3
-    assert len(faces) == len(triangles) and faces.min() >= 0 and faces.max() < 12
+    assert len(faces) == len(triangles) and faces.min() >= 0 and faces.max() < 13
     assert triangles.min() >= 0 and triangles.max() < len(nodes)
     report = mesh.report
     assert report["overall"]["triangles"] == len(triangles)

@@ -1,6 +1,7 @@
 #include "primitives.h"
 
 #include "model_builder.h"
+#include "surface_cut.h"
 
 #include <nlohmann/json.hpp>
 
@@ -234,17 +235,29 @@ Model make_blade(const Params& p) {
     return b.finish();
 }
 
+// The fuselage a lifting surface is joined to: the cylindrical midbody
+// (radius R about the x axis), the only fuselage face its root crosses.
+struct Body {
+    const NurbsSurface& surface;
+    double radius;
+    double x0, x1;  // the face's extent along the axis
+};
+
 // One lifting surface of the fighter: an upper and a lower face sharing the
-// leading and trailing edges, both collapsing to the tip point. The root is an
-// open boundary (it is not trimmed into the fuselage). Spanwise the surface
-// is one cubic span: root, mid-span, a small tip section, and the tip point.
-// The tip section stands a little inboard of the tip and straddles it
-// chordwise, so the leading and trailing edges close on the tip at about
-// 120 degrees in plan: a rounded tip whose v = 1 side collapses to a point
-// with a tangent plane (as a real tip), not a planform needle that no mesh
-// can cover without a triangle as sharp as its corner.
-void add_wing(ModelBuilder& b, const std::string& name, const Vec3& root_le, const Vec3& tip, double root_chord,
-              double tip_chord_fraction, const Vec3& thickness_dir, double thickness) {
+// leading and trailing edges, both collapsing to the tip point, and cut where
+// they enter the fuselage: each root is an intersection curve, one edge with
+// a pcurve on the lifting face and one on the fuselage, and the two root
+// edges bound the hole the surface leaves in the fuselage (returned, to be an
+// inner loop there). Spanwise the surface is one cubic span: the root inside
+// the fuselage, mid-span, a small tip section, and the tip point. The tip
+// section stands a little inboard of the tip and straddles it chordwise, so
+// the leading and trailing edges close on the tip at about 120 degrees in
+// plan: a rounded tip whose v = 1 side collapses to a point with a tangent
+// plane (as a real tip), not a planform needle that no mesh can cover without
+// a triangle as sharp as its corner.
+std::vector<ModelBuilder::Use> add_wing(ModelBuilder& b, const Body& body, const std::string& name, const Vec3& root_le,
+                                        const Vec3& tip, double root_chord, double tip_chord_fraction,
+                                        const Vec3& thickness_dir, double thickness) {
     const int nv = 4;
     const Vec3 span = tip - root_le;
     const Vec3 along = span * (1 / norm(span));
@@ -266,40 +279,122 @@ void add_wing(ModelBuilder& b, const std::string& name, const Vec3& root_le, con
             }
         faces[side] = NurbsSurface(clamped_uniform(3, 4), clamped_uniform(3, nv), poles);
     }
+    const double R = body.radius;
+    const auto inside = [R](const Vec3& p) { return std::hypot(p[1], p[2]) - R; };
+    const NurbsSurface& fs = body.surface;
+    const ParamBox box{fs.u_knots().start(), fs.u_knots().end(), fs.v_knots().start(), fs.v_knots().end(), true, false};
+    std::vector<ModelBuilder::Use> hole;
+    double hole_area = 0;
     for (int side = 0; side < 2; ++side) {
-        // Orient each face away from the other one.
-        const SurfaceDerivatives d = faces[side].evaluate(0.5, 0.3, 1);
-        const Vec3 away = d.p - faces[1 - side].point(0.5, 0.3);
-        const int sense = dot(cross(d.du, d.dv), away) > 0 ? 1 : -1;
         const std::string face_name = name + (side == 0 ? "_upper" : "_lower");
-        const std::string sides[4] = {face_name + "_root", name + "_trailing_edge", face_name + "_tip",
-                                      name + "_leading_edge"};
-        b.patch_face(faces[side], sense, face_name, sides);
+        SurfaceCut cut;
+        try {
+            cut = cut_surface(faces[side], inside, fs, box, b.model().tolerance);
+        } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument("the fighter's " + face_name + " cannot be joined to the fuselage: " + e.what());
+        }
+        for (const auto& q : cut.curve.poles())
+            if (q[0] < body.x0 || q[0] > body.x1)
+                throw std::invalid_argument("the fighter's " + face_name + " meets the fuselage outside its cylindrical midbody");
+        // Orient each face away from the other one.
+        const SurfaceDerivatives d = faces[side].evaluate(0.5, 0.6, 1);
+        const Vec3 away = d.p - faces[1 - side].point(0.5, 0.6);
+        const int sense = dot(cross(d.du, d.dv), away) > 0 ? 1 : -1;
+        // The face's loop, counter-clockwise in (u, v): the root cut from the
+        // leading to the trailing edge, the trailing edge out to the tip, the
+        // collapsed tip, the leading edge back in.
+        const int root = b.edge(cut.curve, face_name + "_root");
+        const Curve3 te = side_curve(faces[side], kUMax), le = side_curve(faces[side], kUMin);
+        const int te_edge = b.edge(te, cut.v_end, te.end(), name + "_trailing_edge");
+        const int le_edge = b.edge(le, cut.v_start, le.end(), name + "_leading_edge");
+        const int tip_edge = b.degenerate_edge(tip, 0, 1, face_name + "_tip");
+        std::vector<ModelBuilder::Use> loop{
+            {root, 1, cut.on_surface},
+            {te_edge, 1, line_pcurve({{1, cut.v_end}}, {{1, 1}}, cut.v_end, te.end())},
+            {tip_edge, -1, line_pcurve({{0, 1}}, {{1, 1}}, 0, 1)},
+            {le_edge, -1, line_pcurve({{0, cut.v_start}}, {{0, 1}}, cut.v_start, le.end())}};
+        b.face(faces[side], sense, {loop}, face_name);
+        // In the fuselage the root runs leading to trailing edge on the upper
+        // face, back on the lower one.
+        hole.push_back({root, side == 0 ? 1 : -1, cut.on_body});
+        const auto& poles = cut.on_body.poles();
+        for (size_t k = 0; k + 1 < poles.size(); ++k)
+            hole_area += (side == 0 ? 1 : -1) * (poles[k][0] * poles[k + 1][1] - poles[k + 1][0] * poles[k][1]);
     }
+    // A hole is walked clockwise in the fuselage's (u, v), against its outer loop.
+    if (hole_area > 0) {
+        std::swap(hole[0], hole[1]);
+        for (auto& use : hole) use.sense = -use.sense;
+    }
+    return hole;
 }
+
+// The fighter's lifting surfaces, before they are cut: root inside the
+// fuselage (half its radius from the axis), tip outside.
+struct LiftingSurface {
+    std::string name;
+    Vec3 root_le, tip;
+    double root_chord, tip_chord_fraction;
+    Vec3 thickness_dir;
+    double thickness;
+};
 
 Model make_fighter(const Params& p) {
     const double L = p.positive("length"), R = p.positive("fuselage_radius"), span = p.positive("wing_span");
-    // Fuselage along x: a body of revolution closed by a nose pole and a tail
-    // pole, in two faces sharing the circle at the wing station.
-    const double x1 = 0.35 * L;
-    Profile fore{{{{0, 0}}, {{0.45 * R, 0}}, {{R, 0.15 * L}}, {{R, x1}}}, {}, clamped_uniform(3, 4)};
-    Profile aft{{{{R, x1}}, {{R, 0.8 * L}}, {{0.6 * R, 0.95 * L}}, {{0, L}}}, {}, clamped_uniform(3, 4)};
-    // revolve() turns about z; map (x, y, z) -> (z, x, y) to turn about x.
-    auto about_x = [](const Vec3& q) { return Vec3{{q[2], q[0], q[1]}}; };
-    ModelBuilder b;
-    const std::string fore_sides[4] = {"nose", "fuselage_fore_seam", "fuselage_joint", "fuselage_fore_seam"};
-    const std::string aft_sides[4] = {"fuselage_joint", "fuselage_aft_seam", "tail", "fuselage_aft_seam"};
-    b.patch_face(transformed(revolve(unit_circle(), fore), about_x), 1, "fuselage_fore", fore_sides);
-    b.patch_face(transformed(revolve(unit_circle(), aft), about_x), 1, "fuselage_aft", aft_sides);
-    // Wings, horizontal stabilizers and the fin, each with a singular tip.
+    // The ranges where every root fits in the fuselage and every tip stands
+    // clear of it; outside them the parts would not join into one solid.
+    if (!(L >= 8 * R && L <= 30 * R))
+        throw std::invalid_argument("the fighter's length must be 8 to 30 times its fuselage_radius");
+    if (!(span >= 5 * R)) throw std::invalid_argument("the fighter's wing_span must be at least 5 times its fuselage_radius");
+    // Fuselage along x, a body of revolution in three faces: the nose (a pole
+    // at x = 0), the cylindrical midbody that carries the wings, stabilizers
+    // and fin, and the tail (a pole at x = L).
+    const double x1 = 0.3 * L;
+    const double half = 0.5 * span, exposed = half - R;  // a wing's span outside the fuselage
     const Vec3 up{{0, 0, 1}}, side{{0, 1, 0}};
-    const double half = 0.5 * span;
-    add_wing(b, "wing_right", {{0.4 * L, 0.8 * R, 0}}, {{0.72 * L, half, 0}}, 0.35 * L, 0.4, up, 0.06);
-    add_wing(b, "wing_left", {{0.4 * L, -0.8 * R, 0}}, {{0.72 * L, -half, 0}}, 0.35 * L, 0.4, up, 0.06);
-    add_wing(b, "stabilizer_right", {{0.82 * L, 0.5 * R, 0}}, {{0.97 * L, 0.38 * half, 0}}, 0.12 * L, 0.4, up, 0.05);
-    add_wing(b, "stabilizer_left", {{0.82 * L, -0.5 * R, 0}}, {{0.97 * L, -0.38 * half, 0}}, 0.12 * L, 0.4, up, 0.05);
-    add_wing(b, "fin", {{0.78 * L, 0, 0.8 * R}}, {{0.98 * L, 0, 0.8 * R + 0.25 * span}}, 0.16 * L, 0.4, side, 0.05);
+    const std::vector<LiftingSurface> surfaces = {
+        {"wing_right", {{0.36 * L, 0.5 * R, 0}}, {{0.70 * L, half, 0}}, 0.34 * L, 0.4, up, 0.06},
+        {"wing_left", {{0.36 * L, -0.5 * R, 0}}, {{0.70 * L, -half, 0}}, 0.34 * L, 0.4, up, 0.06},
+        {"stabilizer_right", {{0.76 * L, 0.5 * R, 0}}, {{0.93 * L, R + 0.3 * exposed, 0}}, 0.12 * L, 0.4, up, 0.05},
+        {"stabilizer_left", {{0.76 * L, -0.5 * R, 0}}, {{0.93 * L, -R - 0.3 * exposed, 0}}, 0.12 * L, 0.4, up, 0.05},
+        {"fin", {{0.74 * L, 0, 0.5 * R}}, {{0.95 * L, 0, R + 0.55 * exposed}}, 0.14 * L, 0.4, side, 0.05},
+    };
+    Profile nose{{{{0, 0}}, {{0.45 * R, 0}}, {{R, 0.15 * L}}, {{R, x1}}}, {}, clamped_uniform(3, 4)};
+    // revolve() turns about z; turn about x instead, with the seam at the
+    // bottom (-z), away from every root.
+    auto about_x = [](const Vec3& q) { return Vec3{{q[2], q[1], -q[0]}}; };
+    auto midbody_to = [&](double x2) {
+        return transformed(revolve(unit_circle(), Profile{{{{R, x1}}, {{R, x2}}}, {}, clamped_uniform(1, 2)}), about_x);
+    };
+    // The midbody ends behind the last root: cut once against a midbody to
+    // the tail to find where, then against the real one.
+    double last = x1;
+    {
+        ModelBuilder trial(1e-8 * L);
+        const NurbsSurface reach = midbody_to(L);
+        for (const auto& w : surfaces)
+            for (const auto& use : add_wing(trial, Body{reach, R, x1, L}, w.name, w.root_le, w.tip, w.root_chord,
+                                            w.tip_chord_fraction, w.thickness_dir, w.thickness))
+                for (const auto& q : trial.model().edges[static_cast<size_t>(use.edge)].curve->poles())
+                    last = std::max(last, q[0]);
+    }
+    const double x2 = std::min(last + 0.02 * L, 0.97 * L);
+    Profile tail{{{{R, x2}}, {{R, x2 + 0.6 * (L - x2)}}, {{0.45 * R, L}}, {{0, L}}}, {}, clamped_uniform(3, 4)};
+    ModelBuilder b(1e-8 * L);
+    const NurbsSurface midbody = midbody_to(x2);
+    const Body body{midbody, R, x1, x2};
+    // Wings, horizontal stabilizers and the fin, each with a singular tip.
+    std::vector<std::vector<ModelBuilder::Use>> mid_loops(1);  // the outer loop, made below
+    for (const auto& w : surfaces)
+        mid_loops.push_back(add_wing(b, body, w.name, w.root_le, w.tip, w.root_chord, w.tip_chord_fraction, w.thickness_dir,
+                                     w.thickness));
+    const std::string nose_sides[4] = {"nose", "fuselage_nose_seam", "fuselage_nose_joint", "fuselage_nose_seam"};
+    const std::string mid_sides[4] = {"fuselage_nose_joint", "fuselage_mid_seam", "fuselage_tail_joint", "fuselage_mid_seam"};
+    const std::string tail_sides[4] = {"fuselage_tail_joint", "fuselage_tail_seam", "tail", "fuselage_tail_seam"};
+    b.patch_face(transformed(revolve(unit_circle(), nose), about_x), 1, "fuselage_nose", nose_sides);
+    mid_loops[0] = b.patch_loop(midbody, mid_sides);
+    b.face(midbody, 1, mid_loops, "fuselage_mid");
+    b.patch_face(transformed(revolve(unit_circle(), tail), about_x), 1, "fuselage_tail", tail_sides);
     return b.finish();
 }
 
@@ -324,7 +419,7 @@ const std::vector<Entry>& entries() {
         {{"plane", "trimmed plane: a rectangle with a circular hole", {{"length", 2}, {"width", 1}, {"hole_radius", 0.25}}},
          make_plane},
         {{"fighter",
-          "generic fighter: closed fuselage with nose and tail poles, wings, stabilizers and fin with singular tips",
+          "generic fighter: a closed solid, the wings, stabilizers and fin cut where they enter the fuselage, nose and tail poles, singular tips",
           {{"length", 10}, {"fuselage_radius", 0.6}, {"wing_span", 7}}},
          make_fighter},
     };

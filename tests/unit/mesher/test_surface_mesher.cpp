@@ -394,8 +394,10 @@ TEST_CASE("each face is built once; a folded front mesh is built again and says 
         o.sizes.h = h;
         return mesh_surface(k, o);
     };
-    // The fighter's twelve faces, singular ones included, are each built once.
-    for (const FaceResult& f : mesh("fighter.json", 0.4).faces) {
+    // The fighter's thirteen faces, singular ones included, are each built
+    // once. (At 0.4 the stabilizers and the fin are two sizes across their
+    // span and their front folds near the tip: rebuilt, and said so.)
+    for (const FaceResult& f : mesh("fighter.json", 0.3).faces) {
         INFO("fighter face " << f.face << ": " << f.rebuilt);
         CHECK(f.ok);
         CHECK(f.rebuilt.empty());

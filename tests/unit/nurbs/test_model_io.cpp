@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -114,29 +115,37 @@ TEST_CASE("singular primitives report their collapsed sides", "[smoke][nurbs]") 
     CHECK(blade.faces[0].sense == -1);
 }
 
-TEST_CASE("the fighter: at least 10 faces, a closed fuselage, singular tips, named open roots", "[smoke][nurbs]") {
+TEST_CASE("the fighter: one closed shell, the lifting surfaces cut into the fuselage, singular tips", "[smoke][nurbs]") {
     const Model m = primitive("fighter");
-    CHECK(m.faces.size() >= 10);
-    // Fuselage faces are closed through their shared joint circle and seams.
+    CHECK(m.faces.size() == 13);
+    CHECK(m.shells.size() == 1);
+    // Every edge that is not degenerate is used twice: the model is closed.
     std::map<int, int> uses;
     for (const auto& c : m.coedges) {
         const Edge& e = m.edges[static_cast<size_t>(c.edge)];
         if (!e.degenerate) ++uses[c.edge];
     }
-    size_t open_roots = 0;
+    size_t roots = 0;
     for (const auto& [edge, n] : uses) {
-        const std::string& name = m.edges[static_cast<size_t>(edge)].name;
-        if (name.find("fuselage") != std::string::npos) CHECK(n == 2);
-        if (name.find("leading_edge") != std::string::npos || name.find("trailing_edge") != std::string::npos)
-            CHECK(n == 2);
-        if (name.find("_root") != std::string::npos) {
-            CHECK(n == 1);
-            ++open_roots;
-        }
+        CHECK(n == 2);
+        const Edge& e = m.edges[static_cast<size_t>(edge)];
+        if (e.name.find("_root") == std::string::npos) continue;
+        ++roots;
+        // A root is an intersection curve: on its lifting face and on the
+        // fuselage's midbody, whose five holes it bounds.
+        std::vector<std::string> faces;
+        for (int c : e.coedges) faces.push_back(m.faces[static_cast<size_t>(m.coedges[static_cast<size_t>(c)].face)].name);
+        CHECK(std::count(faces.begin(), faces.end(), "fuselage_mid") == 1);
+        // The root lies on the midbody's cylinder.
+        const double r = std::hypot(m.edge_point(edge, 0.37)[1], m.edge_point(edge, 0.37)[2]);
+        CHECK(r == Approx(0.6).margin(1e-6));
     }
-    CHECK(open_roots == 10);  // upper and lower root of 5 lifting surfaces
-    // 10 wing faces collapse to their tips, and the fuselage has a nose and a tail pole.
+    CHECK(roots == 10);  // upper and lower root of 5 lifting surfaces
+    for (const auto& f : m.faces)
+        if (f.name == "fuselage_mid") CHECK(f.loops.size() == 6);  // the outer loop and five holes
+    // 10 lifting faces collapse to their tips, and the fuselage has a nose and a tail pole.
     CHECK(count_kind(m, Singularity::kCollapsedSide) == 12);
+    CHECK_THROWS_WITH(primitive("fighter", {{"length", 4}}), "the fighter's length must be 8 to 30 times its fuselage_radius");
 }
 
 TEST_CASE("primitive parameters are checked", "[smoke][nurbs]") {
