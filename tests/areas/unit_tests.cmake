@@ -10,6 +10,7 @@ add_executable(capmesh_tests
   unit/nurbs/test_knots_and_curves.cpp
   unit/nurbs/test_surfaces.cpp
   unit/nurbs/test_projection.cpp
+  unit/nurbs/test_surface_cut.cpp
   unit/nurbs/test_model_io.cpp
   unit/nurbs/test_nurbs_plugin.cpp
   unit/mesher/test_predicates.cpp
