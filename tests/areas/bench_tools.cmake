@@ -10,5 +10,5 @@ if(CAPMESH_WITH_OCC)
   add_test(NAME step_exports_current
     COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/cmake/step_exports_current.py" $<TARGET_FILE:capmesh>
             $<TARGET_FILE:nurbs-to-step> "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/tests/step_exports")
-  set_tests_properties(step_exports_current PROPERTIES LABELS "smoke;cli;occ")
+  set_tests_properties(step_exports_current PROPERTIES LABELS "cli;occ")
 endif()
