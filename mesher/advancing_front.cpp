@@ -32,7 +32,7 @@ FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& siz
     for (int v = 0; v < fm.uv.vertex_count(); ++v)
         if (fm.uv.vertex_triangle(v) != TriMesh::kNone) f.grid.add(v, f.p(v));
     if (layers.enabled) f.stats.singular = build_singular_layers(f, boundary_edges, layers.max_layers);
-    f.reaim = f.stats.singular.empty();
+    if (!f.stats.singular.empty()) f.reaim_bend = front_detail::kSingularFaceReaimBend;
     auto check_now = [&](long step) {
         if (!check_every_step) return;
         const auto problems = check_mesh(fm.uv);

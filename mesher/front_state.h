@@ -40,6 +40,12 @@ constexpr double kTooCloseToEdge = 0.5 * kTooClose;
 constexpr int kPlacementPasses = 3;
 constexpr double kHeightReached = 0.5;
 constexpr double kRegularSine = 0.1;
+// On a face with singular points a re-aimed triangle spans a bend of at most
+// 120 degrees between its corners' normals. Such faces are often one skin
+// wrapped round a thin edge (a blade round its leading edge), where a point
+// aimed along the surface can come round onto the other side; a skin that
+// ends at its leading edge (a wing's upper face) bends 90 degrees at most.
+constexpr double kSingularFaceReaimBend = -0.5;
 // A vertex is reused only if neither new edge is longer than this many target
 // sizes or than the front edge itself: where two fronts met leaving a wide
 // edge, a far vertex made a longer one, the next step a longer one still, and
@@ -100,10 +106,12 @@ struct Front {
     FrontStats stats;
     FrontOrder order = FrontOrder::layers;
     SurfaceAgreement agreement;  // the check of each new triangle, corners kept
-    // Whether ideal points are aimed again where the surface bends away (see
-    // ideal_point); off on faces with singular points, where the tip's
-    // layers and regularized normals (§4) place the points.
-    bool reaim = true;
+    // How far ideal points are aimed again where the surface bends away (see
+    // ideal_point): the cosine of the largest bend between the surface
+    // normals at a re-aimed triangle's corners. -1 (any bend the corners
+    // still face) on faces without singular points; on faces with them,
+    // kSingularFaceReaimBend.
+    double reaim_bend = -1;
 
     Front(const KernelView& kv, FaceMesh& m, const SizeField& s, const Gradation& g)
         : k(kv), fm(m), sizes(s), gradation(g), grid(s.h()) {}
@@ -200,7 +208,7 @@ struct Front {
         // height: aim again along the surface's own direction, from the
         // edge's midpoint through the projected point, so that the chord
         // height is the one wanted.
-        for (int pass = 0; reaim && pass < kPlacementPasses; ++pass) {
+        for (int pass = 0; pass < kPlacementPasses; ++pass) {
             P3 across = sub(P3{pr.p[0], pr.p[1], pr.p[2]}, m);
             const double along = dot(across, e) / (ab * ab);
             for (int c = 0; c < 3; ++c) across[static_cast<size_t>(c)] -= along * e[static_cast<size_t>(c)];
@@ -211,19 +219,27 @@ struct Front {
             capmesh_face_projection again{};
             if (!CAPMESH_SUCCEEDED(k.project_near(fm.face, aim.data(), pr.uv, &again))) break;
             // Only as far as the triangle still faces the way the surface
-            // does at its three corners (past a bend of 90 degrees it cannot),
-            // and only where the surface is regular there: near a collapsed
-            // side du x dv vanishes and says nothing (§4.2's layers place
-            // the points there).
+            // does at its three corners (past a bend of 90 degrees it cannot)
+            // over a bend between them of at most `reaim_bend`, and only
+            // where the surface is regular there: near a collapsed side
+            // du x dv vanishes and says nothing (§4.2's layers place the
+            // points there).
             const P3 q{again.p[0], again.p[1], again.p[2]};
             const P3 t = cross(e, sub(q, pa));
-            auto faces_along = [&](const double* uv) {
+            P3 corner[3];
+            auto faces_along = [&](const double* uv, P3& unit) {
                 const capmesh_surface_eval se = eval_surface(k, fm.face, uv, 1);
                 const P3 du{se.du[0], se.du[1], se.du[2]}, dv{se.dv[0], se.dv[1], se.dv[2]};
                 const P3 n = cross(du, dv);
-                return norm(n) > kRegularSine * norm(du) * norm(dv) && dot(t, n) > 0;
+                const double nn = norm(n);
+                if (!(nn > kRegularSine * norm(du) * norm(dv)) || !(dot(t, n) > 0)) return false;
+                unit = {n[0] / nn, n[1] / nn, n[2] / nn};
+                return true;
             };
-            if (!faces_along(ua) || !faces_along(ub) || !faces_along(again.uv)) break;
+            if (!faces_along(ua, corner[0]) || !faces_along(ub, corner[1]) || !faces_along(again.uv, corner[2])) break;
+            if (dot(corner[0], corner[1]) < reaim_bend || dot(corner[0], corner[2]) < reaim_bend ||
+                dot(corner[1], corner[2]) < reaim_bend)
+                break;
             pr = again;
         }
         uv_out[0] = pr.uv[0];
