@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <span>
 #include <vector>
 
 namespace capmesh::mesher {
@@ -75,6 +77,34 @@ bool agrees(const KernelView& k, const FaceMesh& m, int a, int b, int c, Corners
     for (int v : {a, b, c})
         if (const P3* du_dv = corners.get(k, m, v); du_dv && !(dot(t, *du_dv) > 0)) return false;
     return true;
+}
+
+// Which triangles a swap or a collapse may make in place of the ones it
+// removes (`removed`, `made`).
+enum class Replace {
+    agreeing,  // only triangles that agree with the surface (agrees())
+    // Also triangles that do not, no more of them than it removes, each
+    // facing the surface at its closest point (the host's test). Where the
+    // front gave up (on a strip bent through a right angle within a
+    // triangle, no triangle of the vertices left has its corners' normals
+    // on its side) it keeps the boundary's triangulation, needles of 2-4
+    // degrees on propeller_and_shaft's blades, that nothing could change
+    // otherwise. Elsewhere, where every triangle agrees, it is `agreeing`.
+    no_more_disowned,
+};
+
+using Triple = std::array<int, 3>;
+
+template <class Corners>
+bool may_replace(const KernelView& k, const FaceMesh& m, std::span<const Triple> removed, std::span<const Triple> made,
+                 Corners& corners, Replace rule) {
+    int disowned = 0;
+    for (const auto& v : made) disowned += !agrees(k, m, v[0], v[1], v[2], corners);
+    if (disowned == 0) return true;
+    if (rule == Replace::agreeing) return false;
+    for (const auto& v : removed) disowned -= !agrees(k, m, v[0], v[1], v[2], corners);
+    if (disowned > 0) return false;
+    return std::all_of(made.begin(), made.end(), [&](const Triple& v) { return agrees_at_closest_point(k, m, v[0], v[1], v[2]); });
 }
 
 }  // namespace
@@ -340,6 +370,22 @@ int raise_low_gamma(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
     return moves;
 }
 
+// The two triangles on edge i of triangle s: (c, a, b) in s, the edge
+// a -> b, and (d, b, a) in its neighbour n. None at the face's border or on
+// a constrained edge.
+struct SwapQuad {
+    int c, a, b, d, n;
+};
+
+std::optional<SwapQuad> swap_quad(const TriMesh& t, int s, int i) {
+    const auto& x = t.tri(s);
+    const int n = x.nb[static_cast<size_t>(i)];
+    if (n == TriMesh::kNone) return std::nullopt;
+    const int c = x.v[static_cast<size_t>(i)], a = x.v[static_cast<size_t>((i + 1) % 3)], b = x.v[static_cast<size_t>((i + 2) % 3)];
+    if (t.constrained(a, b)) return std::nullopt;
+    return SwapQuad{c, a, b, t.tri(n).v[static_cast<size_t>(t.edge_index(n, b, a))], n};
+}
+
 // Triangles the finished mesh's check finds against the surface (at the 3D
 // centroid's foot point) get one chance to be swapped away: an edge swap is
 // kept when both new triangles pass every check.
@@ -356,13 +402,9 @@ int swap_out_inverted(const KernelView& k, FaceMesh& m, CornerNormals& corners, 
         }
         failed.push_back(s);
         for (int i = 0; i < 3; ++i) {
-            const auto x = t.tri(s);
-            const int n = x.nb[static_cast<size_t>(i)];
-            if (n == TriMesh::kNone) continue;
-            const int c = x.v[static_cast<size_t>(i)], a = x.v[static_cast<size_t>((i + 1) % 3)],
-                      b = x.v[static_cast<size_t>((i + 2) % 3)];
-            if (t.constrained(a, b)) continue;
-            const int d = t.tri(n).v[static_cast<size_t>(t.edge_index(n, b, a))];
+            const auto q = swap_quad(t, s, i);
+            if (!q) continue;
+            const int a = q->a, b = q->b, c = q->c, d = q->d;
             if (orient2d(t.uv(c), t.uv(a), t.uv(d)) <= 0 || orient2d(t.uv(c), t.uv(d), t.uv(b)) <= 0) continue;
             if (!agrees(k, m, c, a, d, corners) || !agrees(k, m, c, d, b, corners)) continue;
             if (!agrees_at_closest_point(k, m, c, a, d) || !agrees_at_closest_point(k, m, c, d, b)) continue;
@@ -389,11 +431,11 @@ int swap_out_inverted(const KernelView& k, FaceMesh& m, CornerNormals& corners, 
 // a vertex the front left almost on the line between two of its neighbours
 // (a 171 degree triangle on propeller_and_shaft) has no position that opens
 // its ring. The ring is re-made around one of its neighbours
-// (TriMesh::collapse) when every new triangle passes the front's checks
-// (positive in uv, facing the surface's way at its uv centroid, its corners
-// and its 3D centroid's foot point) and the smallest angle grows by a degree
-// at least without the worst gamma falling.
-int collapse_needles(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
+// (TriMesh::collapse) when every new triangle is positive in uv, faces the
+// surface at its 3D centroid's foot point and is one `rule` lets through,
+// and the smallest angle grows by a degree at least without the worst gamma
+// falling.
+int collapse_needles(const KernelView& k, FaceMesh& m, CornerNormals& corners, Replace rule) {
     TriMesh& t = m.uv;
     const auto weak = [](const P3& a, const P3& b, const P3& c) { return min_angle_deg(a, b, c) < kNeedleDeg; };
     int collapses = 0;
@@ -408,9 +450,13 @@ int collapse_needles(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
         for (int s : ring)
             for (int w : t.tri(s).v)
                 if (w != v && std::find(neighbours.begin(), neighbours.end(), w) == neighbours.end()) neighbours.push_back(w);
+        std::vector<Triple> removed, made;
+        for (int s : ring)
+            if (const Triple& w = t.tri(s).v; !collapsed_triangle(at(m, w[0]), at(m, w[1]), at(m, w[2]))) removed.push_back(w);
         for (int a : neighbours) {
             double angle = 180, worst_gamma = 1;
             bool valid = true;
+            made.clear();
             for (size_t r = 0; r < ring.size() && valid; ++r) {
                 std::array<int, 3> w = t.tri(ring[r]).v;
                 if (std::find(w.begin(), w.end(), a) != w.end()) continue;
@@ -420,11 +466,13 @@ int collapse_needles(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
                 // A uv sliver along a collapsed side keeps its two copies of
                 // the point: nothing to orient, nothing to measure.
                 if (!valid || collapsed_triangle(at(m, w[0]), at(m, w[1]), at(m, w[2]))) continue;
-                valid = agrees(k, m, w[0], w[1], w[2], corners) && agrees_at_closest_point(k, m, w[0], w[1], w[2]);
+                valid = agrees_at_closest_point(k, m, w[0], w[1], w[2]);
+                made.push_back(w);
                 angle = std::min(angle, min_angle_deg(at(m, w[0]), at(m, w[1]), at(m, w[2])));
                 worst_gamma = std::min(worst_gamma, tri_quality(m, w[0], w[1], w[2]));
             }
             if (!valid || !(angle > best_angle) || worst_gamma < before.min_gamma) continue;
+            if (!may_replace(k, m, removed, made, corners, rule)) continue;
             for (int s : ring)
                 for (int i = 0; i < 3; ++i)
                     if (t.tri(s).v[static_cast<size_t>((i + 1) % 3)] == a && t.tri(s).v[static_cast<size_t>((i + 2) % 3)] == v)
@@ -434,6 +482,18 @@ int collapse_needles(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
         if (best_tri >= 0 && t.collapse(best_tri, best_edge)) ++collapses;
     }
     return collapses;
+}
+
+// Whether swapping the quad's diagonal raises the worse gamma of its two
+// triangles, keeps both positive in uv and makes only what `rule` allows.
+bool swap_pays(const KernelView& k, const FaceMesh& m, const SwapQuad& q, CornerNormals& corners, Replace rule) {
+    const TriMesh& t = m.uv;
+    const double before = std::min(tri_quality(m, q.c, q.a, q.b), tri_quality(m, q.d, q.b, q.a));
+    const double after = std::min(tri_quality(m, q.c, q.a, q.d), tri_quality(m, q.c, q.d, q.b));
+    if (after <= before * 1.001) return false;
+    if (orient2d(t.uv(q.c), t.uv(q.a), t.uv(q.d)) <= 0 || orient2d(t.uv(q.c), t.uv(q.d), t.uv(q.b)) <= 0) return false;
+    const Triple removed[2] = {{q.c, q.a, q.b}, {q.d, q.b, q.a}}, made[2] = {{q.c, q.a, q.d}, {q.c, q.d, q.b}};
+    return may_replace(k, m, removed, made, corners, rule);
 }
 
 }  // namespace
@@ -466,28 +526,19 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
     auto is_dirty = [&](int v) { return v >= 0 && static_cast<size_t>(v) < dirty.size() && dirty[static_cast<size_t>(v)]; };
     for (int pass = 0; pass < passes || (passes > 0 && pass < passes + kSliverPasses && has_sliver()); ++pass) {
         int changed = 0;
-        // Swaps: improve the worse of the two triangles sharing an edge.
+        // Swaps: improve the worse of the two triangles sharing an edge, also
+        // among the triangles the front left disowned (Replace).
         for (int s = 0; s < t.triangle_slots(); ++s) {
             for (int i = 0; i < 3; ++i) {
                 if (!t.alive(s)) break;
-                const auto x = t.tri(s);
-                const int n = x.nb[static_cast<size_t>(i)];
-                if (n == TriMesh::kNone || n < s) continue;
-                const int c = x.v[static_cast<size_t>(i)], a = x.v[static_cast<size_t>((i + 1) % 3)],
-                          b = x.v[static_cast<size_t>((i + 2) % 3)];
-                if (t.constrained(a, b)) continue;
-                const int j = t.edge_index(n, b, a);
-                const int d = t.tri(n).v[static_cast<size_t>(j)];
-                if (!is_dirty(a) && !is_dirty(b) && !is_dirty(c) && !is_dirty(d)) continue;
-                const double before = std::min(tri_quality(m, c, a, b), tri_quality(m, d, b, a));
-                const double after = std::min(tri_quality(m, c, a, d), tri_quality(m, c, d, b));
-                if (after <= before * 1.001) continue;
-                if (orient2d(t.uv(c), t.uv(a), t.uv(d)) <= 0 || orient2d(t.uv(c), t.uv(d), t.uv(b)) <= 0) continue;
-                if (!agrees(k, m, c, a, d, corners) || !agrees(k, m, c, d, b, corners)) continue;
+                const auto q = swap_quad(t, s, i);
+                if (!q || q->n < s) continue;  // each edge once
+                if (!is_dirty(q->a) && !is_dirty(q->b) && !is_dirty(q->c) && !is_dirty(q->d)) continue;
+                if (!swap_pays(k, m, *q, corners, Replace::no_more_disowned)) continue;
                 if (t.swap(s, i)) {
                     ++stats.swaps;
                     ++changed;
-                    for (int w : {a, b, c, d}) touch(w);
+                    for (int w : {q->a, q->b, q->c, q->d}) touch(w);
                 }
             }
         }
@@ -579,7 +630,11 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
             stats.moves += moved;
             if (moved == 0) break;
         }
-    if (passes > 0) stats.moves += collapse_needles(k, m, corners);
+    // Agreeing collapses first: taking the first collapse that pays, a ring
+    // among disowned triangles could otherwise take a worse one (a plane's
+    // 12.8 degree triangle opened only to 25.1 where 38.3 was there).
+    if (passes > 0) stats.moves += collapse_needles(k, m, corners, Replace::agreeing);
+    if (passes > 0) stats.moves += collapse_needles(k, m, corners, Replace::no_more_disowned);
     if (passes > 0) {
         stats.swaps += swap_out_inverted(k, m, corners, stats.against_at_closest);
         stats.closest_checked = true;

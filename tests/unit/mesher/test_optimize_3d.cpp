@@ -1,7 +1,9 @@
 // The 3D optimization's angle and gamma passes, and edge discretization's independence
 // of the thread count, on the analytic NURBS models.
+#include "advancing_front.h"
 #include "edge_discretization.h"
 #include "face_boundary.h"
+#include "feature_size.h"
 #include "initial_mesh.h"
 #include "mesh_checker.h"
 #include "optimize_3d.h"
@@ -218,4 +220,57 @@ TEST_CASE("edges follow a refinement box at a vertex, graded away from it", "[sm
         CHECK(length[13] > 8 * length[0]);
     }
     CHECK(checked == 2);
+}
+
+namespace {
+// A kernel whose du x dv points into the square on one side of u = 0.6
+// (du and dv swapped there), while its outward normal is the true one: the
+// front's check, by the corners' normals, refuses every triangle there and
+// keeps the boundary's triangulation, as where a strip bends through a
+// right angle within a triangle, while the host's test, at the closest
+// point, accepts them.
+const capmesh_kernel* g_true_kernel = nullptr;
+capmesh_status eval_swapped_beyond(const capmesh_model* m, int32_t face, const double uv[2], int32_t order, capmesh_surface_eval* out) {
+    const capmesh_status s = g_true_kernel->eval_face(m, face, uv, order, out);
+    if (CAPMESH_SUCCEEDED(s) && uv[0] > 0.6)
+        for (int i = 0; i < 3; ++i) std::swap(out->du[i], out->dv[i]);
+    return s;
+}
+}  // namespace
+
+TEST_CASE("optimization repairs the needles a front left where the corners' normals disown every triangle", "[smoke][mesher]") {
+    Loaded loaded("square.json");
+    capmesh_kernel swapped = loaded.model->k();
+    g_true_kernel = &loaded.model->k();
+    swapped.eval_face = eval_swapped_beyond;
+    const KernelView k(swapped, loaded.model->model());
+    SizeOptions o;
+    o.h = 0.1;
+    const SizeField sizes(o, k.diagonal());
+    Gradation gradation(o.gradation, sizes.h());
+    NodeTable nodes;
+    const auto edges = discretize_edges(k, sizes, gradation, nodes);
+    const FaceBoundary boundary = unfold_face_boundary(
+        k, 0, edges, nodes, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, 0, uv); });
+    FaceMesh m = initial_face_mesh(k, 0, boundary, nodes, sizes, gradation, false);
+    const FrontStats front = advance_front(k, m, sizes, gradation, FrontOrder::layers, LayerOptions{});
+    auto disowned = [&] {
+        int n = 0;
+        for (int t = 0; t < m.uv.triangle_slots(); ++t)
+            if (m.uv.alive(t)) n += !agrees_with_surface(k, m, m.uv.tri(t).v[0], m.uv.tri(t).v[1], m.uv.tri(t).v[2]);
+        return n;
+    };
+    REQUIRE(front.leftovers > 0);
+    const int disowned_before = disowned();
+    const GammaStats before = gamma_stats(m);
+    const OptimizeStats optimized = optimize_face_mesh(k, m, 4);
+    const GammaStats after = gamma_stats(m);
+    // At h = 0.1: 41 triangles disowned (what the front left), gamma mean
+    // 0.893 and worst 0.249 before; 37, 0.907 and 0.272 after. Were only
+    // agreeing triangles allowed, nothing there could change (41, 0.249).
+    CHECK(disowned() < disowned_before);
+    CHECK(after.worst > before.worst);
+    CHECK(after.mean > before.mean);
+    CHECK(optimized.against_at_closest.empty());
+    CHECK(check_mesh(m.uv).empty());
 }
