@@ -269,6 +269,7 @@ struct Front {
             if (d < kTooClose * side) too_close = true;
             candidates.push_back({gamma_quality(p(a), p(b), p(v)), v});
         });
+        keep_nearest_copies(candidates, uv);
         std::sort(candidates.rbegin(), candidates.rend());
         // Without a point too close to the ideal one, an existing vertex is
         // only worth it when its triangle is nearly as good as the ideal one.
@@ -291,6 +292,25 @@ struct Front {
             }
         }
         postpone(fe);
+    }
+
+    // Of the uv copies of one boundary node among `candidates` (the two sides
+    // of a seam, the points of a collapsed side), only the one nearest to
+    // `uv` in the parametric plane: all copies sit at the same 3D point and
+    // rank alike, and the far one makes a triangle across the whole period
+    // in uv (a sphere's cap whose front took the seam's other copy spanned
+    // its whole width, and the edges under it were left to the background).
+    void keep_nearest_copies(std::vector<std::pair<double, int>>& candidates, const double uv[2]) const {
+        auto uv_distance = [&](int v) { return std::hypot(fm.uv.uv(v)[0] - uv[0], fm.uv.uv(v)[1] - uv[1]); };
+        std::erase_if(candidates, [&](const std::pair<double, int>& c) {
+            const int node = fm.node[static_cast<size_t>(c.second)];
+            if (node < 0) return false;
+            return std::any_of(candidates.begin(), candidates.end(), [&](const std::pair<double, int>& o) {
+                if (o.second == c.second || fm.node[static_cast<size_t>(o.second)] != node) return false;
+                const double d = uv_distance(o.second), e = uv_distance(c.second);
+                return d < e || (d == e && o.second < c.second);
+            });
+        });
     }
 
     // Whether a constrained edge (the boundary, or the front) of triangle t,

@@ -5,6 +5,7 @@
 #include "check.h"
 #include "edge_discretization.h"
 #include "face_boundary.h"
+#include "front_state.h"
 #include "initial_mesh.h"
 #include "mesh_checker.h"
 
@@ -12,6 +13,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 
 using namespace capmesh;
@@ -47,4 +49,36 @@ TEST_CASE("the front's mesh is valid after every step, on every face of the exam
         // The singular models build layers somewhere.
         if (std::string(name) == "sphere" || std::string(name) == "cone") CHECK(layered > 0);
     }
+}
+
+TEST_CASE("of a seam node's two uv copies, the front considers only the one on its side", "[smoke][mesher]") {
+    auto model = test::load_example("cylinder");
+    const KernelView k(model->k(), model->model());
+    SizeOptions options;
+    options.h = 0.5;
+    const SizeField sizes(options, k.diagonal());
+    Gradation gradation(0, sizes.h());
+    NodeTable nodes;
+    const auto edges = discretize_edges(k, sizes, gradation, nodes);
+    const FaceBoundary fb = unfold_face_boundary(
+        k, 0, edges, nodes, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, 0, uv); });
+    FaceMesh fm = initial_face_mesh(k, 0, fb, nodes, sizes, gradation, false);
+    // Two uv vertices of one node: the seam's two sides, a period apart in u.
+    int near = -1, far = -1;
+    for (int v = 0; v < fm.uv.vertex_count(); ++v)
+        for (int w = v + 1; w < fm.uv.vertex_count(); ++w)
+            if (fm.node[static_cast<size_t>(v)] >= 0 && fm.node[static_cast<size_t>(v)] == fm.node[static_cast<size_t>(w)] &&
+                (near < 0 || std::abs(fm.uv.uv(v)[0] - fm.uv.uv(w)[0]) > std::abs(fm.uv.uv(near)[0] - fm.uv.uv(far)[0])))
+                near = v, far = w;
+    REQUIRE(near >= 0);
+    int other = 0;  // a vertex of another node
+    while (fm.node[static_cast<size_t>(other)] == fm.node[static_cast<size_t>(near)]) ++other;
+    front_detail::Front f(k, fm, sizes, gradation);
+    // An ideal point beside the near copy; both copies rank alike in 3D.
+    const double uv[2] = {fm.uv.uv(near)[0] + 0.01 * (fm.uv.uv(far)[0] - fm.uv.uv(near)[0]), fm.uv.uv(near)[1]};
+    std::vector<std::pair<double, int>> candidates = {{0.9, far}, {0.9, near}, {0.5, other}};
+    f.keep_nearest_copies(candidates, uv);
+    REQUIRE(candidates.size() == 2);
+    CHECK(candidates[0].second == near);
+    CHECK(candidates[1].second == other);
 }
