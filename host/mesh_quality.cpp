@@ -87,6 +87,7 @@ MeshQuality measure(const MeshData& m, const capmesh::KernelView& view, double h
         const double g = geom::gamma_quality(p[0], p[1], p[2]);
         QualityStats& f = q.faces[t.face];
         ++f.triangles;
+        f.area += 0.5 * geom::norm(geom::cross(geom::sub(p[1], p[0]), geom::sub(p[2], p[0])));
         for (int c = 0; c < 3; ++c) {
             const P3 u = geom::sub(p[(c + 1) % 3], p[c]), v = geom::sub(p[(c + 2) % 3], p[c]);
             const double a = std::atan2(geom::norm(geom::cross(u, v)), geom::dot(u, v)) * 180 / M_PI;
@@ -143,22 +144,30 @@ MeshQuality measure(const MeshData& m, const capmesh::KernelView& view, double h
                                   ? 0.5 * (m.node_size[static_cast<size_t>(a)] + m.node_size[static_cast<size_t>(b)])
                                   : h;
         const bool ok = length >= lo * target && length <= hi * target;
-        int last_face = -1;
-        for (; j < edge_face.size() && edge_face[j].first == key; ++j)
-            if (edge_face[j].second != last_face) {
-                last_face = edge_face[j].second;
-                face_band[last_face].first += ok;
-                ++face_band[last_face].second;
-            }
+        for (; j < edge_face.size() && edge_face[j].first == key;) {
+            const int face = edge_face[j].second;
+            size_t uses = 0;
+            for (; j < edge_face.size() && edge_face[j].first == key && edge_face[j].second == face; ++j) ++uses;
+            face_band[face].first += ok;
+            ++face_band[face].second;
+            if (uses == 1) q.faces[face].perimeter += length;
+        }
         in_band += ok;
         in_band_global += length >= lo * h && length <= hi * h;
         ++edge_count;
         i = j;
     }
+    double wide_sum = 0;
+    size_t wide_triangles = 0;
     for (auto& [f, s] : q.faces) {
         const auto& b = face_band[f];
         s.band_share = b.second ? static_cast<double>(b.first) / static_cast<double>(b.second) : 0;
+        if (s.perimeter > 0 && 4 * s.area < kWideFaceSizes * h * s.perimeter) continue;
+        ++q.wide_faces;
+        wide_sum += face_sum[f];
+        wide_triangles += s.triangles;
     }
+    if (wide_triangles) q.gamma_mean_wide = wide_sum / static_cast<double>(wide_triangles);
     if (edge_count) {
         q.band_share = static_cast<double>(in_band) / static_cast<double>(edge_count);
         q.band_share_global = static_cast<double>(in_band_global) / static_cast<double>(edge_count);

@@ -23,13 +23,24 @@ struct QualityStats {
     size_t inverted = 0;  // normal against the surface's outward normal
     size_t nodes = 0;
     double band_share = 0;  // edges within [h/sqrt2, h sqrt2] of their target size
+    double area = 0;        // of the triangles
+    double perimeter = 0;   // per face: its mesh's boundary edges (those of one triangle of the face)
 };
+
+// A face is wide when 4 area / perimeter of its mesh (the width of a disk,
+// a square or a triangle's inscribed circle, twice a long strip's: never
+// under the width of a convex face) is at least this many global sizes.
+// The quality goal's mean gamma is over the wide faces' triangles: on a
+// face a few triangles across the boundary's nodes set the shapes.
+constexpr double kWideFaceSizes = 3;
 
 struct MeshQuality : QualityStats {
     size_t edges = 0;                    // distinct mesh edges
     double band_share_global = 0;        // the same against the global size h
     bool band_from_size_field = false;   // the mesher reported node target sizes
     std::map<int, QualityStats> faces;   // per face that has triangles
+    size_t wide_faces = 0;               // faces kWideFaceSizes sizes wide or more (a closed face without boundary is)
+    double gamma_mean_wide = -1;         // over their triangles; -1 when there is none
     geom::Judgement judged;              // defects, and what the model forces
 };
 

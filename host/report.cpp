@@ -17,6 +17,12 @@ nlohmann::json stats_json(const QualityStats& s) {
             {"band_share", s.band_share}};
 }
 
+// A face's width as the quality goal reads it (kWideFaceSizes), or null
+// for a face with no boundary.
+nlohmann::json width_json(const QualityStats& s) {
+    return s.perimeter > 0 ? nlohmann::json(4 * s.area / s.perimeter) : nlohmann::json();
+}
+
 // Each singularity with the layers the mesher built there: the record of the
 // same face nearest to it in 3D (within a twentieth of the size: a collapsed
 // side and its point coincide), or 0.
@@ -52,6 +58,8 @@ nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshD
     nlohmann::json overall = stats_json(q);
     overall["edges"] = q.edges;
     overall["band_share_global"] = q.band_share_global;
+    overall["wide_faces"] = q.wide_faces;
+    overall["gamma"]["mean_wide_faces"] = q.gamma_mean_wide >= 0 ? nlohmann::json(q.gamma_mean_wide) : nlohmann::json();
     overall["band_reference"] = q.band_from_size_field ? "size-field" : "global-size";
     overall["open_edges"] = j.open_edges;
     overall["free_edges"] = j.free_edges;
@@ -100,6 +108,7 @@ nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshD
         // A face with no triangle has no figures: none are made up for it.
         nlohmann::json e = it != q.faces.end() ? stats_json(it->second) : nlohmann::json{{"triangles", 0}};
         e["face"] = f;
+        if (it != q.faces.end()) e["width"] = width_json(it->second);
         const auto r = results.find(f);
         if (r != results.end()) {
             e["seconds"] = r->second->seconds;

@@ -35,6 +35,11 @@ add_test(NAME mesh_report_counts_every_piece COMMAND sh -c
   "$<TARGET_FILE:capmesh> mesh '${_models}/plane.json' --size 0.0075 -q -o '${CMAKE_BINARY_DIR}/tests/plane_70k.msh' --report '${CMAKE_BINARY_DIR}/tests/plane_70k.json' && ${DEBIAN_PYTHON3} -c 'import json, sys; r = json.load(open(sys.argv[1])); n = r[\"overall\"][\"triangles\"]; assert n > 65536, n; assert r[\"message\"].startswith(str(n) + \" triangles\"), (r[\"message\"], n)' '${CMAKE_BINARY_DIR}/tests/plane_70k.json'")
 set_tests_properties(mesh_report_counts_every_piece PROPERTIES LABELS "cli")
 
+# ---- the wide faces the quality goal's mean gamma is over -----------------------
+add_test(NAME mesh_report_wide_faces COMMAND ${DEBIAN_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/cmake/wide_faces.py"
+  $<TARGET_FILE:capmesh> "${_models}/square.json" "${CMAKE_BINARY_DIR}/tests/wide_faces")
+set_tests_properties(mesh_report_wide_faces PROPERTIES LABELS "smoke;cli")
+
 # ---- threads: the same mesh and report ------------------------------------------
 add_test(NAME mesh_report_independent_of_threads COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/cmake/threads_report.py"
   $<TARGET_FILE:capmesh> "${_models}/fighter.json" "${CMAKE_BINARY_DIR}/tests/threads")
