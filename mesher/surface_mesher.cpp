@@ -22,28 +22,21 @@ namespace capmesh::mesher {
 
 namespace {
 
-// How a finished face mesh stands: its triangles against the surface (by
-// the surface normal at their corners and, as the host judges, at the
-// closest point of their 3D middles), then its worst gamma.
+// How a finished face mesh stands: its triangles against the surface by the
+// host's test (at the closest point of their 3D middles), then its worst
+// gamma. The front's and the optimizer's own check, which also compares the
+// normals at the corners, disowns triangles the verdict accepts on a strip
+// bent through a right angle within a triangle (a fillet or a blade skin a
+// few triangles across): a face is built again only for what the verdict
+// would call inverted.
 struct FaceScore {
     int against = 0;
-    int slivers = 0;  // not against, with an angle under kSmallAngleDeg
-    int count = 0;
-    double worst = 1;
-    double sum = 0;  // of gamma
-    double mean() const { return count > 0 ? sum / count : 0; }
-    int unusable() const { return against + slivers; }
+    double worst = 1;  // gamma
 };
-
-// A face holding fewer triangles than this is a few triangles across: which
-// front edge goes first decides its shape, and neither order is better on
-// average (mesher/README.md), so it is also built shortest edge first.
-constexpr int kSmallFaceTriangles = 100;
 
 // `optimized` is what the optimizer found of the closest-point check on the
 // mesh as it left it.
 FaceScore score(const KernelView& k, const FaceMesh& m, const OptimizeStats& optimized) {
-    SurfaceAgreement agreement;
     auto fails_at_closest = [&](int t, const std::array<int, 3>& v) {
         if (optimized.closest_checked)
             return std::binary_search(optimized.against_at_closest.begin(), optimized.against_at_closest.end(), t);
@@ -57,15 +50,9 @@ FaceScore score(const KernelView& k, const FaceMesh& m, const OptimizeStats& opt
         if (!m.uv.alive(t)) continue;
         const auto& x = m.uv.tri(t);
         if (same_node(x.v[0], x.v[1]) || same_node(x.v[1], x.v[2]) || same_node(x.v[0], x.v[2])) continue;
-        const P3 &a = m.xyz[static_cast<size_t>(x.v[0])], &b = m.xyz[static_cast<size_t>(x.v[1])],
-                 &c = m.xyz[static_cast<size_t>(x.v[2])];
-        const double g = gamma_quality(a, b, c);
-        s.worst = std::min(s.worst, g);
-        s.sum += g;
-        ++s.count;
-        const bool against = !agreement(k, m, x.v[0], x.v[1], x.v[2]) || fails_at_closest(t, x.v);
-        s.against += against;
-        s.slivers += !against && min_angle_deg(a, b, c) < kSmallAngleDeg;
+        s.worst = std::min(s.worst, gamma_quality(m.xyz[static_cast<size_t>(x.v[0])], m.xyz[static_cast<size_t>(x.v[1])],
+                                                  m.xyz[static_cast<size_t>(x.v[2])]));
+        s.against += fails_at_closest(t, x.v);
     }
     return s;
 }
@@ -129,22 +116,6 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
                     best = std::move(alt);
                     for (auto& s : singular) s.layers = 0;  // the refined mesh has none
                 }
-            }
-        }
-        // A small face without layers is built shortest edge first too, and
-        // keeps the mesh with fewer unusable triangles, then the higher mean.
-        const bool layered = std::any_of(singular.begin(), singular.end(), [](const SingularLayers& l) { return l.layers > 0; });
-        if (front && out.result.rebuilt.empty() && order == FrontOrder::layers && !layered) {
-            const FaceScore a = best.strict_score(k);
-            if (a.count < kSmallFaceTriangles) {
-                const auto kept_singular = singular;
-                Built alt = build(true, FrontOrder::shortest);
-                const FaceScore b = alt.strict_score(k);
-                const bool shortest_better = b.unusable() < a.unusable() || (b.unusable() == a.unusable() && b.mean() > a.mean());
-                out.result.rebuilt = "a small face (" + std::to_string(a.count) + " triangles): built in both front orders, kept the " +
-                                     (shortest_better ? "shortest-first mesh" : "layered one");
-                if (shortest_better) best = std::move(alt);
-                else singular = kept_singular;
             }
         }
         FaceMesh& fm = best.m;

@@ -45,10 +45,10 @@ for f in sorted(files, key=os.path.basename):
         for d in o["defects"]:
             classes[d["class"]] = classes.get(d["class"], 0) + 1
         rows.append((name, len(r["faces"]), o["triangles"], r["seconds"], o["gamma"]["mean"], o["angle_deg"]["min"],
-                     p.returncode, ", ".join(found) or "none"))
+                     p.returncode, ", ".join(found) or "none", o.get("faces_rebuilt", 0)))
     else:
         why = (p.stderr.strip().splitlines() or ["?"])[-1]
-        rows.append((name, "", "", "", "", "", p.returncode, why.replace("|", "/")[:160]))
+        rows.append((name, "", "", "", "", "", p.returncode, why.replace("|", "/")[:160], ""))
     print(f"{name}: exit {p.returncode}", file=sys.stderr)
 clean = sum(1 for r in rows if r[6] == 0)
 degraded = sum(1 for r in rows if r[6] == 1)
@@ -61,9 +61,11 @@ with open(args.out, "w") as out:
               f"{len(rows) - clean - degraded} without a mesh.\n\n")
     if classes:
         out.write("Files with each class of defect: " + ", ".join(f"{c} {n}" for c, n in sorted(classes.items())) + ".\n\n")
-    out.write("| file | faces | triangles | s | gamma mean | min angle | exit | defects |\n|---|---|---|---|---|---|---|---|\n")
+    rebuilt = sum(r[8] for r in rows if r[8] != "")
+    out.write(f"Faces built twice (the report's `faces_rebuilt`, each face saying why): {rebuilt}.\n\n")
+    out.write("| file | faces | triangles | s | gamma mean | min angle | exit | defects | rebuilt |\n|---|---|---|---|---|---|---|---|---|\n")
     for r in rows:
         cells = [r[0], str(r[1]), str(r[2]), f"{r[3]:.2f}" if r[3] != "" else "", f"{r[4]:.4f}" if r[4] != "" else "",
-                 f"{r[5]:.2f}" if r[5] != "" else "", str(r[6]), r[7]]
+                 f"{r[5]:.2f}" if r[5] != "" else "", str(r[6]), r[7], str(r[8])]
         out.write("| " + " | ".join(cells) + " |\n")
 print(f"{args.out}: {len(rows)} files, {clean} clean, {degraded} degraded", file=sys.stderr)

@@ -386,34 +386,60 @@ TEST_CASE("the cylinder at a fiftieth of its diagonal keeps every angle above 40
     CHECK(gamma_sum / static_cast<double>(m.triangles.size()) >= 0.99);
 }
 
-TEST_CASE("each face is built once; a folded front mesh is built again and says so", "[smoke][mesher]") {
-    auto mesh = [&](const char* name, double h) {
+TEST_CASE("each face of the examples is built once, from coarse sizes to fine", "[smoke][mesher]") {
+    // From 1/100 to 1/10 of the diagonal: the sphere's, the cone's and the
+    // octant's poles a few triangles wide at the coarse end, the fighter's
+    // tips two sizes across their span. Known exception, a defect to remove:
+    // the blade at 1/20, whose skin wrapped over its sharp trailing edge
+    // folds near the tip (2 triangles against the surface; the refined mesh
+    // has more). Coarser than 1/10, the fighter's wing skins are thinner
+    // than a triangle is wide and their leading edge is rebuilt too.
+    auto known = [](const std::string& name, double share) { return name == "blade" && share == 0.05; };
+    for (const char* name : {"sphere", "octant", "cone", "cylinder", "torus", "triangle", "blade", "fighter", "plane", "square"}) {
         auto model = test::load_example(name);
         const KernelView k(model->k(), model->model());
-        MeshOptions o;
-        o.sizes.h = h;
-        return mesh_surface(k, o);
-    };
-    // The fighter's thirteen faces, singular ones included, are each built
-    // once. (At 0.4 the stabilizers and the fin are two sizes across their
-    // span and their front folds near the tip: rebuilt, and said so.)
-    for (const FaceResult& f : mesh("fighter.json", 0.3).faces) {
-        INFO("fighter face " << f.face << ": " << f.rebuilt);
-        CHECK(f.ok);
-        CHECK(f.rebuilt.empty());
+        for (double share : {0.01, 0.02, 0.05, 0.1}) {
+            MeshOptions o;
+            o.sizes.h = share * k.diagonal();
+            for (const FaceResult& f : mesh_surface(k, o).faces) {
+                INFO(name << " at " << share << " of the diagonal, face " << f.face << ": " << f.rebuilt);
+                CHECK(f.ok);
+                CHECK(f.rebuilt.empty() != known(name, share));
+            }
+        }
     }
-    // The blade's skin, at 1/50 of its diagonal, folds against the surface
-    // near its tip once the front is done: it is built again from the refined
-    // parametric mesh, and its result says why and which mesh it kept.
-    const SurfaceMesh blade = mesh("blade.json", 0);
-    int rebuilt = 0;
-    for (const FaceResult& f : blade.faces) {
-        if (f.rebuilt.empty()) continue;
-        ++rebuilt;
-        CHECK(f.rebuilt.find("against the surface") != std::string::npos);
-        CHECK(f.rebuilt.find("kept the") != std::string::npos);
-    }
-    CHECK(rebuilt == 1);
+}
+
+namespace {
+// A kernel whose outward normal on one face is the other way round: every
+// triangle there is against the surface, whatever the mesher builds.
+const capmesh_kernel* g_unflipped = nullptr;
+int g_flipped_face = -1;
+capmesh_status normal_flipped_on_one(const capmesh_model* m, int32_t face, const double uv[2], double n[3]) {
+    const capmesh_status s = g_unflipped->face_normal(m, face, uv, n);
+    if (face == g_flipped_face)
+        for (int i = 0; i < 3; ++i) n[i] = -n[i];
+    return s;
+}
+}  // namespace
+
+TEST_CASE("a face whose front mesh is against the surface is built again, once, and says so", "[smoke][mesher]") {
+    auto model = test::load_example("plane");
+    capmesh_kernel flipped = model->k();
+    g_unflipped = &model->k();
+    g_flipped_face = 0;
+    flipped.face_normal = normal_flipped_on_one;
+    const KernelView k(flipped, model->model());
+    MeshOptions o;
+    o.sizes.h = 0.25;
+    const SurfaceMesh m = mesh_surface(k, o);
+    REQUIRE(m.faces.size() == 1);
+    const FaceResult& f = m.faces[0];
+    INFO(f.rebuilt);
+    CHECK(f.ok);
+    CHECK(f.rebuilt.find("against the surface") != std::string::npos);
+    CHECK(f.rebuilt.find("the refined parametric mesh has") != std::string::npos);
+    CHECK(f.rebuilt.find("kept the") != std::string::npos);
 }
 
 namespace {
