@@ -44,20 +44,34 @@ double min_angle(const FaceMesh& m) {
     return worst;
 }
 
+SizeOptions sized(double h) {
+    SizeOptions o;
+    o.h = h;
+    return o;
+}
+
+// Face 0 of a model at size h: its edges meshed, its boundary unfolded and
+// its initial mesh, refined or the boundary's triangulation alone.
+struct FaceAtSize {
+    SizeField sizes;
+    Gradation gradation;
+    NodeTable nodes;
+    FaceMesh mesh;
+    FaceAtSize(const KernelView& k, double h, bool refine) : sizes(sized(h), 1), gradation(sized(h).gradation, sizes.h()) {
+        const auto edges = discretize_edges(k, sizes, gradation, nodes);
+        const FaceBoundary boundary = unfold_face_boundary(
+            k, 0, edges, nodes, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, 0, uv); });
+        mesh = initial_face_mesh(k, 0, boundary, nodes, sizes, gradation, refine);
+    }
+};
+
 }  // namespace
 
 TEST_CASE("optimization repairs a vertex dragged into a needle, and keeps the mesh valid and facing out", "[smoke][mesher]") {
     Loaded loaded("plane.json");
     const KernelView k = loaded.view();
-    SizeOptions o;
-    o.h = 0.1;
-    const SizeField sizes(o, 1);
-    Gradation gradation(o.gradation, sizes.h());
-    NodeTable nodes;
-    const auto edges = discretize_edges(k, sizes, gradation, nodes);
-    const FaceBoundary boundary = unfold_face_boundary(
-        k, 0, edges, nodes, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, 0, uv); });
-    FaceMesh m = initial_face_mesh(k, 0, boundary, nodes, sizes, gradation, true);
+    FaceAtSize face(k, 0.1, true);
+    FaceMesh& m = face.mesh;
     optimize_face_mesh(k, m, 4);
     const double smoothed = min_angle(m);
     // Drag an interior vertex most of the way to a neighbour: its ring gets
@@ -147,15 +161,8 @@ GammaStats gamma_stats(const FaceMesh& m) {
 TEST_CASE("optimization on a curved face raises its weak triangles without lowering its worst", "[smoke][mesher]") {
     Loaded loaded("torus.json");
     const KernelView k = loaded.view();
-    SizeOptions o;
-    o.h = 0.5;
-    const SizeField sizes(o, 1);
-    Gradation gradation(o.gradation, sizes.h());
-    NodeTable nodes;
-    const auto edges = discretize_edges(k, sizes, gradation, nodes);
-    const FaceBoundary boundary = unfold_face_boundary(
-        k, 0, edges, nodes, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, 0, uv); });
-    FaceMesh m = initial_face_mesh(k, 0, boundary, nodes, sizes, gradation, true);
+    FaceAtSize face(k, 0.5, true);
+    FaceMesh& m = face.mesh;
     const GammaStats before = gamma_stats(m);
     optimize_face_mesh(k, m, 4);
     const GammaStats after = gamma_stats(m);
@@ -244,16 +251,9 @@ TEST_CASE("optimization repairs the needles a front left where the corners' norm
     g_true_kernel = &loaded.model->k();
     swapped.eval_face = eval_swapped_beyond;
     const KernelView k(swapped, loaded.model->model());
-    SizeOptions o;
-    o.h = 0.1;
-    const SizeField sizes(o, k.diagonal());
-    Gradation gradation(o.gradation, sizes.h());
-    NodeTable nodes;
-    const auto edges = discretize_edges(k, sizes, gradation, nodes);
-    const FaceBoundary boundary = unfold_face_boundary(
-        k, 0, edges, nodes, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, 0, uv); });
-    FaceMesh m = initial_face_mesh(k, 0, boundary, nodes, sizes, gradation, false);
-    const FrontStats front = advance_front(k, m, sizes, gradation, FrontOrder::layers, LayerOptions{});
+    FaceAtSize face(k, 0.1, false);
+    FaceMesh& m = face.mesh;
+    const FrontStats front = advance_front(k, m, face.sizes, face.gradation, FrontOrder::layers, LayerOptions{});
     auto disowned = [&] {
         int n = 0;
         for (int t = 0; t < m.uv.triangle_slots(); ++t)
