@@ -24,4 +24,6 @@ add_library(capmesh_mesher STATIC
 # tests name the private folder themselves).
 target_include_directories(capmesh_mesher PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include" PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-target_link_libraries(capmesh_mesher PUBLIC capmesh_api capmesh_geom PRIVATE Eigen3::Eigen capmesh_warnings)
+# Boost.Geometry's R-tree (header-only) indexes the front's vertices.
+find_package(Boost 1.74 REQUIRED)
+target_link_libraries(capmesh_mesher PUBLIC capmesh_api capmesh_geom PRIVATE Eigen3::Eigen Boost::headers capmesh_warnings)

@@ -38,6 +38,8 @@ struct FrontStats {
     int reused = 0;        // existing vertices it used instead
     int postponed = 0;     // edges that had to wait
     int leftovers = 0;     // background triangles kept where the front gave up
+    long searches = 0;     // queries for the vertices near an ideal point
+    long visited = 0;      // vertices those queries looked at (bounded per query whatever the sizes)
     std::vector<SingularLayers> singular;  // one per collapsed side, when layering is on
 };
 

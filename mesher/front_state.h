@@ -13,6 +13,9 @@
 #include "surface_eval.h"
 #include "vector_growth.h"
 
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -63,30 +66,26 @@ struct FrontEdge {
     bool operator>(const FrontEdge& o) const { return rank != o.rank ? rank > o.rank : length > o.length; }
 };
 
-// A 3D grid of the mesh's vertices, for the "close points" queries.
-class VertexGrid {
+// The mesh's vertices in 3D, for the "close points" queries: an R-tree
+// (Boost.Geometry), whose query looks at the vertices near the box it is
+// asked about whatever the sizes around. (A hash grid cut by the global size
+// looked at every vertex of 27 cells: 520 per query where the size was 1/20
+// of the global one, and the front's time grew with the square of a fine
+// region's vertex count.)
+class VertexIndex {
 public:
-    explicit VertexGrid(double cell) : cell_(cell > 0 ? cell : 1) {}
-    void add(int v, const P3& p) { cells_[key(p)].push_back(v); }
+    void add(int v, const P3& p) { tree_.insert({Point(p[0], p[1], p[2]), v}); }
+    // Calls f(v) for each vertex within the box of half-width `radius` around p.
     template <class F>
     void near(const P3& p, double radius, F&& f) const {
-        const auto r = static_cast<long>(std::ceil(radius / cell_));
-        const long ci = cell_of(p[0]), cj = cell_of(p[1]), ck = cell_of(p[2]);
-        for (long i = ci - r; i <= ci + r; ++i)
-            for (long j = cj - r; j <= cj + r; ++j)
-                for (long k = ck - r; k <= ck + r; ++k) {
-                    auto it = cells_.find(pack(i, j, k));
-                    if (it == cells_.end()) continue;
-                    for (int v : it->second) f(v);
-                }
+        const Box box(Point(p[0] - radius, p[1] - radius, p[2] - radius), Point(p[0] + radius, p[1] + radius, p[2] + radius));
+        for (auto it = tree_.qbegin(boost::geometry::index::intersects(box)); it != tree_.qend(); ++it) f(it->second);
     }
 
 private:
-    long cell_of(double x) const { return static_cast<long>(std::floor(x / cell_)); }
-    static long long pack(long i, long j, long k) { return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL); }
-    long long key(const P3& p) const { return pack(cell_of(p[0]), cell_of(p[1]), cell_of(p[2])); }
-    double cell_;
-    std::unordered_map<long long, std::vector<int>> cells_;
+    using Point = boost::geometry::model::point<double, 3, boost::geometry::cs::cartesian>;
+    using Box = boost::geometry::model::box<Point>;
+    boost::geometry::index::rtree<std::pair<Point, int>, boost::geometry::index::quadratic<16>> tree_;
 };
 
 struct Front {
@@ -101,7 +100,7 @@ struct Front {
     // front runs. (Sorted vertex triples per slot cost 12 bytes a slot, a
     // set of them about 48 bytes a triangle.)
     std::set<std::pair<int, int>> boundary;
-    VertexGrid grid;
+    VertexIndex grid;
     std::priority_queue<FrontEdge, std::vector<FrontEdge>, std::greater<>> queue;
     FrontStats stats;
     FrontOrder order = FrontOrder::layers;
@@ -114,7 +113,7 @@ struct Front {
     double reaim_bend = -1;
 
     Front(const KernelView& kv, FaceMesh& m, const SizeField& s, const Gradation& g)
-        : k(kv), fm(m), sizes(s), gradation(g), grid(s.h()) {}
+        : k(kv), fm(m), sizes(s), gradation(g) {}
 
     P3 p(int v) const { return fm.xyz[static_cast<size_t>(v)]; }
     double dist(int a, int b) const { return norm(sub(p(a), p(b))); }
@@ -261,7 +260,9 @@ struct Front {
         // the triangle they make with a -> b.
         std::vector<std::pair<double, int>> candidates;
         bool too_close = false;
+        ++stats.searches;
         grid.near(ideal, side, [&](int v) {
+            ++stats.visited;
             if (v == a || v == b || fm.uv.vertex_triangle(v) == TriMesh::kNone) return;
             const double d = norm(sub(p(v), ideal));
             if (d > 0.9 * side) return;

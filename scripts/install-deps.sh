@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config
   libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev libocct-foundation-dev
-  libtbb-dev libeigen3-dev libcgal-dev nlohmann-json3-dev libspdlog-dev libcli11-dev catch2 gmsh zlib1g-dev
+  libtbb-dev libeigen3-dev libcgal-dev libboost-dev nlohmann-json3-dev libspdlog-dev libcli11-dev catch2 gmsh zlib1g-dev
   python3 python3-jsonschema
   python3-meshio python3-gmsh  # the writers' tests read every file back with them
   python3-dev pybind11-dev python3-numpy python3-pytest python3-distributed  # the Python module and its tests

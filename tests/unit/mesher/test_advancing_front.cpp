@@ -82,3 +82,28 @@ TEST_CASE("of a seam node's two uv copies, the front considers only the one on i
     CHECK(candidates[0].second == near);
     CHECK(candidates[1].second == other);
 }
+
+TEST_CASE("the front's neighbour search looks at a bounded number of vertices, however the size varies", "[smoke][mesher]") {
+    // A plane at h = 0.2 with a box of size 0.01 in one corner: 20 times
+    // finer there than the global size the front's search was once cut by.
+    auto model = test::load_example("plane");
+    const KernelView k(model->k(), model->model());
+    SizeOptions options;
+    options.h = 0.2;
+    MetricBox box{{-1, -1, -1}, {0.3, 0.3, 1}, isotropic(0.01)};
+    options.boxes.push_back(box);
+    const SizeField sizes(options, k.diagonal());
+    Gradation gradation(options.gradation, sizes.h());
+    NodeTable nodes;
+    const auto edges = discretize_edges(k, sizes, gradation, nodes);
+    gradation.consolidate();
+    const FaceBoundary fb = unfold_face_boundary(
+        k, 0, edges, nodes, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, 0, uv); });
+    FaceMesh fm = initial_face_mesh(k, 0, fb, nodes, sizes, gradation, false);
+    const FrontStats stats = advance_front(k, fm, sizes, gradation);
+    REQUIRE(stats.searches > 1000);
+    const double per_search = static_cast<double>(stats.visited) / static_cast<double>(stats.searches);
+    INFO(stats.triangles << " triangles, " << stats.searches << " searches, " << per_search << " vertices looked at per search");
+    CHECK(per_search < 40);
+    CHECK(check_mesh(fm.uv).empty());
+}
