@@ -30,7 +30,7 @@ struct QualityStats {
 // A face is wide when 4 area / perimeter of its mesh (the width of a disk,
 // a square or a triangle's inscribed circle, twice a long strip's: never
 // under the width of a convex face) is at least this many global sizes.
-// The quality goal's mean gamma is over the wide faces' triangles: on a
+// The report gives the mean gamma of the wide faces' triangles apart: on a
 // face a few triangles across the boundary's nodes set the shapes.
 constexpr double kWideFaceSizes = 3;
 

@@ -17,7 +17,7 @@ nlohmann::json stats_json(const QualityStats& s) {
             {"band_share", s.band_share}};
 }
 
-// A face's width as the quality goal reads it (kWideFaceSizes), or null
+// A face's width as kWideFaceSizes reads it, or null
 // for a face with no boundary.
 nlohmann::json width_json(const QualityStats& s) {
     return s.perimeter > 0 ? nlohmann::json(4 * s.area / s.perimeter) : nlohmann::json();

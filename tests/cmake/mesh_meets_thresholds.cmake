@@ -3,8 +3,7 @@
 # Meshes MODEL at the default size (1/50 of the bounding-box diagonal) with a
 # report, and holds it to the goal: no defect in the host's verdict (so exit
 # 0: no inverted or crossing triangle, no crack, no unforced angle under 10
-# degrees, every face covered), mean gamma >= GAMMA on the faces at least 3
-# sizes wide and a share of edges in
+# degrees, every face covered), mean gamma >= GAMMA and a share of edges in
 # [h/sqrt2, h sqrt2] of the target >= BAND. SINGULAR models are held to the
 # verdict alone. The exit code must be the report's verdict: 0 for "ok", 1 for
 # "degraded". A KNOWN model (tests/data/corpus_known.tsv) misses the goal for
@@ -25,14 +24,7 @@ string(JSON status GET "${report}" status)
 if((rc EQUAL 0 AND NOT status STREQUAL "ok") OR (rc EQUAL 1 AND NOT status STREQUAL "degraded"))
   message(FATAL_ERROR "${name}: exit ${rc} but the report says \"${status}\"\n${err}")
 endif()
-# The goal's mean gamma is over the faces at least 3 sizes wide (the
-# report's mean_wide_faces; null when none is: nothing to hold).
-string(JSON gamma_type TYPE "${report}" overall gamma mean_wide_faces)
-if(gamma_type STREQUAL "NULL")
-  set(gamma 1)
-else()
-  string(JSON gamma GET "${report}" overall gamma mean_wide_faces)
-endif()
+string(JSON gamma GET "${report}" overall gamma mean)
 string(JSON band GET "${report}" overall band_share)
 string(JSON defects LENGTH "${report}" overall defects)
 set(problems "")
@@ -46,7 +38,7 @@ if(defects GREATER 0)
 endif()
 if(NOT SINGULAR)
   if(gamma LESS GAMMA)
-    string(APPEND problems "mean gamma of the wide faces ${gamma} < ${GAMMA}; ")
+    string(APPEND problems "mean gamma ${gamma} < ${GAMMA}; ")
   endif()
   if(band LESS BAND)
     string(APPEND problems "edges in band ${band} < ${BAND}; ")

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """wide_faces.py CAPMESH SQUARE_MODEL WORKDIR: the report's face widths and
-the wide faces the quality goal's mean gamma is over. The unit square is
+the wide faces whose mean gamma the report gives apart. The unit square is
 4 area / perimeter = 1 wide: a wide face at h = 0.25 (4 sizes), not at
-h = 0.4 (2.5 sizes), where the goal has nothing to hold."""
+h = 0.4 (2.5 sizes), where that mean is null."""
 import json
 import subprocess
 import sys
