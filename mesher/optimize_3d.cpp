@@ -450,7 +450,7 @@ int collapse_needles(const KernelView& k, FaceMesh& m, CornerNormals& corners, R
         for (int s : ring)
             for (int w : t.tri(s).v)
                 if (w != v && std::find(neighbours.begin(), neighbours.end(), w) == neighbours.end()) neighbours.push_back(w);
-        std::vector<Triple> removed, made;
+        std::vector<Triple> removed, made;  // what the ring holds; what a collapse would make
         for (int s : ring)
             if (const Triple& w = t.tri(s).v; !collapsed_triangle(at(m, w[0]), at(m, w[1]), at(m, w[2]))) removed.push_back(w);
         for (int a : neighbours) {
@@ -466,13 +466,15 @@ int collapse_needles(const KernelView& k, FaceMesh& m, CornerNormals& corners, R
                 // A uv sliver along a collapsed side keeps its two copies of
                 // the point: nothing to orient, nothing to measure.
                 if (!valid || collapsed_triangle(at(m, w[0]), at(m, w[1]), at(m, w[2]))) continue;
-                valid = agrees_at_closest_point(k, m, w[0], w[1], w[2]);
                 made.push_back(w);
                 angle = std::min(angle, min_angle_deg(at(m, w[0]), at(m, w[1]), at(m, w[2])));
                 worst_gamma = std::min(worst_gamma, tri_quality(m, w[0], w[1], w[2]));
             }
             if (!valid || !(angle > best_angle) || worst_gamma < before.min_gamma) continue;
+            // The corners' check first (cached normals), the projections last.
             if (!may_replace(k, m, removed, made, corners, rule)) continue;
+            if (!std::all_of(made.begin(), made.end(), [&](const Triple& w) { return agrees_at_closest_point(k, m, w[0], w[1], w[2]); }))
+                continue;
             for (int s : ring)
                 for (int i = 0; i < 3; ++i)
                     if (t.tri(s).v[static_cast<size_t>((i + 1) % 3)] == a && t.tri(s).v[static_cast<size_t>((i + 2) % 3)] == v)
