@@ -70,12 +70,14 @@ int uv_turn_side(const KernelView& k, int coedge_in, int coedge_out) {
         out[1] = pc.uv[1];
         return true;
     };
-    double corner[2], before[2], after[2];
-    if (!uv_at(coedge_out, true, 0, corner)) return 0;
+    // Each curve's secant from its own end at the corner: two pcurves may
+    // end a tolerance apart in uv, more than the turn a little way out.
+    double end_in[2], start_out[2], before[2], after[2];
+    if (!uv_at(coedge_in, false, 0, end_in) || !uv_at(coedge_out, true, 0, start_out)) return 0;
     for (double fraction : {1e-3, 1e-2, 1e-1}) {
         if (!uv_at(coedge_in, false, fraction, before) || !uv_at(coedge_out, true, fraction, after)) return 0;
-        const double ax = corner[0] - before[0], ay = corner[1] - before[1];
-        const double bx = after[0] - corner[0], by = after[1] - corner[1];
+        const double ax = end_in[0] - before[0], ay = end_in[1] - before[1];
+        const double bx = after[0] - start_out[0], by = after[1] - start_out[1];
         const double turn = ax * by - ay * bx, scale = std::hypot(ax, ay) * std::hypot(bx, by);
         if (scale > 0 && std::abs(turn) > 1e-9 * scale) return turn > 0 ? 1 : -1;
     }
