@@ -12,6 +12,9 @@ using P3 = std::array<double, 3>;
 // The smallest angle a triangle may have, unless the model forces it: the
 // verdict's small-angle defect, and what the mesher works to stay above.
 constexpr double kSmallAngleDeg = 10;
+// A model corner forces a small angle at its vertex when it is no more than
+// this much wider than the angle.
+constexpr double kForcedCornerSlackDeg = 1;
 // A gamma at or above this is good enough: the optimizer may trade a worst
 // triangle above it for a better mean, and a face mesh whose worst triangle
 // is above it needs no singular layers.

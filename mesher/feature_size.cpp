@@ -1,11 +1,14 @@
 #include "feature_size.h"
 
 #include "edge_discretization.h"
+#include "geom/corner_angles.h"
+#include "geom/quality.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <unordered_map>
 
 namespace capmesh::mesher {
@@ -25,9 +28,10 @@ struct EdgeSamples {
     int v0 = -1, v1 = -1;
     bool closed = false;
     std::vector<double> turn;  // the size at which a segment turns by kMaxTurnDeg
-    // The arc length between two samples (the shorter way round on a closed edge).
-    double arc(size_t i, size_t j) const {
-        const double d = std::abs(s[i] - s[j]);
+    // The arc length from sample i to arc length t (the shorter way round on
+    // a closed edge).
+    double arc_to(size_t i, double t) const {
+        const double d = std::abs(s[i] - t);
         return closed ? std::min(d, s.back() - d) : d;
     }
 };
@@ -65,6 +69,23 @@ EdgeSamples sample(const KernelView& k, int e, const capmesh_edge_info& ei, doub
 }
 
 const double kStripSide = 2 / std::sqrt(3.0);
+const double kUnresolvedStrip = 0.5;  // of the minimum size
+
+// The distance from p to the segment from sample j to j + 1 of `b`, and the
+// arc length of b at the nearest point.
+std::pair<double, double> nearest_on_segment(const Point& p, const EdgeSamples& b, size_t j) {
+    const Point& a0 = b.p[j];
+    const Point& a1 = b.p[j + 1];
+    double dd = 0, dp = 0;
+    for (int c = 0; c < 3; ++c) {
+        dd += (a1[c] - a0[c]) * (a1[c] - a0[c]);
+        dp += (p[c] - a0[c]) * (a1[c] - a0[c]);
+    }
+    const double t = dd > 0 ? std::clamp(dp / dd, 0.0, 1.0) : 0.0;
+    Point q;
+    for (int c = 0; c < 3; ++c) q[c] = a0[c] + t * (a1[c] - a0[c]);
+    return {distance(p, q), b.s[j] + t * (b.s[j + 1] - b.s[j])};
+}
 
 
 // The arc length from sample i of `a` to the nearest vertex `a` shares with
@@ -92,6 +113,65 @@ bool in_corner(const EdgeSamples& a, size_t i, const EdgeSamples& b, double d, d
     auto shared = [&](int v) { return v >= 0 && (v == b.v0 || v == b.v1); };
     const bool lens = a.v0 != a.v1 && shared(a.v0) && shared(a.v1);
     return !lens || arc <= kLensEndArc * d || d < kLensMinWidth * h;
+}
+
+// A corner sharper than kSmallAngleDeg holds one triangle at its vertex,
+// whose other corners are the first nodes of its two edges. Where the edges
+// bend away from each other (the skins of an airfoil at its trailing edge),
+// the chords to those nodes meet at less than the tangents do, by about
+// (k1 + k2) d / 2 at a distance d, and the triangle is sharper than the
+// corner that would excuse it. The corner is then a size source: the largest
+// d, halving from the size, whose chords meet within kCornerChordSlackDeg
+// of the corner.
+constexpr double kCornerChordSlackDeg = 0.5 * kForcedCornerSlackDeg;
+constexpr double kCuspDeg = 1;  // below, no chord can do better (edge_discretization's cusps)
+constexpr int kMostHalvings = 12;
+
+struct CornerSource {
+    Point at;
+    double size;
+};
+
+std::optional<CornerSource> sharp_corner_source(const KernelView& k, const FaceCorner& c, double h) {
+    struct Side {
+        double t_vertex, t_middle;
+        Point vertex;
+    };
+    auto side = [&](int e) -> std::optional<Side> {
+        const auto ei = k.edge(e);
+        if (ei.closed || ei.start_vertex == ei.end_vertex || ei.degenerate) return std::nullopt;  // which end is ambiguous
+        const bool at_start = ei.start_vertex == c.vertex;
+        if (!at_start && ei.end_vertex != c.vertex) return std::nullopt;
+        const double tv = at_start ? ei.t_range[0] : ei.t_range[1];
+        const capmesh_curve_eval p = k.edge_point(e, tv);
+        return Side{tv, 0.5 * (ei.t_range[0] + ei.t_range[1]), {p.p[0], p.p[1], p.p[2]}};
+    };
+    // The point of edge e at distance d from the vertex, or the edge's middle
+    // when that is nearer (a short edge's first node is no further).
+    auto at_distance = [&](int e, const Side& s, double d) {
+        auto point = [&](double t) {
+            const capmesh_curve_eval p = k.edge_point(e, t);
+            return Point{p.p[0], p.p[1], p.p[2]};
+        };
+        const Point middle = point(s.t_middle);
+        if (distance(middle, s.vertex) <= d) return middle;
+        double near = s.t_vertex, far = s.t_middle;
+        for (int i = 0; i < 40; ++i) {
+            const double t = 0.5 * (near + far);
+            (distance(point(t), s.vertex) < d ? near : far) = t;
+        }
+        return point(0.5 * (near + far));
+    };
+    if (c.edge_in < 0 || c.edge_out < 0 || c.edge_in == c.edge_out) return std::nullopt;
+    const auto a = side(c.edge_in), b = side(c.edge_out);
+    if (!a || !b) return std::nullopt;
+    const double wanted = c.angle_deg - kCornerChordSlackDeg;
+    for (double d = h; d >= h * std::ldexp(1.0, -kMostHalvings); d *= 0.5) {
+        const Point pa = at_distance(c.edge_in, *a, d), pb = at_distance(c.edge_out, *b, d);
+        if (angle_at(a->vertex, pa, pb) >= wanted)
+            return d < h ? std::optional<CornerSource>(CornerSource{a->vertex, std::max(distance(a->vertex, pa), distance(a->vertex, pb))}) : std::nullopt;
+    }
+    return std::nullopt;  // chords never meet as the tangents do: a cusp-like corner, left to its own angle
 }
 
 }  // namespace
@@ -127,8 +207,28 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
         for (size_t i = 0; i < s.p.size(); ++i)
             if (s.turn[i] < h) add(s.p[i], std::max(s.turn[i], kTurnFloor * h));
     }
-    // Per face: samples of its boundary edges in a grid of cell h, and for
-    // every sample the nearest sample of another curve of the face.
+    // Sharp corners whose chords meet at less than the corner (see
+    // sharp_corner_source). A corner two faces share between the same two
+    // edges (a knife-edge tip, both skins) is judged by half its angle and
+    // left alone.
+    const auto corners = face_corners(k);
+    for (const FaceCorner& c : corners) {
+        if (!(c.angle_deg >= kCuspDeg && c.angle_deg < kSmallAngleDeg + kForcedCornerSlackDeg)) continue;
+        const int sharing = static_cast<int>(std::count_if(corners.begin(), corners.end(), [&](const FaceCorner& o) {
+            return o.vertex == c.vertex && std::minmax(o.edge_in, o.edge_out) == std::minmax(c.edge_in, c.edge_out);
+        }));
+        if (sharing > 1) continue;
+        try {
+            if (const auto source = sharp_corner_source(k, c, h)) add(source->at, source->size);
+        } catch (const KernelFailure&) {
+            continue;  // the edge's own sampling fails it, with the reason
+        }
+    }
+    // Per face: the segments between the boundary edges' samples in a grid
+    // of cell h, and for every sample the nearest point of another curve of
+    // the face. The nearest point is on a segment, not a sample: samples are
+    // h/4 apart, and a curve passing a vertex at h/100 would otherwise count
+    // as up to h/8 away.
     const double cell = h;
     auto key = [](std::int64_t i, std::int64_t j, std::int64_t l) { return (i * 73856093) ^ (j * 19349663) ^ (l * 83492791); };
     auto index = [&](double x) { return static_cast<std::int64_t>(std::floor(x / cell)); };
@@ -141,11 +241,19 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
                     std::find(face_edges.begin(), face_edges.end(), e) == face_edges.end())
                     face_edges.push_back(e);
             }
-        std::unordered_map<std::int64_t, std::vector<std::pair<int, int>>> grid;  // (edge, sample)
+        std::unordered_map<std::int64_t, std::vector<std::pair<int, int>>> grid;  // (edge, first sample of the segment)
         for (int e : face_edges) {
             const auto& s = edges[static_cast<size_t>(e)];
-            for (size_t i = 0; i < s.p.size(); ++i)
-                grid[key(index(s.p[i][0]), index(s.p[i][1]), index(s.p[i][2]))].push_back({e, static_cast<int>(i)});
+            for (size_t i = 0; i + 1 < s.p.size(); ++i) {
+                std::array<std::int64_t, 3> lo{}, hi{};
+                for (int c = 0; c < 3; ++c) {
+                    lo[c] = index(std::min(s.p[i][c], s.p[i + 1][c]));
+                    hi[c] = index(std::max(s.p[i][c], s.p[i + 1][c]));
+                }
+                for (auto a = lo[0]; a <= hi[0]; ++a)
+                    for (auto b = lo[1]; b <= hi[1]; ++b)
+                        for (auto c = lo[2]; c <= hi[2]; ++c) grid[key(a, b, c)].push_back({e, static_cast<int>(i)});
+            }
         }
         for (int e : face_edges) {
             const auto& s = edges[static_cast<size_t>(e)];
@@ -160,21 +268,23 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
                             if (it == grid.end()) continue;
                             for (const auto& [e2, j] : it->second) {
                                 const auto& s2 = edges[static_cast<size_t>(e2)];
-                                const double d = distance(p, s2.p[static_cast<size_t>(j)]);
+                                const auto [d, arc2] = nearest_on_segment(p, s2, static_cast<size_t>(j));
                                 if (d >= nearest) continue;
                                 // Curves meeting at a vertex count only as a
                                 // lens (in_corner). The same curve counts
                                 // where it folds back (the arc between is
                                 // much longer than the chord: a small hole).
-                                if (e2 == e ? s.arc(i, static_cast<size_t>(j)) <= 1.5 * d
-                                            : in_corner(s, i, s2, d, h))
-                                    continue;
+                                if (e2 == e ? s.arc_to(i, arc2) <= 1.5 * d + 1e-9 * s.s.back() : in_corner(s, i, s2, d, h)) continue;
                                 nearest = d;
                             }
                         }
                 // Across a strip of width w, equilateral triangles have sides
-                // w / (sqrt(3) / 2).
-                if (nearest < h) add(p, std::min(h, nearest * kStripSide));
+                // w / (sqrt(3) / 2). A strip narrower than half the minimum
+                // size is not resolved: its triangles are slivers at any
+                // size, and more of them at a smaller one (two curves that
+                // touch along a length); the sources beside it, where it is
+                // wider, grade the size down towards it.
+                if (nearest < h && nearest >= kUnresolvedStrip * floor) add(p, std::min(h, nearest * kStripSide));
             }
         }
     }
