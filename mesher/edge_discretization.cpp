@@ -59,24 +59,7 @@ constexpr double kSharpWedgeDeg = 40;
 // Below this, a corner is a cusp: no grading resolves it.
 constexpr double kCuspDeg = 1;
 
-// 0 when the kernel fails on the edge (its sampling then fails the edge).
-double edge_length(const KernelView& k, int e) {
-    const auto ei = k.edge(e);
-    double length = 0;
-    std::array<double, 3> previous{};
-    for (int i = 0; i <= 32; ++i) {
-        capmesh_curve_eval c{};
-        if (!CAPMESH_SUCCEEDED(k.kernel().eval_edge(k.model(), e, ei.t_range[0] + (ei.t_range[1] - ei.t_range[0]) * i / 32.0, 0, &c)))
-            return 0;
-        if (i > 0)
-            length += std::sqrt(std::pow(c.p[0] - previous[0], 2) + std::pow(c.p[1] - previous[1], 2) +
-                                std::pow(c.p[2] - previous[2], 2));
-        previous = {c.p[0], c.p[1], c.p[2]};
-    }
-    return length;
-}
-
-std::vector<std::vector<WedgeEnd>> sharp_wedge_ends(const KernelView& k, int edge_count, double h) {
+std::vector<std::vector<WedgeEnd>> sharp_wedge_ends(const KernelView& k, int edge_count) {
     std::vector<std::vector<WedgeEnd>> out(static_cast<size_t>(edge_count));
     const double pi = std::acos(-1.0);
     const auto corners = face_corners(k);
@@ -91,12 +74,10 @@ std::vector<std::vector<WedgeEnd>> sharp_wedge_ends(const KernelView& k, int edg
         int sharing = 0;
         for (const FaceCorner& o : corners) sharing += same_edges(c, o);
         if (sharing > 1) continue;
-        // A wedge shorter than the size holds a few triangles whatever is
-        // done; grading it would only refine the faces beside it (a blade's
-        // tip cap, whose blade then meshed worse).
-        if (c.edge_in < 0 || c.edge_out < 0 || c.edge_in >= edge_count || c.edge_out >= edge_count ||
-            edge_length(k, c.edge_in) < h || edge_length(k, c.edge_out) < h)
-            continue;
+        // A wedge shorter than the size is graded too: left at the size, a
+        // blade's tip cap held two triangles of 6 degrees; graded, 30 over
+        // 9 (the blade beside it takes the finer sizes near its tip).
+        if (c.edge_in < 0 || c.edge_out < 0 || c.edge_in >= edge_count || c.edge_out >= edge_count) continue;
         const double w = 2 * std::sin(c.angle_deg * pi / 360);
         for (int e : {c.edge_in, c.edge_out}) {
             if (e < 0 || e >= edge_count) continue;
@@ -540,7 +521,7 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
     std::vector<EdgeMesh> meshes(static_cast<size_t>(ne));
     std::vector<EdgeSamples> samples(static_cast<size_t>(ne));
     std::vector<capmesh_edge_info> infos(static_cast<size_t>(ne));
-    const auto wedges = sharp_wedge_ends(k, ne, sizes.h());
+    const auto wedges = sharp_wedge_ends(k, ne);
     const auto cusps = cusp_ends(k, ne, sizes.h());
     const auto closing = closing_ends(k, ne, sizes.h());
     for (int e = 0; e < ne; ++e) infos[static_cast<size_t>(e)] = k.edge(e);
