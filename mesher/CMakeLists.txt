@@ -12,6 +12,7 @@ add_library(capmesh_mesher STATIC
   feature_size.cpp
   edge_discretization.cpp
   face_boundary.cpp
+  boundary_untangling.cpp
   initial_mesh.cpp
   optimize_3d.cpp
   advancing_front.cpp

@@ -1,6 +1,7 @@
 #include "afront/afront.h"
 
 #include "advancing_front.h"
+#include "boundary_untangling.h"
 #include "check.h"
 #include "edge_node_sliding.h"
 #include "face_boundary.h"
@@ -183,6 +184,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     add_feature_sizes(k, sizes, gradation);
     gradation.consolidate();  // the edges' sampling only queries it
     auto edges = discretize_edges(k, sizes, gradation, out.nodes, o.threads);
+    untangle_face_boundaries(k, edges, out.nodes, gradation, sizes.h_min());
     gradation.consolidate();  // the faces only query it
     for (size_t e = 0; e < edges.size(); ++e)
         for (size_t i = 0; i + 1 < edges[e].nodes.size(); ++i) {
