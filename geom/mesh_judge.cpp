@@ -366,7 +366,7 @@ Judgement judge_mesh(const MeshSoup& m, const KernelView& k, const JudgeOptions&
     if (boundary.count) boundary.what = j.off_boundary ? figure("a boundary edge %.3g off the face's edges", worst_excess) : "a model edge no mesh edge follows";
 
     // 5. Small angles, and whether the model forces them: a model corner as
-    // sharp (within a degree), or a face narrower there than half the
+    // sharp (within kForcedCornerSlackDeg), or a face narrower there than half the
     // minimum size.
     const auto corners = face_corners(k);
     std::map<std::array<int, 3>, int> faces_at;  // (vertex, edges) -> faces
@@ -438,7 +438,7 @@ Judgement judge_mesh(const MeshSoup& m, const KernelView& k, const JudgeOptions&
         bool by_corners = true;
         double unforced = 180;
         for (int q = 0; q < 3; ++q)
-            if (angle[q] < kSmallAngleDeg && !(corner_at(p[q], m.face[t]) <= angle[q] + 1)) {
+            if (angle[q] < kSmallAngleDeg && !(corner_at(p[q], m.face[t]) <= angle[q] + kForcedCornerSlackDeg)) {
                 by_corners = false;
                 unforced = std::min(unforced, angle[q]);
             }
@@ -446,7 +446,12 @@ Judgement judge_mesh(const MeshSoup& m, const KernelView& k, const JudgeOptions&
             ++j.small_forced_by_corners;
             continue;
         }
-        if (narrow_at(centroid(p[0], p[1], p[2]), m.face[t])) {
+        // Narrow where the triangle is thin: at its middle, or across its
+        // shortest edge (a triangle whose shortest edge spans a strip
+        // narrower than half the minimum size, its third node outside).
+        const int q = static_cast<int>(std::min_element(angle, angle + 3) - angle);
+        const P3 across = midpoint(p[(q + 1) % 3], p[(q + 2) % 3]);
+        if (narrow_at(centroid(p[0], p[1], p[2]), m.face[t]) || narrow_at(across, m.face[t])) {
             ++j.small_forced_by_width;
             continue;
         }
