@@ -2,7 +2,9 @@
 
 #include "singularity_list.h"
 
+#include "geom/corner_angles.h"
 #include "geom/kernel_view.h"
+#include "geom/quality.h"
 
 #include <nlohmann/json.hpp>
 
@@ -71,6 +73,15 @@ json inspect_model(const LoadedModel& loaded, const std::string& path) {
     }
     r["faces"] = faces;
     r["surface_kinds"] = surface_kinds;
+
+    // Corners sharper than the smallest angle the verdict accepts: no mesh
+    // keeping the model's vertices has a larger minimum angle there.
+    json sharp = json::array();
+    for (const auto& c : geom::face_corners(k))
+        if (c.angle_deg < geom::kSmallAngleDeg)
+            sharp.push_back({{"face", c.face}, {"vertex", c.vertex}, {"edges", {c.edge_in, c.edge_out}}, {"angle_deg", c.angle_deg}});
+    r["counts"]["sharp_corners"] = sharp.size();
+    r["sharp_corners"] = sharp;
 
     r["singularities"] = singularities_json(k);
     return r;
