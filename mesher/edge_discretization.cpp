@@ -167,10 +167,8 @@ struct ClosingEnd {
     std::vector<double> s, chord_angle_deg;  // arc length from the vertex; the angle there
 };
 // The first segment ends before that angle falls under kClosingDeg; corners
-// under kClosingCornerDeg are left alone (their own angle bounds the
-// triangle, and the quality report counts it as forced).
+// under kClosingCornerDeg are sized at their vertex instead (feature_size.h).
 constexpr double kClosingDeg = 12;
-constexpr double kClosingCornerDeg = 12;
 
 // Points of an edge by arc length from one of its ends, out to its middle
 // or just past `reach`.

@@ -42,6 +42,11 @@ struct EdgeMesh {
 // refinement made folded elements rather than prevented them).
 constexpr double kMaxTurnDeg = 360.0 / 7;
 constexpr double kTurnFloor = 0.25;
+// A corner at least this wide whose curves close in on each other (a lens's
+// blunt end) gets its first segments cut where the chords from the vertex
+// still meet at kClosingDeg; a narrower one is a size source at its vertex
+// (feature_size.h).
+constexpr double kClosingCornerDeg = 12;
 // The largest segment that turns by at most kMaxTurnDeg on a curve of curvature kappa.
 double turn_limited_size(double kappa);
 

@@ -115,14 +115,15 @@ bool in_corner(const EdgeSamples& a, size_t i, const EdgeSamples& b, double d, d
     return !lens || arc <= kLensEndArc * d || d < kLensMinWidth * h;
 }
 
-// A corner sharper than kSmallAngleDeg holds one triangle at its vertex,
-// whose other corners are the first nodes of its two edges. Where the edges
-// bend away from each other (the skins of an airfoil at its trailing edge),
-// the chords to those nodes meet at less than the tangents do, by about
-// (k1 + k2) d / 2 at a distance d, and the triangle is sharper than the
-// corner that would excuse it. The corner is then a size source: the largest
-// d, halving from the size, whose chords meet within kCornerChordSlackDeg
-// of the corner.
+// A sharp corner holds one triangle at its vertex, whose other corners are
+// the first nodes of its two edges. Where the edges bend towards each other
+// (the skins of an airfoil at its trailing edge), the chords to those nodes
+// meet at less than the tangents do, by about (k1 + k2) d / 2 at a distance
+// d: under kSmallAngleDeg, and sharper than the corner that would excuse it.
+// The corner is then a size source: the largest d, halving from the size,
+// whose chords meet within kCornerChordSlackDeg of the corner, or at
+// kSmallAngleDeg and that slack, whichever is less. Corners from
+// kClosingCornerDeg on are the closing ends of edge_discretization.
 constexpr double kCornerChordSlackDeg = 0.5 * kForcedCornerSlackDeg;
 constexpr double kCuspDeg = 1;  // below, no chord can do better (edge_discretization's cusps)
 constexpr int kMostHalvings = 12;
@@ -134,44 +135,54 @@ struct CornerSource {
 
 std::optional<CornerSource> sharp_corner_source(const KernelView& k, const FaceCorner& c, double h) {
     struct Side {
-        double t_vertex, t_middle;
+        double t_vertex, t_far;
         Point vertex;
+        double reach;  // the far end's distance from the vertex
+    };
+    auto point = [&](int e, double t) {
+        const capmesh_curve_eval p = k.edge_point(e, t);
+        return Point{p.p[0], p.p[1], p.p[2]};
     };
     auto side = [&](int e) -> std::optional<Side> {
         const auto ei = k.edge(e);
         if (ei.closed || ei.start_vertex == ei.end_vertex || ei.degenerate) return std::nullopt;  // which end is ambiguous
         const bool at_start = ei.start_vertex == c.vertex;
         if (!at_start && ei.end_vertex != c.vertex) return std::nullopt;
-        const double tv = at_start ? ei.t_range[0] : ei.t_range[1];
-        const capmesh_curve_eval p = k.edge_point(e, tv);
-        return Side{tv, 0.5 * (ei.t_range[0] + ei.t_range[1]), {p.p[0], p.p[1], p.p[2]}};
+        Side s{at_start ? ei.t_range[0] : ei.t_range[1], at_start ? ei.t_range[1] : ei.t_range[0], {}, 0};
+        s.vertex = point(e, s.t_vertex);
+        s.reach = distance(point(e, s.t_far), s.vertex);
+        return s;
     };
-    // The point of edge e at distance d from the vertex, or the edge's middle
-    // when that is nearer (a short edge's first node is no further).
+    // The point of edge e at distance d from the vertex, d at most the reach.
     auto at_distance = [&](int e, const Side& s, double d) {
-        auto point = [&](double t) {
-            const capmesh_curve_eval p = k.edge_point(e, t);
-            return Point{p.p[0], p.p[1], p.p[2]};
-        };
-        const Point middle = point(s.t_middle);
-        if (distance(middle, s.vertex) <= d) return middle;
-        double near = s.t_vertex, far = s.t_middle;
+        double near = s.t_vertex, far = s.t_far;
         for (int i = 0; i < 40; ++i) {
             const double t = 0.5 * (near + far);
-            (distance(point(t), s.vertex) < d ? near : far) = t;
+            (distance(point(e, t), s.vertex) < d ? near : far) = t;
         }
-        return point(0.5 * (near + far));
+        return point(e, 0.5 * (near + far));
     };
     if (c.edge_in < 0 || c.edge_out < 0 || c.edge_in == c.edge_out) return std::nullopt;
     const auto a = side(c.edge_in), b = side(c.edge_out);
     if (!a || !b) return std::nullopt;
-    const double wanted = c.angle_deg - kCornerChordSlackDeg;
-    for (double d = h; d >= h * std::ldexp(1.0, -kMostHalvings); d *= 0.5) {
+    // The first nodes are no further than the size or the nearer far end,
+    // and may be anywhere nearer (other sources set them): the chords are
+    // compared at one distance on both edges, at every halving, and the
+    // source is the distance inside the nearest one where they fail (the
+    // edges may bend towards each other near the vertex and away further
+    // out).
+    const double start = std::min({h, a->reach, b->reach});
+    const double wanted = std::min(c.angle_deg - kCornerChordSlackDeg, kSmallAngleDeg + kCornerChordSlackDeg);
+    bool failed = false, last_failed = false;
+    double d = start;
+    for (int i = 0; i <= kMostHalvings; ++i, d *= 0.5) {
         const Point pa = at_distance(c.edge_in, *a, d), pb = at_distance(c.edge_out, *b, d);
-        if (angle_at(a->vertex, pa, pb) >= wanted)
-            return d < h ? std::optional<CornerSource>(CornerSource{a->vertex, std::max(distance(a->vertex, pa), distance(a->vertex, pb))}) : std::nullopt;
+        last_failed = angle_at(a->vertex, pa, pb) < wanted;
+        failed = failed || last_failed;
+        if (failed && !last_failed) break;  // the first distance inside the nearest failure
     }
-    return std::nullopt;  // chords never meet as the tangents do: a cusp-like corner, left to its own angle
+    if (failed && !last_failed) return CornerSource{a->vertex, d};
+    return std::nullopt;  // none fail, or they still fail 2^-12 of the way in
 }
 
 }  // namespace
@@ -213,7 +224,7 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
     // left alone.
     const auto corners = face_corners(k);
     for (const FaceCorner& c : corners) {
-        if (!(c.angle_deg >= kCuspDeg && c.angle_deg < kSmallAngleDeg + kForcedCornerSlackDeg)) continue;
+        if (!(c.angle_deg >= kCuspDeg && c.angle_deg < kClosingCornerDeg)) continue;
         const int sharing = static_cast<int>(std::count_if(corners.begin(), corners.end(), [&](const FaceCorner& o) {
             return o.vertex == c.vertex && std::minmax(o.edge_in, o.edge_out) == std::minmax(c.edge_in, c.edge_out);
         }));
