@@ -4,14 +4,18 @@ the verdicts as a table (docs/corpus.md by default):
 
     python3 scripts/corpus_report.py [--build build] [--out docs/corpus.md] [--threads 2]
 
-Per file: faces, triangles, seconds, mean gamma, minimum angle, the exit code
-and the classes of defect the host named, from the report of each run."""
+Per file: faces, triangles, seconds, mean gamma (over all faces and over the
+faces at least three sizes wide), minimum angle, the exit code and the
+classes of defect the host named, from the report of each run; and the files
+that miss the goal (a clean verdict, and a mean gamma of 0.95 on the wide
+faces), one line each. --keep DIR keeps every report."""
 import argparse
 import glob
 import json
 import os
 import subprocess
 import sys
+import shutil
 import tempfile
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -19,6 +23,7 @@ parser = argparse.ArgumentParser()
 parser.add_argument("--build", default=os.path.join(root, "build"))
 parser.add_argument("--out", default=os.path.join(root, "docs", "corpus.md"))
 parser.add_argument("--threads", type=int, default=2)
+parser.add_argument("--keep", help="also keep each file's report, as DIR/NAME.json")
 parser.add_argument("--corpus", nargs="*", default=[os.path.join(root, "..", "shared", d) for d in ("geometry", "geometry-wide")])
 args = parser.parse_args()
 capmesh = os.path.join(args.build, "bin", "capmesh")
@@ -40,17 +45,26 @@ for f in sorted(files, key=os.path.basename):
                        capture_output=True, text=True)
     if p.returncode in (0, 1) and os.path.exists(rep):
         r = json.load(open(rep))
+        if args.keep:
+            os.makedirs(args.keep, exist_ok=True)
+            shutil.copyfile(rep, os.path.join(args.keep, name + ".json"))
         o = r["overall"]
-        found = [f"{d['class']} {d['count']}" for d in o["defects"]]
+        found = [f"{d['class']} {d['count']}" + (f" ({d['what']})" if d.get("what") else "") for d in o["defects"]]
         for d in o["defects"]:
             classes[d["class"]] = classes.get(d["class"], 0) + 1
         rows.append((name, len(r["faces"]), o["triangles"], r["seconds"], o["gamma"]["mean"], o["angle_deg"]["min"],
-                     p.returncode, ", ".join(found) or "none", o.get("faces_rebuilt", 0)))
+                     p.returncode, ", ".join(found) or "none", o.get("faces_rebuilt", 0), o["gamma"].get("mean_wide_faces")))
     else:
         why = (p.stderr.strip().splitlines() or ["?"])[-1]
-        rows.append((name, "", "", "", "", "", p.returncode, why.replace("|", "/")[:160], ""))
+        rows.append((name, "", "", "", "", "", p.returncode, why.replace("|", "/")[:160], "", None))
     print(f"{name}: exit {p.returncode}", file=sys.stderr)
 clean = sum(1 for r in rows if r[6] == 0)
+# The goal: a clean verdict, and a mean gamma of GOAL_GAMMA on the faces at
+# least three sizes wide (the report's mean_wide_faces; none wide: met).
+GOAL_GAMMA = 0.95
+def meets_goal(r):
+    return r[6] == 0 and (r[9] is None or r[9] >= GOAL_GAMMA)
+goal = sum(1 for r in rows if meets_goal(r))
 degraded = sum(1 for r in rows if r[6] == 1)
 with open(args.out, "w") as out:
     out.write("# The public corpus at 1/50 of the diagonal\n\n")
@@ -59,13 +73,22 @@ with open(args.out, "w") as out:
               "(README, *The verdict*).\n\n")
     out.write(f"{len(rows)} files: {clean} clean (exit 0), {degraded} degraded (exit 1), "
               f"{len(rows) - clean - degraded} without a mesh.\n\n")
+    out.write(f"{goal} of {len(rows)} files meet the goal: a clean verdict and a mean gamma of at least {GOAL_GAMMA} "
+              "on the faces at least three sizes wide (the report's `mean_wide_faces`). Those that miss it:\n\n")
+    for r in rows:
+        if meets_goal(r):
+            continue
+        why = r[7] if r[6] != 0 else f"mean gamma on the wide faces {r[9]:.4f} < {GOAL_GAMMA}"
+        out.write(f"- {r[0]}: {why}\n")
+    out.write("\n")
     if classes:
         out.write("Files with each class of defect: " + ", ".join(f"{c} {n}" for c, n in sorted(classes.items())) + ".\n\n")
     rebuilt = sum(r[8] for r in rows if r[8] != "")
     out.write(f"Faces built twice (the report's `faces_rebuilt`, each face saying why): {rebuilt}.\n\n")
-    out.write("| file | faces | triangles | s | gamma mean | min angle | exit | defects | rebuilt |\n|---|---|---|---|---|---|---|---|---|\n")
+    out.write("| file | faces | triangles | s | gamma mean | gamma wide faces | min angle | exit | defects | rebuilt |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n")
     for r in rows:
         cells = [r[0], str(r[1]), str(r[2]), f"{r[3]:.2f}" if r[3] != "" else "", f"{r[4]:.4f}" if r[4] != "" else "",
-                 f"{r[5]:.2f}" if r[5] != "" else "", str(r[6]), r[7], str(r[8])]
+                 f"{r[9]:.4f}" if r[9] is not None else "", f"{r[5]:.2f}" if r[5] != "" else "", str(r[6]), r[7], str(r[8])]
         out.write("| " + " | ".join(cells) + " |\n")
-print(f"{args.out}: {len(rows)} files, {clean} clean, {degraded} degraded", file=sys.stderr)
+print(f"{args.out}: {len(rows)} files, {clean} clean, {degraded} degraded, {goal} meet the goal", file=sys.stderr)
