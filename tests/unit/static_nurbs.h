@@ -19,6 +19,14 @@ public:
         const capmesh_status s = kernel_->load_file(file.string().c_str(), "", &model_);
         if (!CAPMESH_SUCCEEDED(s) || !model_) FAIL(file.string() << ": " << kernel_->last_error());
     }
+    // A model written as text (nurbs::write_model(...).dump()).
+    struct Text {
+        std::string json;
+    };
+    explicit NurbsModel(const Text& text) : kernel_(capmesh::nurbs::nurbs_kernel()) {
+        const capmesh_status s = kernel_->load_memory(text.json.data(), text.json.size(), "model", nullptr, &model_);
+        if (!CAPMESH_SUCCEEDED(s) || !model_) FAIL("the model text: " << kernel_->last_error());
+    }
     ~NurbsModel() { kernel_->release_model(model_); }
     NurbsModel(const NurbsModel&) = delete;
     NurbsModel& operator=(const NurbsModel&) = delete;

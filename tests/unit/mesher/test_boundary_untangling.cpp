@@ -44,16 +44,13 @@ TEST_CASE("a strip narrower than its chords' sagitta is meshed: the crossing cho
                    {left, 1, line_pcurve(uv(d), uv(a), 0, 1)}}},
                  "strip");
     const std::string text = write_model(builder.finish()).dump();
-    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
-    capmesh_model* m = nullptr;
-    REQUIRE(kernel->load_memory(text.data(), text.size(), "strip", nullptr, &m) == CAPMESH_OK);
+    const test::NurbsModel model(test::NurbsModel::Text{text});
     {
-        const KernelView k(*kernel, m);
         MeshOptions o;
         o.sizes.h = 10;
         o.sizes.gradation = 1;
         o.slide_edge_nodes = false;
-        const SurfaceMesh mesh = mesh_surface(k, o);
+        const SurfaceMesh mesh = mesh_surface(KernelView(model.k(), model.model()), o);
         REQUIRE(mesh.faces.size() == 1);
         INFO(mesh.faces[0].error);
         CHECK(mesh.faces[0].ok);
@@ -67,5 +64,4 @@ TEST_CASE("a strip narrower than its chords' sagitta is meshed: the crossing cho
         }
         CHECK(area == Approx(0.4).epsilon(0.3));
     }
-    kernel->release_model(m);
 }

@@ -33,19 +33,11 @@ NurbsSurface plane() {
 Vec2 uv(const Vec3& p) { return Vec2{{p[0] / 10, (p[1] + 5) / 10}}; }
 
 SurfaceMesh mesh_model(const std::string& text, double h) {
-    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
-    capmesh_model* m = nullptr;
-    REQUIRE(kernel->load_memory(text.data(), text.size(), "feature", nullptr, &m) == CAPMESH_OK);
-    SurfaceMesh mesh;
-    {
-        const KernelView k(*kernel, m);
-        MeshOptions o;
-        o.sizes.h = h;
-        o.slide_edge_nodes = false;  // the edges as discretized
-        mesh = mesh_surface(k, o);
-    }
-    kernel->release_model(m);
-    return mesh;
+    const test::NurbsModel model(test::NurbsModel::Text{text});
+    MeshOptions o;
+    o.sizes.h = h;
+    o.slide_edge_nodes = false;  // the edges as discretized
+    return mesh_surface(KernelView(model.k(), model.model()), o);
 }
 
 P3 at(const SurfaceMesh& mesh, int n) { return mesh.nodes.p[static_cast<size_t>(n)]; }
@@ -108,12 +100,9 @@ TEST_CASE("a sharp corner whose curves bend towards each other gets an apex tria
     REQUIRE(mesh.faces[0].ok);
     double corner = 0;
     {
-        const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
-        capmesh_model* m = nullptr;
-        REQUIRE(kernel->load_memory(text.data(), text.size(), "feature", nullptr, &m) == CAPMESH_OK);
-        for (const FaceCorner& c : face_corners(KernelView(*kernel, m)))
+        const test::NurbsModel model(test::NurbsModel::Text{text});
+        for (const FaceCorner& c : face_corners(KernelView(model.k(), model.model())))
             if (c.edge_out == bottom) corner = c.angle_deg;
-        kernel->release_model(m);
     }
     REQUIRE(corner == Approx(8).margin(0.01));
     // The apex's triangle: its angle there within the verdict's slack of the corner.
