@@ -136,4 +136,10 @@ std::vector<FaceCorner> face_corners(const KernelView& k) {
     return out;
 }
 
+int faces_at_corner(const std::vector<FaceCorner>& all, const FaceCorner& c) {
+    return static_cast<int>(std::count_if(all.begin(), all.end(), [&](const FaceCorner& o) {
+        return o.vertex == c.vertex && std::minmax(o.edge_in, o.edge_out) == std::minmax(c.edge_in, c.edge_out);
+    }));
+}
+
 }  // namespace capmesh::geom

@@ -25,4 +25,9 @@ struct FaceCorner {
 // angle is the one between the two edge curves, taken as convex.
 std::vector<FaceCorner> face_corners(const KernelView& k);
 
+// How many of `all` lie at c's vertex between c's two edges: more than one
+// where two faces meet there between the same edges (the skins of a wing at
+// its tip).
+int faces_at_corner(const std::vector<FaceCorner>& all, const FaceCorner& c);
+
 }  // namespace capmesh::geom

@@ -56,24 +56,17 @@ struct WedgeEnd {
     double width_per_length = 0;  // 2 sin(a / 2)
 };
 constexpr double kSharpWedgeDeg = 40;
-// Below this, a corner is a cusp: no grading resolves it.
-constexpr double kCuspDeg = 1;
 
-std::vector<std::vector<WedgeEnd>> sharp_wedge_ends(const KernelView& k, int edge_count) {
+std::vector<std::vector<WedgeEnd>> sharp_wedge_ends(const KernelView& k, const std::vector<FaceCorner>& corners,
+                                                    int edge_count) {
     std::vector<std::vector<WedgeEnd>> out(static_cast<size_t>(edge_count));
     const double pi = std::acos(-1.0);
-    const auto corners = face_corners(k);
-    auto same_edges = [](const FaceCorner& x, const FaceCorner& y) {
-        return x.vertex == y.vertex && std::minmax(x.edge_in, x.edge_out) == std::minmax(y.edge_in, y.edge_out);
-    };
     for (const FaceCorner& c : corners) {
         if (!(c.angle_deg < kSharpWedgeDeg && c.angle_deg >= kCuspDeg)) continue;
         // A corner two faces share between the same two edges (a knife-edge
         // wing tip, both skins) is left alone: there the skins nearly touch,
         // and graded rows squeezed into both fold the front.
-        int sharing = 0;
-        for (const FaceCorner& o : corners) sharing += same_edges(c, o);
-        if (sharing > 1) continue;
+        if (faces_at_corner(corners, c) > 1) continue;
         // A wedge shorter than the size is graded too: left at the size, a
         // blade's tip cap held two triangles of 6 degrees; graded, 30 over
         // 9 (the blade beside it takes the finer sizes near its tip).
@@ -111,9 +104,10 @@ constexpr double kCuspNextDeg = 15;
 constexpr double kCuspReach = 3;
 constexpr int kCuspSamples = 48;
 
-std::vector<std::vector<CuspEnd>> cusp_ends(const KernelView& k, int edge_count, double h) {
+std::vector<std::vector<CuspEnd>> cusp_ends(const KernelView& k, const std::vector<FaceCorner>& corners, int edge_count,
+                                            double h) {
     std::vector<std::vector<CuspEnd>> out(static_cast<size_t>(edge_count));
-    for (const FaceCorner& c : face_corners(k)) {
+    for (const FaceCorner& c : corners) {
         if (!(c.angle_deg < kCuspDeg) || c.edge_in < 0 || c.edge_out < 0 || c.edge_in >= edge_count ||
             c.edge_out >= edge_count || c.edge_in == c.edge_out)
             continue;
@@ -208,7 +202,8 @@ ArcSamples arc_samples(const KernelView& k, int e, bool from_start, double reach
     return out;
 }
 
-std::vector<std::vector<ClosingEnd>> closing_ends(const KernelView& k, int edge_count, double h) {
+std::vector<std::vector<ClosingEnd>> closing_ends(const KernelView& k, const std::vector<FaceCorner>& corners,
+                                                  int edge_count, double h) {
     std::vector<std::vector<ClosingEnd>> out(static_cast<size_t>(edge_count));
     const double pi = std::acos(-1.0);
     auto end_at = [&](int e, int vertex) {  // 1: starts there, 0: ends there, -1: neither or both
@@ -216,7 +211,7 @@ std::vector<std::vector<ClosingEnd>> closing_ends(const KernelView& k, int edge_
         if (ei.closed || ei.start_vertex == ei.end_vertex) return -1;  // which end is ambiguous
         return ei.start_vertex == vertex ? 1 : ei.end_vertex == vertex ? 0 : -1;
     };
-    for (const FaceCorner& c : face_corners(k)) {
+    for (const FaceCorner& c : corners) {
         if (!(c.angle_deg >= kClosingCornerDeg) || c.edge_in < 0 || c.edge_out < 0 || c.edge_in >= edge_count ||
             c.edge_out >= edge_count || c.edge_in == c.edge_out)
             continue;
@@ -519,9 +514,10 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
     std::vector<EdgeMesh> meshes(static_cast<size_t>(ne));
     std::vector<EdgeSamples> samples(static_cast<size_t>(ne));
     std::vector<capmesh_edge_info> infos(static_cast<size_t>(ne));
-    const auto wedges = sharp_wedge_ends(k, ne);
-    const auto cusps = cusp_ends(k, ne, sizes.h());
-    const auto closing = closing_ends(k, ne, sizes.h());
+    const auto corners = face_corners(k);
+    const auto wedges = sharp_wedge_ends(k, corners, ne);
+    const auto cusps = cusp_ends(k, corners, ne, sizes.h());
+    const auto closing = closing_ends(k, corners, ne, sizes.h());
     for (int e = 0; e < ne; ++e) infos[static_cast<size_t>(e)] = k.edge(e);
     // Sampling is most of the time here, and each edge's samples depend only
     // on the edge and the gradation sources added before (read-only now).

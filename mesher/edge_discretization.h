@@ -47,6 +47,8 @@ constexpr double kTurnFloor = 0.25;
 // still meet at kClosingDeg; a narrower one is a size source at its vertex
 // (feature_size.h).
 constexpr double kClosingCornerDeg = 12;
+// Below this, a corner is a cusp: no grading or chord resolves it.
+constexpr double kCuspDeg = 1;
 // The largest segment that turns by at most kMaxTurnDeg on a curve of curvature kappa.
 double turn_limited_size(double kappa);
 

@@ -3,6 +3,7 @@
 #include "edge_discretization.h"
 #include "geom/corner_angles.h"
 #include "geom/quality.h"
+#include "geom/segment_grid.h"
 
 #include <algorithm>
 #include <array>
@@ -71,23 +72,6 @@ EdgeSamples sample(const KernelView& k, int e, const capmesh_edge_info& ei, doub
 const double kStripSide = 2 / std::sqrt(3.0);
 const double kUnresolvedStrip = 0.5;  // of the minimum size
 
-// The distance from p to the segment from sample j to j + 1 of `b`, and the
-// arc length of b at the nearest point.
-std::pair<double, double> nearest_on_segment(const Point& p, const EdgeSamples& b, size_t j) {
-    const Point& a0 = b.p[j];
-    const Point& a1 = b.p[j + 1];
-    double dd = 0, dp = 0;
-    for (int c = 0; c < 3; ++c) {
-        dd += (a1[c] - a0[c]) * (a1[c] - a0[c]);
-        dp += (p[c] - a0[c]) * (a1[c] - a0[c]);
-    }
-    const double t = dd > 0 ? std::clamp(dp / dd, 0.0, 1.0) : 0.0;
-    Point q;
-    for (int c = 0; c < 3; ++c) q[c] = a0[c] + t * (a1[c] - a0[c]);
-    return {distance(p, q), b.s[j] + t * (b.s[j + 1] - b.s[j])};
-}
-
-
 // The arc length from sample i of `a` to the nearest vertex `a` shares with
 // `b`, or infinity when they share none.
 double arc_to_shared_vertex(const EdgeSamples& a, size_t i, const EdgeSamples& b) {
@@ -125,7 +109,6 @@ bool in_corner(const EdgeSamples& a, size_t i, const EdgeSamples& b, double d, d
 // kSmallAngleDeg and that slack, whichever is less. Corners from
 // kClosingCornerDeg on are the closing ends of edge_discretization.
 constexpr double kCornerChordSlackDeg = 0.5 * kForcedCornerSlackDeg;
-constexpr double kCuspDeg = 1;  // below, no chord can do better (edge_discretization's cusps)
 constexpr int kMostHalvings = 12;
 
 struct CornerSource {
@@ -225,10 +208,7 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
     const auto corners = face_corners(k);
     for (const FaceCorner& c : corners) {
         if (!(c.angle_deg >= kCuspDeg && c.angle_deg < kClosingCornerDeg)) continue;
-        const int sharing = static_cast<int>(std::count_if(corners.begin(), corners.end(), [&](const FaceCorner& o) {
-            return o.vertex == c.vertex && std::minmax(o.edge_in, o.edge_out) == std::minmax(c.edge_in, c.edge_out);
-        }));
-        if (sharing > 1) continue;
+        if (faces_at_corner(corners, c) > 1) continue;
         try {
             if (const auto source = sharp_corner_source(k, c, h)) add(source->at, source->size);
         } catch (const KernelFailure&) {
@@ -240,9 +220,6 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
     // the face. The nearest point is on a segment, not a sample: samples are
     // h/4 apart, and a curve passing a vertex at h/100 would otherwise count
     // as up to h/8 away.
-    const double cell = h;
-    auto key = [](std::int64_t i, std::int64_t j, std::int64_t l) { return (i * 73856093) ^ (j * 19349663) ^ (l * 83492791); };
-    auto index = [&](double x) { return static_cast<std::int64_t>(std::floor(x / cell)); };
     for (int f = 0; f < k.count(CAPMESH_FACE); ++f) {
         std::vector<int> face_edges;
         for (int l : k.adjacent(CAPMESH_FACE, f, CAPMESH_LOOP))
@@ -252,18 +229,13 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
                     std::find(face_edges.begin(), face_edges.end(), e) == face_edges.end())
                     face_edges.push_back(e);
             }
-        std::unordered_map<std::int64_t, std::vector<std::pair<int, int>>> grid;  // (edge, first sample of the segment)
+        SegmentGrid grid(h);
+        std::vector<std::pair<int, size_t>> segment_of;  // grid id -> (edge, first sample of the segment)
         for (int e : face_edges) {
             const auto& s = edges[static_cast<size_t>(e)];
             for (size_t i = 0; i + 1 < s.p.size(); ++i) {
-                std::array<std::int64_t, 3> lo{}, hi{};
-                for (int c = 0; c < 3; ++c) {
-                    lo[c] = index(std::min(s.p[i][c], s.p[i + 1][c]));
-                    hi[c] = index(std::max(s.p[i][c], s.p[i + 1][c]));
-                }
-                for (auto a = lo[0]; a <= hi[0]; ++a)
-                    for (auto b = lo[1]; b <= hi[1]; ++b)
-                        for (auto c = lo[2]; c <= hi[2]; ++c) grid[key(a, b, c)].push_back({e, static_cast<int>(i)});
+                grid.add(s.p[i], s.p[i + 1], static_cast<uint32_t>(segment_of.size()));
+                segment_of.push_back({e, i});
             }
         }
         for (int e : face_edges) {
@@ -271,24 +243,18 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
             for (size_t i = 0; i < s.p.size(); ++i) {
                 const Point& p = s.p[i];
                 double nearest = h;
-                const auto ci = index(p[0]), cj = index(p[1]), ck = index(p[2]);
-                for (auto a = ci - 1; a <= ci + 1; ++a)
-                    for (auto b = cj - 1; b <= cj + 1; ++b)
-                        for (auto c = ck - 1; c <= ck + 1; ++c) {
-                            const auto it = grid.find(key(a, b, c));
-                            if (it == grid.end()) continue;
-                            for (const auto& [e2, j] : it->second) {
-                                const auto& s2 = edges[static_cast<size_t>(e2)];
-                                const auto [d, arc2] = nearest_on_segment(p, s2, static_cast<size_t>(j));
-                                if (d >= nearest) continue;
-                                // Curves meeting at a vertex count only as a
-                                // lens (in_corner). The same curve counts
-                                // where it folds back (the arc between is
-                                // much longer than the chord: a small hole).
-                                if (e2 == e ? s.arc_to(i, arc2) <= 1.5 * d + 1e-9 * s.s.back() : in_corner(s, i, s2, d, h)) continue;
-                                nearest = d;
-                            }
-                        }
+                grid.within(p, h, [&](uint32_t g, double d, double along) {
+                    if (d >= nearest) return;
+                    const auto [e2, j] = segment_of[grid.segments()[g].id];
+                    const auto& s2 = edges[static_cast<size_t>(e2)];
+                    const double arc2 = s2.s[j] + along * (s2.s[j + 1] - s2.s[j]);
+                    // Curves meeting at a vertex count only as a lens
+                    // (in_corner). The same curve counts where it folds back
+                    // (the arc between is much longer than the chord: a small
+                    // hole).
+                    if (e2 == e ? s.arc_to(i, arc2) <= 1.5 * d + 1e-9 * s.s.back() : in_corner(s, i, s2, d, h)) return;
+                    nearest = d;
+                });
                 // Across a strip of width w, equilateral triangles have sides
                 // w / (sqrt(3) / 2). A strip narrower than half the minimum
                 // size is not resolved: its triangles are slivers at any
