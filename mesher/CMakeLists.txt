@@ -15,6 +15,7 @@ add_library(capmesh_mesher STATIC
   boundary_untangling.cpp
   initial_mesh.cpp
   optimize_3d.cpp
+  surface_ridges.cpp
   advancing_front.cpp
   singular_layers.cpp
   singular_layer_builder.cpp

@@ -5,13 +5,54 @@
 #include "mesh_checker.h"
 #include "singular_layer_builder.h"
 
+#include <algorithm>
+
 namespace capmesh::mesher {
 
 using front_detail::Front;
 using front_detail::FrontEdge;
 
+namespace {
+
+// Each ridge chain becomes constrained edges whose two sides are both front
+// edges, so the front builds every triangle on one flank. A point inside the
+// layers (frozen), outside the face, on a constrained edge or within half a
+// size of a vertex already there is left out, and its chain goes on after
+// it. The chains' vertices are pinned. Returns the edges kept.
+std::vector<std::pair<int, int>> insert_ridges(Front& f, const std::vector<RidgeChain>& ridges) {
+    std::vector<std::pair<int, int>> kept;
+    if (ridges.empty()) return kept;
+    int hint = 0;
+    while (hint < f.fm.uv.vertex_count() && f.fm.uv.vertex_triangle(hint) == TriMesh::kNone) ++hint;
+    if (hint == f.fm.uv.vertex_count()) return kept;
+    for (const RidgeChain& chain : ridges) {
+        std::vector<int> ids;
+        for (const RidgePoint& p : chain) {
+            const double h = face_point_size(f.k, f.sizes, f.gradation, f.fm.face, p.uv);
+            bool crowded = false;
+            f.grid.near(p.xyz, 0.5 * h, [&](int v) { crowded = crowded || norm(sub(f.p(v), p.xyz)) < 0.5 * h; });
+            const int v = crowded ? -1 : f.insert_point(p.uv, p.xyz, !ids.empty() && ids.back() >= 0 ? ids.back() : hint);
+            ids.push_back(v);
+        }
+        for (size_t i = 1; i < ids.size(); ++i) {
+            const int a = ids[i - 1], b = ids[i];
+            if (a < 0 || b < 0 || !f.fm.uv.recover_edge(a, b)) continue;
+            f.push(a, b, 0);
+            f.push(b, a, 0);
+            kept.push_back({a, b});
+        }
+    }
+    for (const auto& [a, b] : kept) f.fm.pinned.insert(f.fm.pinned.end(), {a, b});
+    std::sort(f.fm.pinned.begin(), f.fm.pinned.end());
+    f.fm.pinned.erase(std::unique(f.fm.pinned.begin(), f.fm.pinned.end()), f.fm.pinned.end());
+    return kept;
+}
+
+}  // namespace
+
 FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& sizes, const Gradation& gradation,
-                         FrontOrder order, const LayerOptions& layers, bool check_every_step, const FrontWatch& watch) {
+                         FrontOrder order, const LayerOptions& layers, const std::vector<RidgeChain>& ridges,
+                         bool check_every_step, const FrontWatch& watch) {
     Front f(k, fm, sizes, gradation);
     f.order = order;
     std::vector<std::pair<int, int>> boundary_edges;  // directed, interior on the left, collapsed ones too
@@ -33,6 +74,8 @@ FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& siz
         if (fm.uv.vertex_triangle(v) != TriMesh::kNone) f.grid.add(v, f.p(v));
     if (layers.enabled) f.stats.singular = build_singular_layers(f, boundary_edges, layers.max_layers);
     if (!f.stats.singular.empty()) f.reaim_bend = front_detail::kSingularFaceReaimBend;
+    const auto ridge_edges = insert_ridges(f, ridges);
+    f.stats.ridge_edges = static_cast<int>(ridge_edges.size());
     auto check_now = [&](long step) {
         if (!check_every_step) return;
         const auto problems = check_mesh(fm.uv);
@@ -57,12 +100,13 @@ FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& siz
     }
     for (int t = 0; t < fm.uv.triangle_slots(); ++t)
         if (fm.uv.alive(t) && !f.is_frozen(t)) ++f.stats.leftovers;
-    // Only the face boundary stays constrained; interior edges are free for
-    // the optimizer. Rebuilt from the boundary rather than filtered: a list
+    // Only the face boundary and the ridges stay constrained; interior edges
+    // are free for the optimizer. Rebuilt from the boundary rather than filtered: a list
     // of the interior edges, made when the front is at its largest, was the
     // face mesher's peak memory.
     fm.uv.clear_constrained();
     for (const auto& [a, b] : f.boundary) fm.uv.set_constrained(a, b);
+    for (const auto& [a, b] : ridge_edges) fm.uv.set_constrained(a, b);
     return f.stats;
 }
 

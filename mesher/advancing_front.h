@@ -12,6 +12,7 @@
 
 #include "afront/afront.h"
 #include "initial_mesh.h"
+#include "surface_ridges.h"
 
 #include <array>
 #include <functional>
@@ -40,6 +41,7 @@ struct FrontStats {
     int leftovers = 0;     // background triangles kept where the front gave up
     long searches = 0;     // queries for the vertices near an ideal point
     long visited = 0;      // vertices those queries looked at (bounded per query whatever the sizes)
+    int ridge_edges = 0;   // mesh edges kept along the face's ridges
     std::vector<SingularLayers> singular;  // one per collapsed side, when layering is on
 };
 
@@ -47,12 +49,15 @@ struct FrontStats {
 // interior vertices needed). On return it holds the front's mesh, with only
 // the face boundary constrained.
 // With layering on, the layers of §4.2 are built at each collapsed side of
-// the boundary first, and the front starts from their outer stripes.
+// the boundary first, and the front starts from their outer stripes. The
+// `ridges` (surface_ridges.h) then become constrained edges, fronts on both
+// their sides, and stay constrained for the optimizer.
 // `check_every_step` runs the mesh checker after the layers and after every
 // front step (CheckFailure at the first invalid mesh): the paper's promise,
 // tested; quadratic, so for tests only.
 FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& sizes, const Gradation& gradation,
                          FrontOrder order = FrontOrder::layers, const LayerOptions& layers = {},
-                         bool check_every_step = false, const FrontWatch& watch = {});
+                         const std::vector<RidgeChain>& ridges = {}, bool check_every_step = false,
+                         const FrontWatch& watch = {});
 
 }  // namespace capmesh::mesher

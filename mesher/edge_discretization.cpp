@@ -1,4 +1,5 @@
 #include "edge_discretization.h"
+#include "surface_ridges.h"
 
 #include "geom/corner_angles.h"
 
@@ -428,6 +429,80 @@ RawSamples raw_samples(const KernelView& k, const SizeField& sizes, const Gradat
     return r;
 }
 
+// Kinks of an edge's curve: where its tangent turns by kRidgeTurnDeg or more
+// within 2 kRidgeHalfWidth sizes of arc (a C0 knot, or a section's leading
+// edge far sharper than the size), as a ridge of a face turns
+// (surface_ridges.h). A face's ridge ends on its boundary at such a point,
+// and the edge needs a node there for the ridge's mesh edges to reach. Found
+// on the samples' chords, each located by bisection on the tangent halfway
+// between the two flanks'. Parameters, increasing, half a size at least from
+// the ends. Lines, circles and ellipses have none.
+std::vector<double> curve_kinks(const KernelView& k, int e, const capmesh_edge_info& ei, const RawSamples& r) {
+    std::vector<double> out;
+    if (ei.curve == CAPMESH_GEOM_LINE || ei.curve == CAPMESH_GEOM_CIRCLE || ei.curve == CAPMESH_GEOM_ELLIPSE) return out;
+    const size_t n = r.t.size();
+    if (n < 3) return out;
+    auto chord = [&](size_t a) {  // unit direction of chord a (sample a to a + 1)
+        P3 d{r.p[a + 1][0] - r.p[a][0], r.p[a + 1][1] - r.p[a][1], r.p[a + 1][2] - r.p[a][2]};
+        const double l = norm(d);
+        return l > 0 ? P3{d[0] / l, d[1] / l, d[2] / l} : P3{0, 0, 0};
+    };
+    auto turn = [](const P3& a, const P3& b) { return std::atan2(norm(cross(a, b)), dot(a, b)) * 180 / M_PI; };
+    auto tangent = [&](double t) {
+        const capmesh_curve_eval c = k.edge_point(e, t, 1);
+        const P3 d{c.d1[0], c.d1[1], c.d1[2]};
+        const double l = norm(d);
+        return l > 0 ? P3{d[0] / l, d[1] / l, d[2] / l} : P3{0, 0, 0};
+    };
+    // hot[i]: sample i lies between two chords that turn as a kink does.
+    std::vector<char> hot(n, 0);
+    for (size_t a = 0; a + 2 < n; ++a) {
+        const P3 da = chord(a);
+        for (size_t b = a + 1; b + 1 < n; ++b) {
+            const double window = 2 * kRidgeHalfWidth * std::min(r.h[a + 1], r.h[b]);
+            if (b > a + 1 && r.s[b] - r.s[a + 1] > window) break;
+            if (turn(da, chord(b)) >= kRidgeTurnDeg)
+                for (size_t i = a + 1; i <= b; ++i) hot[i] = 1;
+        }
+    }
+    for (size_t i = 1; i + 1 < n;) {
+        if (!hot[i]) {
+            ++i;
+            continue;
+        }
+        size_t last = i;
+        while (last + 2 < n && hot[last + 1]) ++last;
+        // The flanks: the chords before and after the run.
+        const size_t a = i - 1, b = last;
+        i = last + 1;
+        const P3 da = chord(a), db = chord(b);
+        const double whole = turn(da, db);
+        if (whole < kRidgeTurnDeg) continue;
+        const P3 d{da[0] - db[0], da[1] - db[1], da[2] - db[2]};
+        double lo = r.t[a], hi = r.t[b + 1];
+        for (int it = 0; it < 60 && hi - lo > 1e-12 * (ei.t_range[1] - ei.t_range[0]); ++it) {
+            const double mid = 0.5 * (lo + hi);
+            (dot(tangent(mid), d) > 0 ? lo : hi) = mid;
+        }
+        const double t = 0.5 * (lo + hi);
+        const capmesh_curve_eval c = k.edge_point(e, t, 1);
+        const double speed = std::sqrt(c.d1[0] * c.d1[0] + c.d1[1] * c.d1[1] + c.d1[2] * c.d1[2]);
+        const double h = std::min(r.h[a + 1], r.h[b]);
+        if (!(speed > 0)) continue;
+        // Most of the turn within the window: a sparsely sampled bend turns
+        // as much from chord to chord.
+        const double dt = kRidgeHalfWidth * h / speed;
+        if (turn(tangent(std::max(t - dt, ei.t_range[0])), tangent(std::min(t + dt, ei.t_range[1]))) < kRidgeConcentration * whole)
+            continue;
+        // Arc length to the ends, by the samples.
+        const size_t j = static_cast<size_t>(std::lower_bound(r.t.begin(), r.t.end(), t) - r.t.begin());
+        const double arc = r.s[std::min(j, n - 1)];
+        if (arc < 0.5 * h || r.s.back() - arc < 0.5 * h) continue;
+        out.push_back(t);
+    }
+    return out;
+}
+
 // Samples per target size along an edge, and the bounds of their count: a
 // short edge needs few (most of a model's edges are a few sizes long), and
 // sizes vary slowly along an edge (by the gradation at most, between
@@ -448,6 +523,7 @@ EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, const Grada
     if (wanted > kFewestSamples)
         raw = raw_samples(k, sizes, gradation, e, ei, static_cast<int>(std::min<double>(wanted, kMostSamples)));
     refine_where_sizes_fall(k, sizes, gradation, e, raw);
+    const std::vector<double> kinks = curve_kinks(k, e, ei, raw);
     EdgeSamples out;
     out.t = std::move(raw.t);
     out.h = std::move(raw.h);
@@ -487,8 +563,37 @@ EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, const Grada
         if (reach[1] > 0) out.targets.push_back(n1);
         out.segments = static_cast<int>(out.targets.size()) + 1;
     }
+    // A node on every kink: the pieces between kinks (and the closing
+    // reaches) get their sizes' share of segments each, one at least.
+    if (!kinks.empty()) {
+        auto n_at_t = [&](double t) {
+            const size_t i = static_cast<size_t>(std::lower_bound(out.t.begin(), out.t.end(), t) - out.t.begin());
+            if (i == 0) return out.n.front();
+            if (i >= out.t.size()) return out.n.back();
+            return out.n[i - 1] + (t - out.t[i - 1]) / std::max(out.t[i] - out.t[i - 1], 1e-300) * (out.n[i] - out.n[i - 1]);
+        };
+        const bool reach_start = !out.targets.empty() && reach[0] > 0, reach_end = !out.targets.empty() && reach[1] > 0;
+        std::vector<double> fixed{0};
+        if (reach_start) fixed.push_back(out.targets.front());
+        for (double t : kinks) {
+            const double nk = n_at_t(t);
+            if (nk > fixed.back() && (!reach_end || nk < out.targets.back())) fixed.push_back(nk);
+        }
+        if (reach_end) fixed.push_back(out.targets.back());
+        fixed.push_back(total);
+        std::vector<double> targets;
+        for (size_t p = 1; p < fixed.size(); ++p) {
+            const bool reach_piece = (reach_start && p == 1) || (reach_end && p + 1 == fixed.size());
+            const int count = reach_piece ? 1 : std::max(1, static_cast<int>(std::lround(fixed[p] - fixed[p - 1])));
+            for (int q = 1; q < count; ++q) targets.push_back(fixed[p - 1] + (fixed[p] - fixed[p - 1]) * q / count);
+            if (p + 1 < fixed.size()) targets.push_back(fixed[p]);
+        }
+        out.targets = std::move(targets);
+        out.segments = static_cast<int>(out.targets.size()) + 1;
+    }
     if (ei.closed && out.segments < 3) {  // a closed edge needs a real polygon
         out.segments = 3;
+        out.targets.clear();
         out.forced = true;
     }
     return out;

@@ -8,6 +8,7 @@
 #include "parametric_refinement.h"
 #include "tri_mesh.h"
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -19,6 +20,12 @@ struct FaceMesh {
     std::vector<int> node;                    // per uv vertex: the shared node id, or -1 for interior vertices
     std::vector<std::array<double, 3>> xyz;   // per uv vertex: its 3D point
     int boundary_vertices = 0;
+    // Interior vertices on a ridge of the surface (surface_ridges.h), sorted:
+    // no smoothing moves them off it, and their normal is two-sided.
+    std::vector<int> pinned;
+    bool is_pinned(int v) const { return std::binary_search(pinned.begin(), pinned.end(), v); }
+    // What smoothing and collapses may move: interior and not pinned.
+    bool movable(int v) const { return node[static_cast<size_t>(v)] < 0 && !is_pinned(v); }
 };
 
 // With `refine` false, only the constrained triangulation of the boundary

@@ -26,6 +26,9 @@ namespace {
 // du x dv at vertex v, false where the surface is singular there or cannot
 // be evaluated.
 bool corner_normal(const KernelView& k, const FaceMesh& m, int v, P3& n) {
+    // On a ridge the surface has a normal for each flank; the triangle's
+    // other corners and its centre still test it.
+    if (m.is_pinned(v)) return false;
     capmesh_surface_eval s{};
     if (!CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, m.uv.uv(v), 1, &s))) return false;
     const P3 du{s.du[0], s.du[1], s.du[2]}, dv{s.dv[0], s.dv[1], s.dv[2]};
@@ -321,7 +324,7 @@ std::vector<int> vertices_of_weak_triangles(const FaceMesh& m, Weak weak) {
         const auto& x = t.tri(s);
         if (!weak(at(m, x.v[0]), at(m, x.v[1]), at(m, x.v[2]))) continue;
         for (int v : x.v)
-            if (m.node[static_cast<size_t>(v)] < 0) candidates.push_back(v);
+            if (m.movable(v)) candidates.push_back(v);
     }
     std::sort(candidates.begin(), candidates.end());
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
@@ -546,7 +549,7 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
         }
         // Smoothing of interior vertices towards the 3D centroid of their ring.
         for (int v = 0; v < t.vertex_count(); ++v) {
-            if (m.node[static_cast<size_t>(v)] >= 0 || t.vertex_triangle(v) == TriMesh::kNone) continue;
+            if (!m.movable(v) || t.vertex_triangle(v) == TriMesh::kNone) continue;
             if (!is_dirty(v)) continue;
             const auto ring = t.ring(v);
             P3 centre{0, 0, 0};

@@ -68,7 +68,7 @@ struct FaceOutput {
 
 FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>& edges, const NodeTable& shared,
                      const SizeField& sizes, const Gradation& gradation, int passes, bool front, FrontOrder order,
-                     const LayerOptions& layers, const FrontWatch& watch) {
+                     const LayerOptions& layers, bool find_ridges, const FrontWatch& watch) {
     FaceOutput out;
     out.result.face = face;
     const auto start = std::chrono::steady_clock::now();
@@ -92,6 +92,10 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
         // the one with fewer such triangles, then the better worst element.
         // The face's result says so (`rebuilt`) and why.
         std::vector<SingularLayers> singular;
+        int ridge_edges = 0;
+        const std::vector<RidgeChain> ridges =
+            front && find_ridges ? find_surface_ridges(k, face, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, face, uv); })
+                  : std::vector<RidgeChain>{};
         struct Built {
             FaceMesh m;
             OptimizeStats optimized;
@@ -99,7 +103,11 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
         };
         auto build = [&](bool use_front, FrontOrder how) {
             Built b{initial_face_mesh(k, face, boundary, local, sizes, gradation, !use_front), {}};
-            if (use_front) singular = advance_front(k, b.m, sizes, gradation, how, layers, false, watch).singular;
+            if (use_front) {
+                const FrontStats stats = advance_front(k, b.m, sizes, gradation, how, layers, ridges, false, watch);
+                singular = stats.singular;
+                ridge_edges = stats.ridge_edges;
+            }
             b.optimized = optimize_face_mesh(k, b.m, passes);
             return b;
         };
@@ -116,11 +124,13 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
                 if (refined_better) {
                     best = std::move(alt);
                     for (auto& s : singular) s.layers = 0;  // the refined mesh has none
+                    ridge_edges = 0;
                 }
             }
         }
         FaceMesh& fm = best.m;
         out.result.singular = singular;
+        out.result.ridge_edges = ridge_edges;
         const auto problems = check_mesh(fm.uv);
         CAPMESH_CHECK(problems.empty(), "the face's parametric mesh is valid: " + problems.front());
         // Interior vertices and cut nodes become face nodes, numbered locally;
@@ -240,7 +250,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
                     report();
                 };
             results[i] = mesh_face(k, faces[i], edges, out.nodes, sizes, gradation, o.optimize_passes, o.advancing_front,
-                                   o.front_order, o.layers, watch);
+                                   o.front_order, o.layers, o.ridges, watch);
             if (cb.progress) {
                 std::lock_guard<std::mutex> lock(progress_mutex);
                 reached += weight - running[i];

@@ -27,6 +27,7 @@ const char* const kSchema = R"json({
   "properties": {
     "optimize_passes": {"type": "integer", "minimum": 0, "maximum": 50, "default": 4, "description": "swap and smoothing passes per face, each stopping early once nothing changes; a face still holding a triangle under 10 degrees gets two more; 0 turns the optimization off"},
     "slide_edge_nodes": {"type": "boolean", "default": true, "description": "once every face is meshed, slide the nodes inside model edges along them where that raises the gamma of the triangles on both sides, and smooth the face nodes beside them again"},
+    "ridges": {"type": "boolean", "default": true, "description": "keep mesh edges along ridges inside a face: lines where the surface turns by 30 degrees or more within a quarter of the size (a C0 crease, a leading edge far sharper than the size), found from the surface normals; false leaves them to the front"},
     "front_order": {"enum": ["layers", "shortest"], "default": "layers", "description": "layers from the boundary (paper section 3.2), or the shortest 3D front edge first"},
     "algorithm": {"enum": ["front", "refined-delaunay"], "default": "front", "description": "the advancing front (a face whose front mesh folds against the surface is built again from the refined initial mesh, and the report says so), or the refined initial mesh alone"},
     "singularities": {
@@ -110,6 +111,10 @@ MeshOptions parse(const char* text) {
         else if (key == "slide_edge_nodes") {
             if (!value.is_boolean()) throw std::invalid_argument("parameter 'slide_edge_nodes' must be true or false");
             o.slide_edge_nodes = value.get<bool>();
+        }
+        else if (key == "ridges") {
+            if (!value.is_boolean()) throw std::invalid_argument("parameter 'ridges' must be true or false");
+            o.ridges = value.get<bool>();
         }
         else if (key == "singularities") {
             if (!value.is_object()) throw std::invalid_argument("parameter 'singularities' must be an object");
@@ -236,7 +241,10 @@ capmesh_status mesh(const capmesh_mesh_request* request, const capmesh_mesh_sink
                 results[i].status = f.ok ? CAPMESH_OK : CAPMESH_FAILURE;
                 results[i].triangles = f.triangles;
                 results[i].seconds = f.seconds;
-                const std::string note = f.ok ? (f.rebuilt.empty() ? "" : "rebuilt: " + f.rebuilt) : f.error;
+                // The host counts the notes that start with "rebuilt: ".
+                std::string note = f.ok ? (f.rebuilt.empty() ? "" : "rebuilt: " + f.rebuilt) : f.error;
+                if (f.ok && f.ridge_edges > 0)
+                    note += (note.empty() ? "" : "; ") + std::to_string(f.ridge_edges) + " mesh edges kept along ridges inside the face";
                 std::snprintf(results[i].message, sizeof results[i].message, "%s", note.c_str());
             }
             if ((s = sink->add_face_results(sink->sink_data, results.data(), results.size())) != CAPMESH_OK) return s;

@@ -24,6 +24,7 @@ add_executable(capmesh_tests
   unit/mesher/test_layer_stopping.cpp
   unit/mesher/test_boundary_untangling.cpp
   unit/mesher/test_feature_size.cpp
+  unit/mesher/test_surface_ridges.cpp
   unit/mesher/test_size_field.cpp
   unit/mesher/test_surface_mesher.cpp
   unit/mesher/test_optimize_3d.cpp

@@ -91,6 +91,7 @@ struct MeshOptions {
     bool advancing_front = true;  // false: the refined initial mesh, optimized
     FrontOrder front_order = FrontOrder::layers;
     LayerOptions layers;             // the layers of §4.2 at collapsed sides
+    bool ridges = true;              // mesh edges along the crests of ridges inside faces (surface_ridges.h)
     std::vector<int> faces;  // empty: all
 };
 
@@ -102,6 +103,7 @@ struct FaceResult {
     int triangles = 0;
     double seconds = 0;
     std::vector<SingularLayers> singular;  // layers built at each collapsed side
+    int ridge_edges = 0;  // mesh edges kept along ridges inside the face
 };
 
 struct SurfaceMesh {

@@ -41,7 +41,7 @@ TEST_CASE("the front's mesh is valid after every step, on every face of the exam
                 LayerOptions lo;
                 lo.enabled = layers;
                 FrontStats stats;
-                REQUIRE_NOTHROW(stats = advance_front(k, fm, sizes, gradation, FrontOrder::layers, lo, true));
+                REQUIRE_NOTHROW(stats = advance_front(k, fm, sizes, gradation, FrontOrder::layers, lo, {}, true));
                 CHECK(stats.triangles > 0);
                 for (const auto& s : stats.singular) layered += s.layers > 0;
                 CHECK(check_mesh(fm.uv).empty());

@@ -389,12 +389,9 @@ TEST_CASE("the cylinder at a fiftieth of its diagonal keeps every angle above 40
 TEST_CASE("each face of the examples is built once, from coarse sizes to fine", "[smoke][mesher]") {
     // From 1/100 to 1/10 of the diagonal: the sphere's, the cone's and the
     // octant's poles a few triangles wide at the coarse end, the fighter's
-    // tips two sizes across their span. Known exception, a defect to remove:
-    // the blade at 1/20, whose skin wrapped over its sharp trailing edge
-    // folds near the tip (2 triangles against the surface; the refined mesh
-    // has more). Coarser than 1/10, the fighter's wing skins are thinner
-    // than a triangle is wide and their leading edge is rebuilt too.
-    auto known = [](const std::string& name, double share) { return name == "blade" && share == 0.05; };
+    // tips two sizes across their span. Coarser than 1/10, the fighter's
+    // wing skins are thinner than a triangle is wide and their leading edge
+    // is rebuilt.
     for (const char* name : {"sphere", "octant", "cone", "cylinder", "torus", "triangle", "blade", "fighter", "plane", "square"}) {
         auto model = test::load_example(name);
         const KernelView k(model->k(), model->model());
@@ -404,7 +401,7 @@ TEST_CASE("each face of the examples is built once, from coarse sizes to fine", 
             for (const FaceResult& f : mesh_surface(k, o).faces) {
                 INFO(name << " at " << share << " of the diagonal, face " << f.face << ": " << f.rebuilt);
                 CHECK(f.ok);
-                CHECK(f.rebuilt.empty() != known(name, share));
+                CHECK(f.rebuilt.empty());
             }
         }
     }
