@@ -31,9 +31,12 @@ NearSingularity measure_near(const MeshData& m, const std::vector<char>& inverte
         if (local > 0) radius *= local / h;
     }
     std::set<int64_t> nodes;
-    double gamma_sum = 0;
-    out.min_angle_deg = 180;
+    double gamma_sum = 0, gamma_away_sum = 0;
+    size_t away = 0;
+    out.min_angle_deg = out.apex_min_angle_deg = out.min_angle_away_deg = 180;
     out.gamma_min = 1;
+    // A node at the point: within a millionth of the size of it.
+    const double at_point = 1e-6 * h;
     for (size_t ti = 0; ti < m.triangles.size(); ++ti) {
         const auto& t = m.triangles[ti];
         const P3 p[3] = {at(t.nodes[0]), at(t.nodes[1]), at(t.nodes[2])};
@@ -45,13 +48,33 @@ NearSingularity measure_near(const MeshData& m, const std::vector<char>& inverte
         out.gamma_min = std::min(out.gamma_min, g);
         out.min_angle_deg = std::min(out.min_angle_deg, geom::min_angle_deg(p[0], p[1], p[2]));
         out.inverted += ti < inverted.size() && inverted[ti] != 0;
+        int apex = -1;
+        for (int c = 0; c < 3; ++c)
+            if (geom::norm(geom::sub(p[c], point)) <= at_point) apex = c;
+        for (int c = 0; c < 3; ++c) {
+            const double a = geom::angle_at(p[c], p[(c + 1) % 3], p[(c + 2) % 3]);
+            if (c == apex) {
+                out.apex_angle_sum_deg += a;
+                out.apex_min_angle_deg = std::min(out.apex_min_angle_deg, a);
+            } else {
+                out.min_angle_away_deg = std::min(out.min_angle_away_deg, a);
+            }
+        }
+        if (apex >= 0) {
+            ++out.apex_triangles;
+        } else {
+            gamma_away_sum += g;
+            ++away;
+        }
         nodes.insert(t.nodes, t.nodes + 3);
     }
     if (out.triangles == 0) {
-        out.min_angle_deg = out.gamma_min = 0;
+        out.min_angle_deg = out.gamma_min = out.apex_min_angle_deg = out.min_angle_away_deg = 0;
         return out;
     }
+    if (out.apex_triangles == 0) out.apex_min_angle_deg = 0;
     out.gamma_mean = gamma_sum / static_cast<double>(out.triangles);
+    out.gamma_mean_away = away ? gamma_away_sum / static_cast<double>(away) : 0;
     // All pairs (a few hundred nodes around one point), each measured against
     // the target size there: the mean of the two nodes' sizes when the
     // mesher reports them (a refined tip), else h.
@@ -72,7 +95,9 @@ NearSingularity measure_near(const MeshData& m, const std::vector<char>& inverte
 nlohmann::json near_json(const NearSingularity& n) {
     return {{"triangles", n.triangles},       {"inverted", n.inverted},         {"min_angle_deg", n.min_angle_deg},
             {"gamma_mean", n.gamma_mean},     {"gamma_min", n.gamma_min},       {"closest_nodes_over_h", n.closest_nodes},
-            {"close_pairs", n.close_pairs}};
+            {"close_pairs", n.close_pairs},   {"apex_triangles", n.apex_triangles},
+            {"apex_angle_sum_deg", n.apex_angle_sum_deg}, {"apex_min_angle_deg", n.apex_min_angle_deg},
+            {"min_angle_away_deg", n.min_angle_away_deg}, {"gamma_mean_away", n.gamma_mean_away}};
 }
 
 NearSingularity add_near_quality(nlohmann::json& singularities, const MeshData& mesh, const std::vector<char>& inverted,

@@ -21,6 +21,17 @@ struct NearSingularity {
     double closest_nodes = 0;  // the smallest distance between two of their nodes, in units of the local size
     size_t close_pairs = 0;    // pairs of their nodes closer than a quarter of the local size
     size_t places = 0;         // distinct singular points (add_near_quality)
+    // The triangles with a corner at the point itself: how many, the sum of
+    // their angles there (the total angle the surface spans round the point,
+    // a cone's development angle, as the mesh spans it) and the smallest.
+    // Round a thin tip the fan needs a triangle on each side of both rims,
+    // so its angles at the point are at most the sum over four: a floor the
+    // model sets, as a sharp corner does.
+    size_t apex_triangles = 0;
+    double apex_angle_sum_deg = 0, apex_min_angle_deg = 0;
+    // The smallest angle and the mean gamma of the rest: the angles not at
+    // the point, and the triangles without a corner there.
+    double min_angle_away_deg = 0, gamma_mean_away = 0;
 };
 
 // `inverted` flags the mesh's triangles facing against the surface, in the

@@ -12,3 +12,12 @@ if(CAPMESH_WITH_OCC)
             $<TARGET_FILE:nurbs-to-step> "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/tests/step_exports")
   set_tests_properties(step_exports_current PROPERTIES LABELS "cli;occ")
 endif()
+# The seeded blade family (bench/blade_family.py), through the NURBS kernel
+# and through STEP and OCC: no mesh fails and none has a triangle against
+# the surface (a blade's leading edge far sharper than the size folded them).
+if(CAPMESH_WITH_OCC)
+  add_test(NAME blade_family_never_inverted
+    COMMAND ${DEBIAN_PYTHON3} "${PROJECT_SOURCE_DIR}/bench/blade_family.py" --build "${CMAKE_BINARY_DIR}" --count 50
+            --work "${CMAKE_BINARY_DIR}/tests/blade_family" --no-inverted)
+  set_tests_properties(blade_family_never_inverted PROPERTIES LABELS "cli;bench" TIMEOUT 600)
+endif()

@@ -42,6 +42,23 @@ TEST_CASE("the triangles near a singular point and their inverted count come fro
     CHECK(close.close_pairs == 0);
 }
 
+TEST_CASE("the fan at a singular point: its angles there, their sum, and the rest apart", "[smoke][host]") {
+    const MeshData m = fan();
+    // Within 1.5: the four fan triangles (90 degrees each at the origin)
+    // and the far one, which has no corner there.
+    const NearSingularity n = measure_near(m, {0, 0, 0, 0, 0}, {0, 0, 0}, 1.0, 1.5);
+    CHECK(n.apex_triangles == 4);
+    CHECK(n.apex_angle_sum_deg == Approx(360));
+    CHECK(n.apex_min_angle_deg == Approx(90));
+    // The angles not at the origin: 45 in the fan, less in the far needle.
+    CHECK(n.min_angle_away_deg == Approx(1.157).margin(0.01));
+    CHECK(n.min_angle_away_deg == Approx(n.min_angle_deg));
+    CHECK(n.gamma_mean_away < 0.05);  // the needle alone
+    const NearSingularity close = measure_near(m, {0, 0, 0, 0, 0}, {0, 0, 0}, 1.0, 0.5);
+    CHECK(close.min_angle_away_deg == Approx(45));
+    CHECK(close.gamma_mean_away == 0);  // every triangle has a corner at the point
+}
+
 TEST_CASE("every singularity of a list gets its near quality, and the worst is returned", "[smoke][host]") {
     const MeshData m = fan();
     nlohmann::json list = nlohmann::json::array({{{"point", {0, 0, 0}}}, {{"point", {100, 100, 0}}}});
