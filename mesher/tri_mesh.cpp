@@ -143,14 +143,37 @@ std::vector<int> TriMesh::ring(int v) const {
     if (start == kNone) return out;
     out.reserve(8);
     out.push_back(start);
-    // Breadth first over the triangles through v; `out` is its own queue
-    // (a std::deque here allocated a block on every call).
-    for (size_t next = 0; next < out.size(); ++next) {
-        const int t = out[next];
-        for (int n : tris_[static_cast<size_t>(t)].nb) {
-            if (n == kNone || !alive(n) || std::find(out.begin(), out.end(), n) != out.end()) continue;
-            const auto& nv = tris_[static_cast<size_t>(n)].v;
-            if (nv[0] == v || nv[1] == v || nv[2] == v) out.push_back(n);
+    // The triangles through v are a fan: it is walked both ways from
+    // `start`, a step each way in turn, which is the order a breadth-first
+    // search over neighbours gives, in time linear in the valence (searching
+    // `out` for every neighbour was quadratic: the end vertex of a slender
+    // strip, joined to 10^4 triangles of the boundary's triangulation, spent
+    // 99 % of a 100 s run here).
+    auto through_v = [&](int n) {
+        if (n == kNone || !alive(n)) return false;
+        const auto& nv = tris_[static_cast<size_t>(n)].v;
+        return nv[0] == v || nv[1] == v || nv[2] == v;
+    };
+    int tip[2] = {kNone, kNone}, from[2] = {start, start};
+    int sides = 0;
+    for (int n : tris_[static_cast<size_t>(start)].nb)
+        if (sides < 2 && through_v(n) && n != tip[0]) tip[sides++] = n;
+    for (int s = 0; s < sides; ++s) out.push_back(tip[s]);
+    bool open[2] = {sides > 0, sides > 1};
+    while ((open[0] || open[1]) && out.size() <= tris_.size()) {
+        for (int s = 0; s < 2; ++s) {
+            if (!open[s]) continue;
+            int next = kNone;
+            for (int n : tris_[static_cast<size_t>(tip[s])].nb)
+                if (n != from[s] && through_v(n)) next = n;
+            // The walk ends at the boundary, or where it meets the other one.
+            if (next == kNone || next == start || next == tip[1 - s]) {
+                open[s] = false;
+                continue;
+            }
+            out.push_back(next);
+            from[s] = tip[s];
+            tip[s] = next;
         }
     }
     return out;

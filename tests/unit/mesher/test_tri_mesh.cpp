@@ -240,3 +240,43 @@ TEST_CASE("find_edge turns around boundary and interior vertices as a search of 
     CHECK(present == 3 * m.triangle_count());  // every half-edge found once
     CHECK(checked > 1000);
 }
+
+TEST_CASE("the ring of a vertex holds each triangle through it once, however many", "[smoke][mesher]") {
+    // A quarter disc whose arc holds n nodes: no triangle of three arc
+    // nodes has an empty circumcircle (the disc's centre is in it), so the
+    // triangulation is the fan of n triangles at the centre, the valence of
+    // a slender strip's end vertex in the boundary's triangulation.
+    const int n = 20000;
+    TriMesh m;
+    std::vector<int> loop{m.add_vertex(0, 0)};
+    for (int k = 0; k <= n; ++k) {
+        const double a = 0.5 * M_PI * k / n;
+        loop.push_back(m.add_vertex(std::cos(a), std::sin(a)));
+    }
+    triangulate_domain(m, {loop});
+    REQUIRE_VALID(m);
+    const std::vector<int> fan = m.ring(loop[0]);
+    CHECK(fan.size() == static_cast<size_t>(n));
+    std::vector<int> sorted = fan;
+    std::sort(sorted.begin(), sorted.end());
+    CHECK(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end());
+    for (int t : fan) {
+        const auto& v = m.tri(t).v;
+        CHECK(std::count(v.begin(), v.end(), loop[0]) == 1);
+    }
+    // Each node of the right side is in one or two of them.
+    CHECK(m.ring(loop[1]).size() == 1);
+    CHECK(m.ring(loop[2]).size() == 2);
+    // A vertex inside a square: a closed fan, each triangle once.
+    TriMesh s = square(4);
+    const int c = s.add_vertex(0.5, 0.5);
+    int where = -1;
+    const int t = s.locate(s.uv(c), 0, &where);
+    REQUIRE(t != TriMesh::kNone);
+    REQUIRE((where < 0 ? s.insert_in_face(t, c) : s.insert_on_edge(t, where, c)));
+    const std::vector<int> closed = s.ring(c);
+    CHECK(closed.size() == static_cast<size_t>(where < 0 ? 3 : 4));
+    std::vector<int> closed_sorted = closed;
+    std::sort(closed_sorted.begin(), closed_sorted.end());
+    CHECK(std::adjacent_find(closed_sorted.begin(), closed_sorted.end()) == closed_sorted.end());
+}
