@@ -465,16 +465,9 @@ std::vector<double> curve_kinks(const KernelView& k, int e, const capmesh_edge_i
                 for (size_t i = a + 1; i <= b; ++i) hot[i] = 1;
         }
     }
-    for (size_t i = 1; i + 1 < n;) {
-        if (!hot[i]) {
-            ++i;
-            continue;
-        }
-        size_t last = i;
-        while (last + 2 < n && hot[last + 1]) ++last;
+    for (const auto& [first, last] : flag_runs(hot, 1, n - 2)) {
         // The flanks: the chords before and after the run.
-        const size_t a = i - 1, b = last;
-        i = last + 1;
+        const size_t a = first - 1, b = last;
         const P3 da = chord(a), db = chord(b);
         const double whole = turn(da, db);
         if (whole < kRidgeTurnDeg) continue;

@@ -20,6 +20,18 @@ bool surface_may_have_ridges(capmesh_geometry_type surface) {
     }
 }
 
+std::vector<std::pair<size_t, size_t>> flag_runs(const std::vector<char>& flags, size_t from, size_t to) {
+    std::vector<std::pair<size_t, size_t>> out;
+    for (size_t i = from; i <= to && i < flags.size(); ++i) {
+        if (!flags[i]) continue;
+        size_t last = i;
+        while (last + 1 <= to && last + 1 < flags.size() && flags[last + 1]) ++last;
+        out.push_back({i, last});
+        i = last;
+    }
+    return out;
+}
+
 namespace {
 
 using SizeFn = std::function<double(const double uv[2])>;
@@ -135,15 +147,8 @@ std::vector<std::pair<int, Crest>> line_crests(const Sampler& sampler, const std
             if (arc[j] - arc[i] > window) break;
         }
     }
-    for (size_t e = 0; e + 1 < n;) {
-        if (!hot[e]) {
-            ++e;
-            continue;
-        }
-        size_t last = e;
-        while (last + 2 < n && hot[last + 1]) ++last;
-        const size_t i0 = e, j0 = last + 1;
-        e = last + 1;
+    for (const auto& [first, last] : flag_runs(hot, 0, n - 2)) {
+        const size_t i0 = first, j0 = last + 1;
         if (i0 == 0 || j0 == n - 1) continue;
         const bool sparse = j0 == i0 + 1 && arc[j0] - arc[i0] > window;
         auto c = crest_between(sampler, uv[i0].data(), uv[j0].data(), *s[i0], *s[j0], size, axis, step, sparse);

@@ -19,7 +19,9 @@
 #include "geom/kernel_view.h"
 #include "geom/quality.h"
 
+#include <cstddef>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace capmesh::mesher {
@@ -35,6 +37,10 @@ struct RidgePoint {
     P3 xyz;
 };
 using RidgeChain = std::vector<RidgePoint>;
+
+// The runs of consecutive set flags among flags[from..to], as (first, last)
+// index pairs: a ridge's or a kink's samples, found one window at a time.
+std::vector<std::pair<size_t, size_t>> flag_runs(const std::vector<char>& flags, size_t from, size_t to);
 
 // Whether a face's kind of surface can hold a ridge at all: planes and the
 // quadrics and tori are smooth everywhere (an apex or a pole is a singular
