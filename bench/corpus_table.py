@@ -13,7 +13,9 @@ verdict also excuses the angles a model corner or a strip narrower than half
 the minimum size forces, docs/corpus.md; the evaluator has no such notion, so
 this goal is the stricter one, the same for both tools.) The table ends with
 the count of files each tool meshes to that goal and, per file, capmesh's time
-over Gmsh's (the #14 rule: no file over 5 times).
+over Gmsh's (the #14 rule: no file over 5 times) and capmesh's triangles per
+second over Gmsh's (the two tools do not make as many triangles at one h:
+capmesh refines thin strips, short edges and sharp corners).
 """
 import argparse
 import statistics
@@ -68,10 +70,10 @@ def main():
     print(f"The corpus at h = diagonal / {args.divisions:g}: capmesh 1 thread and gmsh front2d ({b.gmsh} -2 -nt 1), "
           f"time limit {args.time_limit:g} s, every mesh measured by capmesh-bench-eval.\n")
     print("| file | capmesh status | triangles | s | gamma mean | min angle | inverted | goal "
-          "| gmsh status | triangles | s | gamma mean | min angle | inverted | goal | time ratio |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| gmsh status | triangles | s | gamma mean | min angle | inverted | goal | time ratio | tris/s ratio |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     met = {t: 0 for t in TOOLS}
-    ratios, slow = [], []
+    ratios, slow, throughput = [], [], []
     for path in models:
         try:
             diag, _ = b.diagonal(path)
@@ -84,11 +86,15 @@ def main():
             met[t] += meets(runs[t])
         c, g = runs["capmesh 1t"], runs["gmsh front2d"]
         ratio = c.seconds / g.seconds if c.measures and g.measures and g.seconds > 0 else None
+        tps = (c.measures["triangles"] / c.seconds) / (g.measures["triangles"] / g.seconds) if ratio and c.seconds > 0 else None
+        if tps is not None:
+            throughput.append(tps)
         if ratio is not None:
             ratios.append(ratio)
             if ratio > 5:
                 slow.append(f"{path.name} {ratio:.1f}x")
-        print(f"| {path.name} | {cells(c)} | {cells(g)} | {'' if ratio is None else f'{ratio:.2f}'} |", flush=True)
+        print(f"| {path.name} | {cells(c)} | {cells(g)} | {'' if ratio is None else f'{ratio:.2f}'} "
+              f"| {'' if tps is None else f'{tps:.2f}'} |", flush=True)
     n = len(models)
     print()
     for t in TOOLS:
@@ -96,6 +102,8 @@ def main():
     if ratios:
         print(f"- capmesh's time over Gmsh's, median over {len(ratios)} files: {statistics.median(ratios):.2f}; "
               f"over 5 times: {len(slow)}" + (f" ({', '.join(slow)})" if slow else ""))
+    if throughput:
+        print(f"- capmesh's triangles per second over Gmsh's, median: {statistics.median(throughput):.2f}")
     return 0
 
 
