@@ -19,6 +19,13 @@ namespace {
 // layers (frozen), outside the face, on a constrained edge or within half a
 // size of a vertex already there is left out, and its chain goes on after
 // it. The chains' vertices are pinned. Returns the edges kept.
+//
+// On a face with a collapsed side the layers do not close (layering off, or
+// it failed there) no ridge is kept: a ridge runs into such a side (a
+// blade's leading edge into its tip), its mesh edges end where detection
+// stops, a size or two from the singular point and as sharp as anywhere,
+// and the front's fan at the point then has to close round that free end;
+// on the paper's blade without layers it folded 1-2 triangles there.
 std::vector<std::pair<int, int>> insert_ridges(Front& f, const std::vector<RidgeChain>& ridges) {
     std::vector<std::pair<int, int>> kept;
     if (ridges.empty()) return kept;
@@ -74,7 +81,13 @@ FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& siz
         if (fm.uv.vertex_triangle(v) != TriMesh::kNone) f.grid.add(v, f.p(v));
     if (layers.enabled) f.stats.singular = build_singular_layers(f, boundary_edges, layers.max_layers);
     if (!f.stats.singular.empty()) f.reaim_bend = front_detail::kSingularFaceReaimBend;
-    const auto ridge_edges = insert_ridges(f, ridges);
+    const bool unlayered_side = std::any_of(boundary_edges.begin(), boundary_edges.end(), [&](const std::pair<int, int>& e) {
+        if (f.dist(e.first, e.second) > 0) return false;
+        const P3 apex = f.p(e.first);
+        return std::none_of(f.stats.singular.begin(), f.stats.singular.end(),
+                            [&](const SingularLayers& s) { return s.layers > 0 && s.apex == apex; });
+    });
+    const auto ridge_edges = unlayered_side ? std::vector<std::pair<int, int>>{} : insert_ridges(f, ridges);
     f.stats.ridge_edges = static_cast<int>(ridge_edges.size());
     auto check_now = [&](long step) {
         if (!check_every_step) return;
