@@ -20,7 +20,7 @@ add_library(capmesh_mesher STATIC
   singular_layers.cpp
   singular_layer_builder.cpp
   shared_chords.cpp
-  edge_node_sliding.cpp
+  model_optimizer.cpp
   surface_mesher.cpp)
 # The public surface is include/afront/afront.h; the rest is private (the unit
 # tests name the private folder themselves).

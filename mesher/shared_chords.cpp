@@ -3,7 +3,6 @@
 #include "geom/quality.h"
 
 #include <algorithm>
-#include <map>
 #include <set>
 #include <utility>
 
@@ -30,7 +29,6 @@ const P3& at(const SurfaceMesh& m, int n) { return m.nodes.p[static_cast<size_t>
 P3 normal_of(const SurfaceMesh& m, const Tri& t) {
     return cross(sub(at(m, t[1]), at(m, t[0])), sub(at(m, t[2]), at(m, t[0])));
 }
-double min_angle(const SurfaceMesh& m, const Tri& t) { return min_angle_deg(at(m, t[0]), at(m, t[1]), at(m, t[2])); }
 
 bool is_shared_node(const SurfaceMesh& m, int n) { return m.nodes.dim[static_cast<size_t>(n)] != CAPMESH_FACE; }
 
@@ -100,137 +98,13 @@ bool split(const KernelView& k, SurfaceMesh& m, int face, int a, int b, int t1, 
     return true;
 }
 
-// The split leaves thin triangles in a strip narrower than the size; edge
-// flips (by the smallest angle, never against a triangle's old normal, never
-// onto an edge another face already has) and smoothing of the new nodes on
-// the surface improve the face's triangles around them.
-class LocalImprover {
-public:
-    LocalImprover(const KernelView& k, SurfaceMesh& m, int face, int first_new, const std::set<Edge>& boundary)
-        : k_(k), m_(m), face_(face), first_new_(first_new), boundary_(boundary) {
-        for (size_t t = 0; t < m.triangles.size(); ++t)
-            if (m.triangle_face[t] == face) tris_.push_back(static_cast<int>(t));
-        for (const auto& u : shared_node_edge_uses(m)) shared_edges_.insert(u.first);
-    }
-
-    void run() {
-        for (int pass = 0; pass < 4; ++pass) {
-            const int changes = flip_pass() + smooth_pass();
-            if (changes == 0) break;
-        }
-    }
-
-private:
-    bool near_new(const Tri& t) const { return t[0] >= first_new_ || t[1] >= first_new_ || t[2] >= first_new_; }
-
-    std::map<Edge, std::vector<int>> edge_table() const {
-        std::map<Edge, std::vector<int>> table;
-        for (int t : tris_) {
-            const Tri& x = m_.triangles[static_cast<size_t>(t)];
-            for (size_t i = 0; i < 3; ++i) table[key(x[i], x[(i + 1) % 3])].push_back(t);
-        }
-        return table;
-    }
-
-    int flip_pass() {
-        const auto table = edge_table();
-        std::set<int> touched;
-        int flips = 0;
-        for (const auto& [edge, uses] : table) {
-            if (uses.size() != 2 || boundary_.count(edge) || touched.count(uses[0]) || touched.count(uses[1])) continue;
-            Tri t1 = m_.triangles[static_cast<size_t>(uses[0])], t2 = m_.triangles[static_cast<size_t>(uses[1])];
-            if (!near_new(t1) && !near_new(t2)) continue;
-            const int p = edge.first, q = edge.second;
-            if (!starts_with(t1, p, q)) std::swap(t1, t2);
-            if (!starts_with(t1, p, q) || !starts_with(t2, q, p)) continue;
-            const int r = t1[2], s = t2[2];
-            const Edge diagonal = key(r, s);
-            if (r == s || table.count(diagonal) || (is_shared_node(m_, r) && is_shared_node(m_, s) && shared_edges_.count(diagonal)))
-                continue;
-            const Tri u1 = {r, p, s}, u2 = {s, q, r};
-            const P3 n1 = normal_of(m_, t1), n2 = normal_of(m_, t2);
-            const P3 both = {n1[0] + n2[0], n1[1] + n2[1], n1[2] + n2[2]};
-            const P3 v1 = normal_of(m_, u1), v2 = normal_of(m_, u2);
-            if (!(dot(v1, n1) > 0 && dot(v1, n2) > 0 && dot(v2, n1) > 0 && dot(v2, n2) > 0 && dot(v1, both) > 0)) continue;
-            if (std::min(min_angle(m_, u1), min_angle(m_, u2)) <= std::min(min_angle(m_, t1), min_angle(m_, t2)) + 1e-6)
-                continue;
-            m_.triangles[static_cast<size_t>(uses[0])] = u1;
-            m_.triangles[static_cast<size_t>(uses[1])] = u2;
-            touched.insert(uses[0]);
-            touched.insert(uses[1]);
-            ++flips;
-        }
-        return flips;
-    }
-
-    int smooth_pass() {
-        // The new nodes and the face's interior nodes beside them.
-        std::set<int> movable;
-        for (int t : tris_) {
-            const Tri& x = m_.triangles[static_cast<size_t>(t)];
-            if (near_new(x))
-                for (int n : x)
-                    if (!is_shared_node(m_, n)) movable.insert(n);
-        }
-        int moves = 0;
-        for (int v : movable) {
-            std::vector<int> star;
-            for (int t : tris_) {
-                const Tri& x = m_.triangles[static_cast<size_t>(t)];
-                if (x[0] == v || x[1] == v || x[2] == v) star.push_back(t);
-            }
-            if (star.size() < 3) continue;
-            P3 centre = {0, 0, 0};
-            double before = 180;
-            std::vector<P3> old_normals;
-            for (int t : star) {
-                const Tri& x = m_.triangles[static_cast<size_t>(t)];
-                for (int n : x)
-                    if (n != v)
-                        for (size_t i = 0; i < 3; ++i) centre[i] += at(m_, n)[i] / (2.0 * static_cast<double>(star.size()));
-                before = std::min(before, min_angle(m_, x));
-                old_normals.push_back(normal_of(m_, x));
-            }
-            capmesh_face_projection q{};
-            if (k_.project_near(face_, centre.data(), &m_.node_uv[2 * static_cast<size_t>(v)], &q) != CAPMESH_OK) continue;
-            const P3 old = at(m_, v);
-            m_.nodes.p[static_cast<size_t>(v)] = {q.p[0], q.p[1], q.p[2]};
-            double after = 180;
-            bool agrees = true;
-            for (size_t i = 0; i < star.size(); ++i) {
-                const Tri& x = m_.triangles[static_cast<size_t>(star[i])];
-                after = std::min(after, min_angle(m_, x));
-                agrees = agrees && dot(normal_of(m_, x), old_normals[i]) > 0;
-            }
-            if (agrees && after > before + 1e-6) {
-                m_.node_uv[2 * static_cast<size_t>(v)] = q.uv[0];
-                m_.node_uv[2 * static_cast<size_t>(v) + 1] = q.uv[1];
-                ++moves;
-            } else {
-                m_.nodes.p[static_cast<size_t>(v)] = old;
-            }
-        }
-        return moves;
-    }
-
-    const KernelView& k_;
-    SurfaceMesh& m_;
-    int face_;
-    int first_new_;
-    const std::set<Edge>& boundary_;
-    std::vector<int> tris_;
-    std::set<Edge> shared_edges_;
-};
-
 }  // namespace
 
-int split_shared_chords(const KernelView& k, SurfaceMesh& m) {
+std::vector<int> split_shared_chords(const KernelView& k, SurfaceMesh& m) {
     std::set<Edge> boundary;
     for (const auto& s : m.segments) boundary.insert(key(s[0], s[1]));
     const int first_new = static_cast<int>(m.nodes.p.size());
     std::set<Edge> refused;
-    std::set<int> split_faces;
-    int splits = 0;
     // A split rewrites two triangles; chords sharing a triangle with one
     // already split wait for the next round, whose table sees the new ones.
     for (int round = 0; round < 64; ++round) {
@@ -262,20 +136,16 @@ int split_shared_chords(const KernelView& k, SurfaceMesh& m) {
                         continue;
                     }
                     touched[static_cast<size_t>(t1)] = touched[static_cast<size_t>(t2)] = 1;
-                    if (split(k, m, face, edge.first, edge.second, t1, t2)) {
-                        ++splits;
-                        split_faces.insert(face);
-                    } else {
-                        refused.insert(edge);
-                    }
+                    if (!split(k, m, face, edge.first, edge.second, t1, t2)) refused.insert(edge);
                 }
             }
             i = j;
         }
         if (!waiting) break;
     }
-    for (int face : split_faces) LocalImprover(k, m, face, first_new, boundary).run();
-    return splits;
+    std::vector<int> added(m.nodes.p.size() - static_cast<size_t>(first_new));
+    for (size_t i = 0; i < added.size(); ++i) added[i] = first_new + static_cast<int>(i);
+    return added;
 }
 
 }  // namespace capmesh::mesher

@@ -3,14 +3,13 @@
 #include "advancing_front.h"
 #include "boundary_untangling.h"
 #include "check.h"
-#include "edge_node_sliding.h"
 #include "face_boundary.h"
 #include "feature_size.h"
 #include "initial_mesh.h"
 #include "mesh_checker.h"
+#include "model_optimizer.h"
 #include "optimize_3d.h"
 #include "geom/quality.h"
-#include "shared_chords.h"
 
 #include <algorithm>
 #include <atomic>
@@ -298,8 +297,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
         }
         out.faces.push_back(r.result);
     }
-    if (o.slide_edge_nodes && o.optimize_passes > 0) slide_edge_nodes(k, edges, out);
-    split_shared_chords(k, out);
+    optimize_model(k, edges, out, {.passes = 4, .slide_edges = o.slide_edge_nodes && o.optimize_passes > 0});
     if (cb.progress) cb.progress(1.0, "done");
     return out;
 }

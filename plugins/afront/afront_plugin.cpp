@@ -245,6 +245,9 @@ capmesh_status mesh(const capmesh_mesh_request* request, const capmesh_mesh_sink
                 std::string note = f.ok ? (f.rebuilt.empty() ? "" : "rebuilt: " + f.rebuilt) : f.error;
                 if (f.ok && f.ridge_edges > 0)
                     note += (note.empty() ? "" : "; ") + std::to_string(f.ridge_edges) + " mesh edges kept along ridges inside the face";
+                if (f.ok && f.chord_splits > 0)
+                    note += (note.empty() ? "" : "; ") + std::to_string(f.chord_splits) +
+                            (f.chord_splits == 1 ? " interior edge" : " interior edges") + " shared with another face split";
                 std::snprintf(results[i].message, sizeof results[i].message, "%s", note.c_str());
             }
             if ((s = sink->add_face_results(sink->sink_data, results.data(), results.size())) != CAPMESH_OK) return s;

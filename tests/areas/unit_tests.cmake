@@ -28,7 +28,7 @@ add_executable(capmesh_tests
   unit/mesher/test_size_field.cpp
   unit/mesher/test_surface_mesher.cpp
   unit/mesher/test_optimize_3d.cpp
-  unit/mesher/test_edge_node_sliding.cpp)
+  unit/mesher/test_model_optimizer.cpp)
 target_link_libraries(capmesh_tests PRIVATE capmesh_host capmesh_nurbs_abi capmesh_mesher Catch2::Catch2 capmesh_warnings)
 target_include_directories(capmesh_tests PRIVATE "${PROJECT_SOURCE_DIR}/mesher"  # the mesher's private headers, unit-tested
   "${CMAKE_CURRENT_SOURCE_DIR}/unit")

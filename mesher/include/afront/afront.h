@@ -87,7 +87,7 @@ struct MeshOptions {
     SizeOptions sizes;
     int threads = 1;
     int optimize_passes = 4;
-    bool slide_edge_nodes = true;  // after the faces: edge nodes slide along their edges (edge_node_sliding.h)
+    bool slide_edge_nodes = true;  // after the faces: edge nodes slide along their edges (model_optimizer.h)
     bool advancing_front = true;  // false: the refined initial mesh, optimized
     FrontOrder front_order = FrontOrder::layers;
     LayerOptions layers;             // the layers of §4.2 at collapsed sides
@@ -104,6 +104,7 @@ struct FaceResult {
     double seconds = 0;
     std::vector<SingularLayers> singular;  // layers built at each collapsed side
     int ridge_edges = 0;  // mesh edges kept along ridges inside the face
+    int chord_splits = 0;  // interior edges it shared with another face, split after the faces
 };
 
 struct SurfaceMesh {

@@ -1,4 +1,5 @@
 #include "geom/quality.h"
+#include "geom/surface_facing.h"
 #include "afront/afront.h"
 
 #include "static_nurbs.h"
@@ -8,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <utility>
 
 using namespace capmesh;
 using namespace capmesh::mesher;
@@ -98,4 +101,43 @@ TEST_CASE("edge nodes slide along their edges, in order, and the face nodes besi
     CHECK(y.mean > x.mean + 0.005);
     CHECK(y.worst >= std::min(x.worst, 0.7));
     CHECK(y.smallest_angle >= std::min(x.smallest_angle, 40.0));
+}
+
+TEST_CASE("chords two faces share are split, and the triangles the splits leave face their surface", "[smoke][mesher]") {
+    // At 1/10 and 1/20 of the diagonal the fighter's wing skins come closer
+    // than the size near the tips: the upper and the lower skin each join
+    // the same two boundary nodes by an interior edge.
+    auto model = test::load_example("fighter");
+    const KernelView k(model->k(), model->model());
+    for (double share : {0.1, 0.05})
+        for (bool slide : {true, false}) {
+            MeshOptions o;
+            o.sizes.h = share * k.diagonal();
+            o.slide_edge_nodes = slide;  // the splits' triangles are improved either way
+            const SurfaceMesh m = mesh_surface(k, o);
+            INFO(share << " of the diagonal, sliding " << slide);
+            int splits = 0;
+            for (const FaceResult& f : m.faces) splits += f.chord_splits;
+            CHECK(splits > 0);
+            // Manifold: no edge has more than two triangles.
+            std::map<std::pair<int, int>, int> uses;
+            for (const auto& t : m.triangles)
+                for (size_t i = 0; i < 3; ++i) ++uses[{std::min(t[i], t[(i + 1) % 3]), std::max(t[i], t[(i + 1) % 3])}];
+            int over = 0;
+            for (const auto& [edge, n] : uses) over += n > 2;
+            CHECK(over == 0);
+            // Every triangle faces its surface, as the host judges.
+            int against = 0;
+            double smallest = 180;
+            for (size_t t = 0; t < m.triangles.size(); ++t) {
+                const auto& x = m.triangles[t];
+                const P3 &a = m.nodes.p[static_cast<size_t>(x[0])], &b = m.nodes.p[static_cast<size_t>(x[1])],
+                         &c = m.nodes.p[static_cast<size_t>(x[2])];
+                against += triangle_facing(k, m.triangle_face[t], a, b, c, {}).facing == Facing::against;
+                smallest = std::min(smallest, min_angle_deg(a, b, c));
+            }
+            CHECK(against == 0);
+            // No sliver: the fighter's sharpest model corner is 90 degrees.
+            CHECK(smallest > kSmallAngleDeg);
+        }
 }
