@@ -36,11 +36,12 @@ inline double gamma_quality(const P3& p, const P3& q, const P3& r) {
     return denom > 0 ? 4 * area2 * area2 / denom : 0;
 }
 
+// The angle between two directions, in degrees (0 to 180; atan2, exact
+// near 0 and 180 where acos is not).
+inline double angle_between(const P3& u, const P3& v) { return std::atan2(norm(cross(u, v)), dot(u, v)) * 180 / M_PI; }
+
 // The angle at o between o -> x and o -> y, in degrees.
-inline double angle_at(const P3& o, const P3& x, const P3& y) {
-    const P3 u = sub(x, o), v = sub(y, o);
-    return std::atan2(norm(cross(u, v)), dot(u, v)) * 180 / M_PI;
-}
+inline double angle_at(const P3& o, const P3& x, const P3& y) { return angle_between(sub(x, o), sub(y, o)); }
 
 // The smallest angle of the triangle, in degrees: the one facing the
 // shortest side (law of sines), from one atan2 (the optimizer asks for it
@@ -54,7 +55,7 @@ inline double min_angle_deg(const P3& p, const P3& q, const P3& r) {
     if (a <= b && a <= c) u = pq, v = sub(r, p);        // at p
     else if (b <= c) u = qr, v = sub(p, q);             // at q
     else u = rp, v = sub(q, r);                         // at r
-    return std::atan2(norm(cross(u, v)), dot(u, v)) * 180 / M_PI;
+    return angle_between(u, v);
 }
 
 }  // namespace capmesh::geom

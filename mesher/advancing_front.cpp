@@ -58,7 +58,7 @@ std::vector<std::pair<int, int>> insert_ridges(Front& f, const std::vector<Ridge
 }  // namespace
 
 FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& sizes, const Gradation& gradation,
-                         FrontOrder order, const LayerOptions& layers, const std::vector<RidgeChain>& ridges,
+                         FrontOrder order, const LayerOptions& layers, const std::function<std::vector<RidgeChain>()>& find_ridges,
                          bool check_every_step, const FrontWatch& watch) {
     Front f(k, fm, sizes, gradation);
     f.order = order;
@@ -87,7 +87,7 @@ FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& siz
         return std::none_of(f.stats.singular.begin(), f.stats.singular.end(),
                             [&](const SingularLayers& s) { return s.layers > 0 && s.apex == apex; });
     });
-    const auto ridge_edges = unlayered_side ? std::vector<std::pair<int, int>>{} : insert_ridges(f, ridges);
+    const auto ridge_edges = unlayered_side || !find_ridges ? std::vector<std::pair<int, int>>{} : insert_ridges(f, find_ridges());
     f.stats.ridge_edges = static_cast<int>(ridge_edges.size());
     auto check_now = [&](long step) {
         if (!check_every_step) return;

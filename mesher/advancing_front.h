@@ -50,14 +50,18 @@ struct FrontStats {
 // the face boundary constrained.
 // With layering on, the layers of §4.2 are built at each collapsed side of
 // the boundary first, and the front starts from their outer stripes. The
-// `ridges` (surface_ridges.h) then become constrained edges, fronts on both
-// their sides, and stay constrained for the optimizer.
+// chains `find_ridges` returns (surface_ridges.h) then become constrained
+// edges, fronts on both their sides, and stay constrained for the
+// optimizer. It is not called on a face with a collapsed side that got no
+// layers (layering off, or failed there): a ridge's mesh edges end where
+// detection stops, a size or two from the singular point, and without the
+// layers the front's fan would have to close round that free end.
 // `check_every_step` runs the mesh checker after the layers and after every
 // front step (CheckFailure at the first invalid mesh): the paper's promise,
 // tested; quadratic, so for tests only.
 FrontStats advance_front(const KernelView& k, FaceMesh& fm, const SizeField& sizes, const Gradation& gradation,
                          FrontOrder order = FrontOrder::layers, const LayerOptions& layers = {},
-                         const std::vector<RidgeChain>& ridges = {}, bool check_every_step = false,
+                         const std::function<std::vector<RidgeChain>()>& find_ridges = {}, bool check_every_step = false,
                          const FrontWatch& watch = {});
 
 }  // namespace capmesh::mesher

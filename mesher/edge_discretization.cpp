@@ -2,6 +2,7 @@
 #include "surface_ridges.h"
 
 #include "geom/corner_angles.h"
+#include "geom/quality.h"
 
 #include <algorithm>
 #include <array>
@@ -447,7 +448,6 @@ std::vector<double> curve_kinks(const KernelView& k, int e, const capmesh_edge_i
         const double l = norm(d);
         return l > 0 ? P3{d[0] / l, d[1] / l, d[2] / l} : P3{0, 0, 0};
     };
-    auto turn = [](const P3& a, const P3& b) { return std::atan2(norm(cross(a, b)), dot(a, b)) * 180 / M_PI; };
     auto tangent = [&](double t) {
         const capmesh_curve_eval c = k.edge_point(e, t, 1);
         const P3 d{c.d1[0], c.d1[1], c.d1[2]};
@@ -461,7 +461,7 @@ std::vector<double> curve_kinks(const KernelView& k, int e, const capmesh_edge_i
         for (size_t b = a + 1; b + 1 < n; ++b) {
             const double window = 2 * kRidgeHalfWidth * std::min(r.h[a + 1], r.h[b]);
             if (b > a + 1 && r.s[b] - r.s[a + 1] > window) break;
-            if (turn(da, chord(b)) >= kRidgeTurnDeg)
+            if (angle_between(da, chord(b)) >= kRidgeTurnDeg)
                 for (size_t i = a + 1; i <= b; ++i) hot[i] = 1;
         }
     }
@@ -469,7 +469,7 @@ std::vector<double> curve_kinks(const KernelView& k, int e, const capmesh_edge_i
         // The flanks: the chords before and after the run.
         const size_t a = first - 1, b = last;
         const P3 da = chord(a), db = chord(b);
-        const double whole = turn(da, db);
+        const double whole = angle_between(da, db);
         if (whole < kRidgeTurnDeg) continue;
         const P3 d{da[0] - db[0], da[1] - db[1], da[2] - db[2]};
         double lo = r.t[a], hi = r.t[b + 1];
@@ -485,7 +485,7 @@ std::vector<double> curve_kinks(const KernelView& k, int e, const capmesh_edge_i
         // Most of the turn within the window: a sparsely sampled bend turns
         // as much from chord to chord.
         const double dt = kRidgeHalfWidth * h / speed;
-        if (turn(tangent(std::max(t - dt, ei.t_range[0])), tangent(std::min(t + dt, ei.t_range[1]))) < kRidgeConcentration * whole)
+        if (angle_between(tangent(std::max(t - dt, ei.t_range[0])), tangent(std::min(t + dt, ei.t_range[1]))) < kRidgeConcentration * whole)
             continue;
         // Arc length to the ends, by the samples.
         const size_t j = static_cast<size_t>(std::lower_bound(r.t.begin(), r.t.end(), t) - r.t.begin());

@@ -15,6 +15,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <mutex>
 #include <thread>
 
@@ -92,9 +93,9 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
         // The face's result says so (`rebuilt`) and why.
         std::vector<SingularLayers> singular;
         int ridge_edges = 0;
-        const std::vector<RidgeChain> ridges =
-            front && find_ridges ? find_surface_ridges(k, face, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, face, uv); })
-                  : std::vector<RidgeChain>{};
+        std::function<std::vector<RidgeChain>()> ridges;
+        if (find_ridges)
+            ridges = [&] { return find_surface_ridges(k, face, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, face, uv); }); };
         struct Built {
             FaceMesh m;
             OptimizeStats optimized;

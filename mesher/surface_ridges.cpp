@@ -1,5 +1,7 @@
 #include "surface_ridges.h"
 
+#include "geom/quality.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -40,8 +42,6 @@ struct Sample {
     bool ok = false;  // a position and a unit normal
     P3 p{}, n{}, du{}, dv{};
 };
-
-double angle_deg(const P3& a, const P3& b) { return std::atan2(norm(cross(a, b)), dot(a, b)) * 180 / M_PI; }
 
 class Sampler {
 public:
@@ -85,7 +85,7 @@ struct Crest {
 std::optional<Crest> crest_between(const Sampler& sampler, const double a[2], const double b[2], const Sample& sa,
                                    const Sample& sb, const SizeFn& size, int axis, double step, bool concentrated) {
     if (!sa.ok || !sb.ok) return std::nullopt;
-    const double turn = angle_deg(sa.n, sb.n);
+    const double turn = angle_between(sa.n, sb.n);
     if (turn < kRidgeTurnDeg) return std::nullopt;
     const P3 d = sub(sa.n, sb.n);  // n . d: positive on a's flank, negative on b's
     const auto point = [&](double s) { return std::array<double, 2>{a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])}; };
@@ -118,7 +118,7 @@ std::optional<Crest> crest_between(const Sampler& sampler, const double a[2], co
     if (c - ds < 0 && c + ds > 1) return std::nullopt;
     const auto left = point(std::max(0.0, c - ds)), right = point(std::min(1.0, c + ds));
     const Sample sl = sampler.at(left.data()), sr = sampler.at(right.data());
-    if (!sl.ok || !sr.ok || angle_deg(sl.n, sr.n) < kRidgeConcentration * turn) return std::nullopt;
+    if (!sl.ok || !sr.ok || angle_between(sl.n, sr.n) < kRidgeConcentration * turn) return std::nullopt;
     return out;
 }
 
@@ -141,7 +141,7 @@ std::vector<std::pair<int, Crest>> line_crests(const Sampler& sampler, const std
     for (size_t i = 0; i + 1 < n; ++i) {
         if (!s[i]->ok) continue;
         for (size_t j = i + 1; j < n && s[j]->ok; ++j) {
-            const bool turns = angle_deg(s[i]->n, s[j]->n) >= kRidgeTurnDeg;
+            const bool turns = angle_between(s[i]->n, s[j]->n) >= kRidgeTurnDeg;
             if (turns && (j == i + 1 || arc[j] - arc[i] <= window))
                 for (size_t e = i; e < j; ++e) hot[e] = 1;
             if (arc[j] - arc[i] > window) break;
@@ -277,7 +277,7 @@ std::vector<RidgeChain> find_surface_ridges(const KernelView& k, int face, const
                     }
                 const Crest& cx = crests[static_cast<size_t>(here[bx])];
                 const Crest& cy = crests[static_cast<size_t>(here[by])];
-                if (angle_deg(cx.n, cy.n) < 45) link(here[bx], here[by]);
+                if (angle_between(cx.n, cy.n) < 45) link(here[bx], here[by]);
                 here.erase(here.begin() + static_cast<long>(by));
                 here.erase(here.begin() + static_cast<long>(bx));
             }
