@@ -27,6 +27,7 @@ add_library(capmesh_host STATIC
   json_schema_check.cpp
   job.cpp
   run_job.cpp
+  kernel_call_counter.cpp
   run_outcome.cpp
   isolated_run.cpp
   writers/msh41_writer.cpp

@@ -1,5 +1,6 @@
 #include "report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -51,6 +52,28 @@ std::string face_label(int face, const std::vector<std::string>& names) {
     const std::string name = face >= 0 && static_cast<size_t>(face) < names.size() ? names[static_cast<size_t>(face)] : "";
     return "face " + std::to_string(face) + (name.empty() ? "" : " (" + name + ")");
 }
+
+namespace {
+
+// The mesher's kernel calls by kind, and per triangle of its mesh.
+nlohmann::json kernel_calls_json(const KernelCallCounts& c, size_t triangles) {
+    nlohmann::json calls = {{"eval_face", c.eval_face},
+                            {"eval_edge", c.eval_edge},
+                            {"eval_vertex", c.eval_vertex},
+                            {"eval_pcurve", c.eval_pcurve},
+                            {"face_normal", c.face_normal},
+                            {"project_face_seeded", c.project_face_seeded},
+                            {"project_face_unseeded", c.project_face_unseeded},
+                            {"project_edge", c.project_edge},
+                            {"face_curvature", c.face_curvature},
+                            {"edge_curvature", c.edge_curvature},
+                            {"total", c.total()}};
+    calls["per_triangle"] = triangles > 0 ? nlohmann::json(static_cast<double>(c.total()) / static_cast<double>(triangles))
+                                          : nlohmann::json();
+    return calls;
+}
+
+}  // namespace
 
 nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshData& mesh,
                            const nlohmann::json& singularities) {
@@ -124,7 +147,7 @@ nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshD
         }
         faces.push_back(std::move(e));
     }
-    return {{"capmesh_report", 1},
+    nlohmann::json report = {{"capmesh_report", 1},
             {"model", run.model},
             {"kernel", run.kernel},
             {"mesher", run.mesher},
@@ -137,6 +160,22 @@ nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshD
             {"overall", overall},
             {"faces", faces},
             {"singularities", with_layers(singularities, mesh, run.size)}};
+    if (run.kernel_calls) report["kernel_calls"] = kernel_calls_json(*run.kernel_calls, q.triangles);
+    return report;
+}
+
+std::string kernel_calls_line(const KernelCallCounts& c, size_t triangles) {
+    const double per = 1.0 / static_cast<double>(std::max<size_t>(triangles, 1));
+    auto f = [&](uint64_t n) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.2f", static_cast<double>(n) * per);
+        return std::string(text);
+    };
+    return "kernel calls per triangle " + f(c.total()) + ": eval_face order 0/1/2 " + f(c.eval_face[0]) + "/" +
+           f(c.eval_face[1]) + "/" + f(c.eval_face[2]) + ", face_normal " + f(c.face_normal) + ", project_face " +
+           f(c.project_face_seeded) + " seeded + " + f(c.project_face_unseeded) + " unseeded, eval_edge " +
+           f(c.eval_edge[0] + c.eval_edge[1] + c.eval_edge[2]) + ", eval_pcurve " + f(c.eval_pcurve) + ", project_edge " +
+           f(c.project_edge) + ", curvature " + f(c.face_curvature + c.edge_curvature);
 }
 
 std::vector<std::string> defect_lines(const RunInfo& run, const MeshQuality& q) {

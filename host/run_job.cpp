@@ -1,10 +1,13 @@
 #include "run_job.h"
 
+#include "kernel_call_counter.h"
+
 #include "atomic_file.h"
 #include "exit_codes.h"
 #include "isolated_run.h"
 #include "json_schema_check.h"
 #include "geom/kernel_view.h"
+#include "kernel_call_counter.h"
 #include "mesh_data.h"
 #include "mesh_quality.h"
 #include "model_loader.h"
@@ -139,7 +142,8 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const LoadedModel& l
     const capmesh_mesh_sink sink = receiver.sink();
     capmesh_mesh_request request{};
     request.struct_size = sizeof request;
-    request.kernel = &model->k();
+    KernelCallCounter calls(model->k());
+    request.kernel = calls.table();
     request.model = model->model();
     request.parameters_json = params_text.c_str();
     request.host = host;
@@ -164,6 +168,8 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const LoadedModel& l
     out.counts = {view.count(CAPMESH_VERTEX), view.count(CAPMESH_EDGE), view.count(CAPMESH_FACE)};
     for (int f = 0; f < out.counts.faces; ++f) out.face_names.push_back(view.name(CAPMESH_FACE, f));
     spdlog::debug("{}: meshed in {:.3f} s", r.model, seconds);
+    std::optional<KernelCallCounts> counted;
+    if (calls.counting()) counted = calls.counts();
     const auto measure_start = std::chrono::steady_clock::now();
     const MeshQuality q = measure(data, view, h, minimum_size(view, r), std::max(1, r.threads));
     RunInfo info;
@@ -174,6 +180,7 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const LoadedModel& l
     info.sizes_ignored = ignored;
     info.seconds = seconds;
     info.threads = std::max(1, r.threads);
+    info.kernel_calls = counted;
     // The host's own measure decides, whatever the mesher said.
     const bool degraded = status == CAPMESH_DEGRADED || !q.judged.defects.empty();
     info.status = degraded ? "degraded" : "ok";
@@ -183,6 +190,7 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const LoadedModel& l
     const double same_point = std::max(view.info().tolerance, 1e-9 * view.diagonal());
     const NearSingularity near = add_near_quality(singular, data, q.judged.inverted, h, same_point);
     spdlog::debug("{}: measured in {:.3f} s", r.model, since(measure_start));
+    if (counted) spdlog::debug("{}: {}", r.model, kernel_calls_line(*counted, q.triangles));
     if (!r.report.empty()) out.report_text = make_report(info, q, data, singular).dump(2) + "\n";
     std::string text;
     char line[1024];

@@ -6,6 +6,7 @@ add_executable(capmesh_tests
   unit/test_plugin_search_path.cpp
   unit/test_streamed_writing.cpp
   unit/test_singular_quality.cpp
+  unit/test_kernel_call_counter.cpp
   unit/test_sphere_kernel_contract.cpp
   unit/nurbs/test_knots_and_curves.cpp
   unit/nurbs/test_surfaces.cpp
