@@ -17,8 +17,6 @@ namespace {
 
 P3 at(const FaceMesh& m, int v) { return m.xyz[static_cast<size_t>(v)]; }
 
-const double kFlatCornerCos = 0.8660254037844387;  // cos 30 degrees
-
 double tri_quality(const FaceMesh& m, int a, int b, int c) { return gamma_quality(at(m, a), at(m, b), at(m, c)); }
 
 }  // namespace
@@ -67,32 +65,21 @@ private:
 template <class Corners>
 bool agrees(const KernelView& k, const FaceMesh& m, int a, int b, int c, Corners& corners) {
     const P3 t = cross(sub(at(m, b), at(m, a)), sub(at(m, c), at(m, a)));
-    // At the corners where the surface is regular (at a singular point the
-    // normal is only a regularized average): near a pole or an apex a
-    // triangle can span most of the period in uv while being small in 3D,
-    // and its uv centroid then lies on the other side of the surface.
-    bool flat = true;  // every corner regular, its du x dv within 30 degrees of the triangle's normal
-    for (int v : {a, b, c}) {
-        const P3* du_dv = corners.get(k, m, v);
-        if (!du_dv) {
-            flat = false;
-            continue;
-        }
-        const double d = dot(t, *du_dv);
-        if (!(d > 0)) return false;
-        flat = flat && d >= kFlatCornerCos * norm(t) * norm(*du_dv);
-    }
-    // Where the surface turns that little under the triangle its normal at
-    // the centroid lies among the corners': the (uncached) evaluation there
-    // would say the same.
-    if (flat) return true;
     // uv counter-clockwise is du x dv; the outward normal carries the sense.
     const double sense = k.face(m.face).sense;
     const double centre[2] = {(m.uv.uv(a)[0] + m.uv.uv(b)[0] + m.uv.uv(c)[0]) / 3,
                               (m.uv.uv(a)[1] + m.uv.uv(b)[1] + m.uv.uv(c)[1]) / 3};
     double n[3];
-    return !(CAPMESH_SUCCEEDED(k.kernel().face_normal(k.model(), m.face, centre, n)) &&
-             !(sense * (t[0] * n[0] + t[1] * n[1] + t[2] * n[2]) > 0));
+    if (CAPMESH_SUCCEEDED(k.kernel().face_normal(k.model(), m.face, centre, n)) &&
+        !(sense * (t[0] * n[0] + t[1] * n[1] + t[2] * n[2]) > 0))
+        return false;
+    // At the corners where the surface is regular (at a singular point the
+    // normal is only a regularized average): near a pole or an apex a
+    // triangle can span most of the period in uv while being small in 3D,
+    // and its uv centroid then lies on the other side of the surface.
+    for (int v : {a, b, c})
+        if (const P3* du_dv = corners.get(k, m, v); du_dv && !(dot(t, *du_dv) > 0)) return false;
+    return true;
 }
 
 // Which triangles a swap or a collapse may make in place of the ones it
