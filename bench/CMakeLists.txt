@@ -12,4 +12,8 @@ if(CAPMESH_WITH_OCC)
   target_include_directories(nurbs-to-step SYSTEM PRIVATE "${OpenCASCADE_INCLUDE_DIR}")
   target_link_libraries(nurbs-to-step PRIVATE capmesh_nurbs_core capmesh_warnings
     TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKXSBase TKSTEP TKSTEPBase)
+  # ns per evaluation with derivatives: ours against GeomAdaptor_Surface.
+  add_executable(eval-speed eval_speed.cpp)
+  target_include_directories(eval-speed SYSTEM PRIVATE "${OpenCASCADE_INCLUDE_DIR}")
+  target_link_libraries(eval-speed PRIVATE capmesh_nurbs_core CLI11::CLI11 capmesh_warnings TKernel TKMath TKG3d TKGeomBase)
 endif()

@@ -7,7 +7,22 @@
 namespace capmesh::nurbs {
 
 KnotVector::KnotVector(int degree, std::vector<double> knots, int pole_count, bool periodic)
-    : p_(degree), n_(pole_count), periodic_(periodic), u_(std::move(knots)) {}
+    : p_(degree), n_(pole_count), periodic_(periodic), u_(std::move(knots)) {
+    // 1 / (u[s+r+1] - u[s+1-j+r]) for each span s, 1 <= j <= p, r < j: the
+    // knot differences A2.3 divides by depend on the span only. An invalid
+    // vector (validate() refuses it before any evaluation) gets none.
+    const int per_span = p_ * (p_ + 1) / 2;
+    if (p_ < 1 || p_ > kMaxDegree || n_ < p_ + 1 || u_.size() != static_cast<size_t>(n_ + p_ + 1)) return;
+    inverse_differences_.assign(static_cast<size_t>((n_ - p_) * per_span), 0.0);
+    for (int s = p_; s < n_; ++s) {
+        double* inv = &inverse_differences_[static_cast<size_t>((s - p_) * per_span)];
+        for (int j = 1; j <= p_; ++j)
+            for (int r = 0; r < j; ++r) {
+                const double d = u_[static_cast<size_t>(s + r + 1)] - u_[static_cast<size_t>(s + 1 - j + r)];
+                inv[j * (j - 1) / 2 + r] = d > 0 ? 1 / d : 0.0;
+            }
+    }
+}
 
 MaybeProblem KnotVector::validate() const {
     std::ostringstream why;
@@ -94,31 +109,41 @@ int KnotVector::find_span(double t) const {
     return static_cast<int>(it - u_.begin()) - 1;
 }
 
-void KnotVector::basis(double t, int order, BasisDerivatives& out) const {
-    const int p = p_;
-    const int s = find_span(t);
+namespace {
+
+// A2.3 for degree p (a template argument for the small degrees, so the
+// arrays are (p+1)^2 and the loops unroll; kDynamic for any other), on the
+// knots u around span s.
+constexpr int kDynamic = -1;
+
+// `inv` holds the span's inverse knot differences (1 / ndu[j][r] of A2.3 at
+// j * (j - 1) / 2 + r): no division is left.
+template <int P>
+void basis_at(const double* u, const double* inv, int s, int degree, double t, int order, BasisDerivatives& out) {
+    constexpr int kSize = P == kDynamic ? kMaxDegree + 1 : P + 1;
+    const int p = P == kDynamic ? degree : P;
     out.span = s;
-    // A2.3: ndu holds the basis functions (upper triangle) and knot differences.
-    std::array<std::array<double, kMaxDegree + 1>, kMaxDegree + 1> ndu;
-    std::array<double, kMaxDegree + 1> left, right;
+    auto inverse = [inv](int j, int r) { return inv[j * (j - 1) / 2 + r]; };
+    // ndu holds the basis functions (upper triangle).
+    double ndu[kSize][kSize];
+    double left[kSize], right[kSize];
     ndu[0][0] = 1.0;
     for (int j = 1; j <= p; ++j) {
-        left[j] = t - u_[s + 1 - j];
-        right[j] = u_[s + j] - t;
+        left[j] = t - u[s + 1 - j];
+        right[j] = u[s + j] - t;
         double saved = 0.0;
         for (int r = 0; r < j; ++r) {
-            ndu[j][r] = right[r + 1] + left[j - r];
-            const double temp = ndu[r][j - 1] / ndu[j][r];
+            const double temp = ndu[r][j - 1] * inverse(j, r);
             ndu[r][j] = saved + right[r + 1] * temp;
             saved = left[j - r] * temp;
         }
         ndu[j][j] = saved;
     }
-    for (int j = 0; j <= p; ++j) out.ders[0][j] = ndu[j][p];
+    for (int j = 0; j <= p; ++j) out.ders[0][static_cast<size_t>(j)] = ndu[j][p];
     const int n = std::min(order, p);
     for (int k = n + 1; k <= order; ++k)
-        for (int j = 0; j <= p; ++j) out.ders[k][j] = 0.0;
-    std::array<std::array<double, kMaxDegree + 1>, 2> a;
+        for (int j = 0; j <= p; ++j) out.ders[static_cast<size_t>(k)][static_cast<size_t>(j)] = 0.0;
+    double a[2][kSize];
     for (int r = 0; r <= p; ++r) {
         int s1 = 0, s2 = 1;
         a[0][0] = 1.0;
@@ -126,27 +151,42 @@ void KnotVector::basis(double t, int order, BasisDerivatives& out) const {
             double d = 0.0;
             const int rk = r - k, pk = p - k;
             if (r >= k) {
-                a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
+                a[s2][0] = a[s1][0] * inverse(pk + 1, rk);
                 d = a[s2][0] * ndu[rk][pk];
             }
             const int j1 = rk >= -1 ? 1 : -rk;
             const int j2 = (r - 1 <= pk) ? k - 1 : p - r;
             for (int j = j1; j <= j2; ++j) {
-                a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
+                a[s2][j] = (a[s1][j] - a[s1][j - 1]) * inverse(pk + 1, rk + j);
                 d += a[s2][j] * ndu[rk + j][pk];
             }
             if (r <= pk) {
-                a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
+                a[s2][k] = -a[s1][k - 1] * inverse(pk + 1, r);
                 d += a[s2][k] * ndu[r][pk];
             }
-            out.ders[k][r] = d;
+            out.ders[static_cast<size_t>(k)][static_cast<size_t>(r)] = d;
             std::swap(s1, s2);
         }
     }
     double factor = p;
     for (int k = 1; k <= n; ++k) {
-        for (int j = 0; j <= p; ++j) out.ders[k][j] *= factor;
+        for (int j = 0; j <= p; ++j) out.ders[static_cast<size_t>(k)][static_cast<size_t>(j)] *= factor;
         factor *= (p - k);
+    }
+}
+
+}  // namespace
+
+void KnotVector::basis(double t, int order, BasisDerivatives& out) const {
+    const int s = find_span(t);
+    const double* inv = &inverse_differences_[static_cast<size_t>((s - p_) * (p_ * (p_ + 1) / 2))];
+    switch (p_) {
+        case 1: basis_at<1>(u_.data(), inv, s, p_, t, order, out); break;
+        case 2: basis_at<2>(u_.data(), inv, s, p_, t, order, out); break;
+        case 3: basis_at<3>(u_.data(), inv, s, p_, t, order, out); break;
+        case 4: basis_at<4>(u_.data(), inv, s, p_, t, order, out); break;
+        case 5: basis_at<5>(u_.data(), inv, s, p_, t, order, out); break;
+        default: basis_at<kDynamic>(u_.data(), inv, s, p_, t, order, out); break;
     }
 }
 

@@ -61,6 +61,7 @@ private:
     int n_ = 0;
     bool periodic_ = false;
     std::vector<double> u_;
+    std::vector<double> inverse_differences_;  // per span, for basis()
 };
 
 }  // namespace capmesh::nurbs
