@@ -104,7 +104,6 @@ struct Front {
     std::priority_queue<FrontEdge, std::vector<FrontEdge>, std::greater<>> queue;
     FrontStats stats;
     FrontOrder order = FrontOrder::layers;
-    SurfaceAgreement agreement;  // the check of each new triangle, corners kept
     // How far ideal points are aimed again where the surface bends away (see
     // ideal_point): the cosine of the largest bend between the surface
     // normals at a re-aimed triangle's corners. -1 (any bend the corners
@@ -151,7 +150,7 @@ struct Front {
         // A triangle with two copies of a singular point has no area in 3D
         // (the uv sliver along a collapsed side): nothing to orient.
         const bool collapsed = dist(a, b) == 0 || dist(b, c) == 0 || dist(c, a) == 0;
-        if (collapsed ? !allow_collapsed : !agreement(k, fm, a, b, c)) return false;
+        if (collapsed ? !allow_collapsed : !agrees_with_surface(k, fm, a, b, c)) return false;
         freeze(t);
         edges.erase({a, b});
         // The new triangle's other edges: close the front where it already

@@ -26,6 +26,16 @@ struct FaceMesh {
     bool is_pinned(int v) const { return std::binary_search(pinned.begin(), pinned.end(), v); }
     // What smoothing and collapses may move: interior and not pinned.
     bool movable(int v) const { return node[static_cast<size_t>(v)] < 0 && !is_pinned(v); }
+    // A cache, not part of the mesh: du x dv per uv vertex with the uv it was
+    // evaluated at (optimize_3d.h, agrees_with_surface), so a corner tested
+    // by the front and again by the optimizer is evaluated once per position.
+    struct CornerNormal {
+        enum State : char { kUnknown, kRegular, kSingular };
+        std::array<double, 3> n{};
+        std::array<double, 2> uv{};
+        State state = kUnknown;
+    };
+    mutable std::vector<CornerNormal> corner_normals;
 };
 
 // With `refine` false, only the constrained triangulation of the boundary

@@ -23,47 +23,33 @@ double tri_quality(const FaceMesh& m, int a, int b, int c) { return gamma_qualit
 
 namespace {
 
-// du x dv at vertex v, false where the surface is singular there or cannot
-// be evaluated.
-bool corner_normal(const KernelView& k, const FaceMesh& m, int v, P3& n) {
+// du x dv at vertex v, null where the surface is singular there or cannot
+// be evaluated; kept in the mesh's cache with the uv it was evaluated at, so
+// the front's and the optimizer's tests of the same corner evaluate it once
+// per position.
+const P3* corner_du_dv(const KernelView& k, const FaceMesh& m, int v) {
     // On a ridge the surface has a normal for each flank; the triangle's
     // other corners and its centre still test it.
-    if (m.is_pinned(v)) return false;
-    capmesh_surface_eval s{};
-    if (!CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, m.uv.uv(v), 1, &s))) return false;
-    const P3 du{s.du[0], s.du[1], s.du[2]}, dv{s.dv[0], s.dv[1], s.dv[2]};
-    const double scale = norm(du) + norm(dv);
-    n = cross(du, dv);
-    return norm(n) > 1e-6 * scale * scale;
+    if (m.is_pinned(v)) return nullptr;
+    const double* uv = m.uv.uv(v);
+    auto& cache = m.corner_normals;
+    if (static_cast<size_t>(v) >= cache.size()) cache.resize(std::max<size_t>(static_cast<size_t>(v) + 1, 2 * cache.size()));
+    FaceMesh::CornerNormal& e = cache[static_cast<size_t>(v)];
+    if (e.state == FaceMesh::CornerNormal::kUnknown || e.uv[0] != uv[0] || e.uv[1] != uv[1]) {
+        e.uv = {uv[0], uv[1]};
+        e.state = FaceMesh::CornerNormal::kSingular;
+        capmesh_surface_eval s{};
+        if (CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, uv, 1, &s))) {
+            const P3 du{s.du[0], s.du[1], s.du[2]}, dv{s.dv[0], s.dv[1], s.dv[2]};
+            const double scale = norm(du) + norm(dv);
+            e.n = cross(du, dv);
+            if (norm(e.n) > 1e-6 * scale * scale) e.state = FaceMesh::CornerNormal::kRegular;
+        }
+    }
+    return e.state == FaceMesh::CornerNormal::kRegular ? &e.n : nullptr;
 }
 
-// du x dv at each vertex where the surface is regular, evaluated once per
-// position: the swap and smoothing loops test the same corners many times.
-class CornerNormals {
-public:
-    explicit CornerNormals(size_t vertices) : n_(vertices), state_(vertices, kUnknown) {}
-    // Null where the surface is singular or cannot be evaluated.
-    // Vertices past `vertices` are evaluated on every call, not kept.
-    const P3* get(const KernelView& k, const FaceMesh& m, int v) {
-        const auto i = static_cast<size_t>(v);
-        if (i >= state_.size()) return evaluate(k, m, v, scratch_) ? &scratch_ : nullptr;
-        if (state_[i] == kUnknown) state_[i] = evaluate(k, m, v, n_[i]) ? kRegular : kSingular;
-        return state_[i] == kRegular ? &n_[i] : nullptr;
-    }
-    void forget(int v) {
-        if (static_cast<size_t>(v) < state_.size()) state_[static_cast<size_t>(v)] = kUnknown;
-    }
-
-private:
-    static bool evaluate(const KernelView& k, const FaceMesh& m, int v, P3& n) { return corner_normal(k, m, v, n); }
-    enum : char { kUnknown, kRegular, kSingular };
-    P3 scratch_{};
-    std::vector<P3> n_;
-    std::vector<char> state_;
-};
-
-template <class Corners>
-bool agrees(const KernelView& k, const FaceMesh& m, int a, int b, int c, Corners& corners) {
+bool agrees(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
     const P3 t = cross(sub(at(m, b), at(m, a)), sub(at(m, c), at(m, a)));
     // uv counter-clockwise is du x dv; the outward normal carries the sense.
     const double sense = k.face(m.face).sense;
@@ -78,7 +64,7 @@ bool agrees(const KernelView& k, const FaceMesh& m, int a, int b, int c, Corners
     // triangle can span most of the period in uv while being small in 3D,
     // and its uv centroid then lies on the other side of the surface.
     for (int v : {a, b, c})
-        if (const P3* du_dv = corners.get(k, m, v); du_dv && !(dot(t, *du_dv) > 0)) return false;
+        if (const P3* du_dv = corner_du_dv(k, m, v); du_dv && !(dot(t, *du_dv) > 0)) return false;
     return true;
 }
 
@@ -98,39 +84,20 @@ enum class Replace {
 
 using Triple = std::array<int, 3>;
 
-template <class Corners>
 bool may_replace(const KernelView& k, const FaceMesh& m, std::span<const Triple> removed, std::span<const Triple> made,
-                 Corners& corners, Replace rule) {
+                 Replace rule) {
     int disowned = 0;
-    for (const auto& v : made) disowned += !agrees(k, m, v[0], v[1], v[2], corners);
+    for (const auto& v : made) disowned += !agrees(k, m, v[0], v[1], v[2]);
     if (disowned == 0) return true;
     if (rule == Replace::agreeing) return false;
-    for (const auto& v : removed) disowned -= !agrees(k, m, v[0], v[1], v[2], corners);
+    for (const auto& v : removed) disowned -= !agrees(k, m, v[0], v[1], v[2]);
     if (disowned > 0) return false;
     return std::all_of(made.begin(), made.end(), [&](const Triple& v) { return agrees_at_closest_point(k, m, v[0], v[1], v[2]); });
 }
 
 }  // namespace
 
-bool agrees_with_surface(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
-    CornerNormals uncached(0);
-    return agrees(k, m, a, b, c, uncached);
-}
-
-const P3* SurfaceAgreement::get(const KernelView& k, const FaceMesh& m, int v) {
-    const auto i = static_cast<size_t>(v);
-    if (i >= state_.size()) {
-        const size_t n = std::max<size_t>(i + 1, 2 * state_.size());
-        state_.resize(n, kUnknown);
-        normal_.resize(n);
-    }
-    if (state_[i] == kUnknown) state_[i] = corner_normal(k, m, v, normal_[i]) ? kRegular : kSingular;
-    return state_[i] == kRegular ? &normal_[i] : nullptr;
-}
-
-bool SurfaceAgreement::operator()(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
-    return agrees(k, m, a, b, c, *this);
-}
+bool agrees_with_surface(const KernelView& k, const FaceMesh& m, int a, int b, int c) { return agrees(k, m, a, b, c); }
 
 bool agrees_at_closest_point(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
     // The host's test (geom/surface_facing.h), on the triangle as seen from
@@ -231,7 +198,7 @@ RingScore ring_score(const FaceMesh& m, const std::vector<int>& ring) {
 // twentieth), each position projected on the surface, keeping a position
 // when `better(candidate, best so far)` holds. True when v moved.
 template <class Better>
-bool pattern_search(const KernelView& k, FaceMesh& m, CornerNormals& corners, int v, Better better) {
+bool pattern_search(const KernelView& k, FaceMesh& m, int v, Better better) {
     TriMesh& t = m.uv;
     if (t.vertex_triangle(v) == TriMesh::kNone) return false;
     const auto ring = t.ring(v);
@@ -261,7 +228,6 @@ bool pattern_search(const KernelView& k, FaceMesh& m, CornerNormals& corners, in
     auto place = [&](const double uv[2], const P3& p) {
         t.move_vertex(v, uv[0], uv[1]);
         m.xyz[static_cast<size_t>(v)] = p;
-        corners.forget(v);
     };
     bool moved = false;
     int tries = 0;  // bounded: each try costs eight evaluations
@@ -286,7 +252,7 @@ bool pattern_search(const KernelView& k, FaceMesh& m, CornerNormals& corners, in
             for (int s : ring) {
                 const auto& x = t.tri(s);
                 valid = valid && orient2d(t.uv(x.v[0]), t.uv(x.v[1]), t.uv(x.v[2])) > 0 &&
-                        agrees(k, m, x.v[0], x.v[1], x.v[2], corners);
+                        agrees(k, m, x.v[0], x.v[1], x.v[2]);
             }
             if (valid) {
                 best = score;
@@ -335,7 +301,7 @@ std::vector<int> vertices_of_weak_triangles(const FaceMesh& m, Weak weak) {
 // smallest angle grows and neither its worst gamma nor its gamma sum falls
 // (a larger angle bought with a lower mean lowered the blade's tip below its
 // goal).
-int open_small_angles(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
+int open_small_angles(const KernelView& k, FaceMesh& m) {
     int moves = 0;
     const auto weak = [](const P3& a, const P3& b, const P3& c) { return min_angle_deg(a, b, c) < kAngleTargetDeg; };
     for (int v : vertices_of_weak_triangles(m, weak)) {
@@ -347,7 +313,7 @@ int open_small_angles(const KernelView& k, FaceMesh& m, CornerNormals& corners) 
             near_target ? std::min(floor.min_gamma, std::max(floor.min_gamma - kAngleWorstAllowance, kAngleGammaFloor))
                         : floor.min_gamma;
         const double sum_floor = floor.sum_gamma - (near_target ? kAngleSumAllowance : 0);
-        moves += pattern_search(k, m, corners, v, [&](const RingScore& s, const RingScore& best) {
+        moves += pattern_search(k, m, v, [&](const RingScore& s, const RingScore& best) {
             return s.min_angle > best.min_angle + 0.01 && s.min_gamma >= gamma_floor && s.sum_gamma >= sum_floor;
         });
     }
@@ -359,13 +325,13 @@ int open_small_angles(const KernelView& k, FaceMesh& m, CornerNormals& corners) 
 // angle does not fall below the lesser of what it was and kAngleTargetDeg.
 // Centroid smoothing stops where the ring's mean shape is even, which on a
 // face a few triangles across leaves the triangles at its boundary uneven.
-int raise_low_gamma(const KernelView& k, FaceMesh& m, CornerNormals& corners) {
+int raise_low_gamma(const KernelView& k, FaceMesh& m) {
     int moves = 0;
     const auto weak = [](const P3& a, const P3& b, const P3& c) { return gamma_quality(a, b, c) < kGammaTarget; };
     for (int v : vertices_of_weak_triangles(m, weak)) {
         const RingScore floor = ring_score(m, m.uv.ring(v));
         const double angle_floor = std::min(floor.min_angle, kAngleTargetDeg);
-        moves += pattern_search(k, m, corners, v, [&](const RingScore& s, const RingScore& best) {
+        moves += pattern_search(k, m, v, [&](const RingScore& s, const RingScore& best) {
             return s.sum_gamma > best.sum_gamma + 1e-4 && s.min_gamma >= floor.min_gamma &&
                    s.min_angle >= angle_floor;
         });
@@ -393,7 +359,7 @@ std::optional<SwapQuad> swap_quad(const TriMesh& t, int s, int i) {
 // centroid's foot point) get one chance to be swapped away: an edge swap is
 // kept when both new triangles pass every check.
 // `left`: the slots still failing afterwards, sorted.
-int swap_out_inverted(const KernelView& k, FaceMesh& m, CornerNormals& corners, std::vector<int>& left) {
+int swap_out_inverted(const KernelView& k, FaceMesh& m, std::vector<int>& left) {
     TriMesh& t = m.uv;
     int swaps = 0;
     std::vector<int> failed;
@@ -409,7 +375,7 @@ int swap_out_inverted(const KernelView& k, FaceMesh& m, CornerNormals& corners, 
             if (!q) continue;
             const int a = q->a, b = q->b, c = q->c, d = q->d;
             if (orient2d(t.uv(c), t.uv(a), t.uv(d)) <= 0 || orient2d(t.uv(c), t.uv(d), t.uv(b)) <= 0) continue;
-            if (!agrees(k, m, c, a, d, corners) || !agrees(k, m, c, d, b, corners)) continue;
+            if (!agrees(k, m, c, a, d) || !agrees(k, m, c, d, b)) continue;
             if (!agrees_at_closest_point(k, m, c, a, d) || !agrees_at_closest_point(k, m, c, d, b)) continue;
             if (t.swap(s, i)) {
                 ++swaps;
@@ -438,7 +404,7 @@ int swap_out_inverted(const KernelView& k, FaceMesh& m, CornerNormals& corners, 
 // surface at its 3D centroid's foot point and is one `rule` lets through,
 // and the smallest angle grows by a degree at least without the worst gamma
 // falling.
-int collapse_needles(const KernelView& k, FaceMesh& m, CornerNormals& corners, Replace rule) {
+int collapse_needles(const KernelView& k, FaceMesh& m, Replace rule) {
     TriMesh& t = m.uv;
     const auto weak = [](const P3& a, const P3& b, const P3& c) { return min_angle_deg(a, b, c) < kNeedleDeg; };
     int collapses = 0;
@@ -475,7 +441,7 @@ int collapse_needles(const KernelView& k, FaceMesh& m, CornerNormals& corners, R
             }
             if (!valid || !(angle > best_angle) || worst_gamma < before.min_gamma) continue;
             // The corners' check first (cached normals), the projections last.
-            if (!may_replace(k, m, removed, made, corners, rule)) continue;
+            if (!may_replace(k, m, removed, made, rule)) continue;
             if (!std::all_of(made.begin(), made.end(), [&](const Triple& w) { return agrees_at_closest_point(k, m, w[0], w[1], w[2]); }))
                 continue;
             for (int s : ring)
@@ -491,14 +457,14 @@ int collapse_needles(const KernelView& k, FaceMesh& m, CornerNormals& corners, R
 
 // Whether swapping the quad's diagonal raises the worse gamma of its two
 // triangles, keeps both positive in uv and makes only what `rule` allows.
-bool swap_pays(const KernelView& k, const FaceMesh& m, const SwapQuad& q, CornerNormals& corners, Replace rule) {
+bool swap_pays(const KernelView& k, const FaceMesh& m, const SwapQuad& q, Replace rule) {
     const TriMesh& t = m.uv;
     const double before = std::min(tri_quality(m, q.c, q.a, q.b), tri_quality(m, q.d, q.b, q.a));
     const double after = std::min(tri_quality(m, q.c, q.a, q.d), tri_quality(m, q.c, q.d, q.b));
     if (after <= before * 1.001) return false;
     if (orient2d(t.uv(q.c), t.uv(q.a), t.uv(q.d)) <= 0 || orient2d(t.uv(q.c), t.uv(q.d), t.uv(q.b)) <= 0) return false;
     const Triple removed[2] = {{q.c, q.a, q.b}, {q.d, q.b, q.a}}, made[2] = {{q.c, q.a, q.d}, {q.c, q.d, q.b}};
-    return may_replace(k, m, removed, made, corners, rule);
+    return may_replace(k, m, removed, made, rule);
 }
 
 }  // namespace
@@ -509,7 +475,6 @@ constexpr double kStillMove = 1e-4;
 OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
     OptimizeStats stats;
     TriMesh& t = m.uv;
-    CornerNormals corners(static_cast<size_t>(t.vertex_count()));
     // A face still holding a sliver after its passes gets up to
     // kSliverPasses more: a blade skin's triangle at a tip cap's sharp end
     // opened from 9.9 to 11 degrees in two more, where running six passes
@@ -539,7 +504,7 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
                 const auto q = swap_quad(t, s, i);
                 if (!q || q->n < s) continue;  // each edge once
                 if (!is_dirty(q->a) && !is_dirty(q->b) && !is_dirty(q->c) && !is_dirty(q->d)) continue;
-                if (!swap_pays(k, m, *q, corners, Replace::no_more_disowned)) continue;
+                if (!swap_pays(k, m, *q, Replace::no_more_disowned)) continue;
                 if (t.swap(s, i)) {
                     ++stats.swaps;
                     ++changed;
@@ -582,7 +547,6 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
             const P3 old_p = at(m, v);
             t.move_vertex(v, pr.uv[0], pr.uv[1]);
             m.xyz[static_cast<size_t>(v)] = {pr.p[0], pr.p[1], pr.p[2]};
-            corners.forget(v);
             double after = 1, sum_after = 0;
             for (int s : ring) {
                 const auto& x = t.tri(s);
@@ -599,12 +563,11 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
             for (size_t r = 0; r < ring.size() && valid; ++r) {
                 const auto& x = t.tri(ring[r]);
                 valid = orient2d(t.uv(x.v[0]), t.uv(x.v[1]), t.uv(x.v[2])) > 0 &&
-                        agrees(k, m, x.v[0], x.v[1], x.v[2], corners);
+                        agrees(k, m, x.v[0], x.v[1], x.v[2]);
             }
             if (!valid) {
                 t.move_vertex(v, old_uv[0], old_uv[1]);
                 m.xyz[static_cast<size_t>(v)] = old_p;
-                corners.forget(v);
             } else {
                 ++stats.moves;
                 // A move too small to change any decision (a vertex back at
@@ -625,23 +588,23 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
     }
     if (passes > 0)
         for (int sweep = 0; sweep < 3; ++sweep) {
-            const int moved = open_small_angles(k, m, corners);
+            const int moved = open_small_angles(k, m);
             stats.moves += moved;
             if (moved == 0) break;
         }
     if (passes > 0)
         for (int sweep = 0; sweep < 3; ++sweep) {
-            const int moved = raise_low_gamma(k, m, corners);
+            const int moved = raise_low_gamma(k, m);
             stats.moves += moved;
             if (moved == 0) break;
         }
     // Agreeing collapses first: taking the first collapse that pays, a ring
     // among disowned triangles could otherwise take a worse one (a plane's
     // 12.8 degree triangle opened only to 25.1 where 38.3 was there).
-    if (passes > 0) stats.moves += collapse_needles(k, m, corners, Replace::agreeing);
-    if (passes > 0) stats.moves += collapse_needles(k, m, corners, Replace::no_more_disowned);
+    if (passes > 0) stats.moves += collapse_needles(k, m, Replace::agreeing);
+    if (passes > 0) stats.moves += collapse_needles(k, m, Replace::no_more_disowned);
     if (passes > 0) {
-        stats.swaps += swap_out_inverted(k, m, corners, stats.against_at_closest);
+        stats.swaps += swap_out_inverted(k, m, stats.against_at_closest);
         stats.closest_checked = true;
     }
     return stats;

@@ -31,23 +31,11 @@ struct OptimizeStats {
 OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& mesh, int passes = 4);
 
 // True when the 3D triangle (a, b, c) of a face, as ordered in uv, faces the
-// same way as the surface's outward normal at its uv centroid.
+// same way as the surface's outward normal at its uv centroid and as du x dv
+// at its regular corners (kept in the mesh's cache, FaceMesh::corner_normals:
+// the front tests every new triangle, the optimizer every candidate, and
+// each corner belongs to about six).
 bool agrees_with_surface(const KernelView& k, const FaceMesh& mesh, int a, int b, int c);
-// The same check, with each vertex's du x dv kept: the front tests every
-// new triangle, and each corner belongs to about six. For a mesh whose
-// vertices do not move while it is used (the front's, a finished one's).
-// One per face mesh and thread; 25 bytes per vertex.
-class SurfaceAgreement {
-public:
-    bool operator()(const KernelView& k, const FaceMesh& mesh, int a, int b, int c);
-    // du x dv at v, null where the surface is singular there (for agrees).
-    const P3* get(const KernelView& k, const FaceMesh& mesh, int v);
-
-private:
-    enum : char { kUnknown, kRegular, kSingular };
-    std::vector<P3> normal_;
-    std::vector<char> state_;
-};
 // The check a reader of the finished mesh makes (the host's): the normal at
 // the surface point closest to the triangle's 3D centroid, seeded by its uv
 // centroid and, where that disagrees, found by the kernel's unseeded search.
