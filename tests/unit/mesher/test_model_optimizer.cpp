@@ -2,6 +2,7 @@
 #include "geom/surface_facing.h"
 #include "afront/afront.h"
 
+#include "mesh_topology.h"
 #include "static_nurbs.h"
 
 #include <catch2/catch.hpp>
@@ -9,8 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <map>
-#include <utility>
 
 using namespace capmesh;
 using namespace capmesh::mesher;
@@ -120,12 +119,7 @@ TEST_CASE("chords two faces share are split, and the triangles the splits leave 
             for (const FaceResult& f : m.faces) splits += f.chord_splits;
             CHECK(splits > 0);
             // Manifold: no edge has more than two triangles.
-            std::map<std::pair<int, int>, int> uses;
-            for (const auto& t : m.triangles)
-                for (size_t i = 0; i < 3; ++i) ++uses[{std::min(t[i], t[(i + 1) % 3]), std::max(t[i], t[(i + 1) % 3])}];
-            int over = 0;
-            for (const auto& [edge, n] : uses) over += n > 2;
-            CHECK(over == 0);
+            CHECK(test::edges_used_more_than_twice(m.triangles) == 0);
             // Every triangle faces its surface, as the host judges.
             int against = 0;
             double smallest = 180;

@@ -4,6 +4,7 @@
 #include "geom/quality.h"
 #include "afront/afront.h"
 
+#include "mesh_topology.h"
 #include "static_nurbs.h"
 
 #include <catch2/catch.hpp>
@@ -58,12 +59,7 @@ TEST_CASE("the fighter's wing tips, shared by both skins, give a manifold mesh w
     MeshOptions o;
     o.sizes.h = 0.25;  // about 1/50 of the diagonal: the skins pinch at every tip
     const SurfaceMesh m = mesh_surface(k, o);
-    std::map<std::pair<int, int>, int> uses;
-    for (const auto& t : m.triangles)
-        for (int i = 0; i < 3; ++i) ++uses[{std::min(t[i], t[(i + 1) % 3]), std::max(t[i], t[(i + 1) % 3])}];
-    int pinched = 0;
-    for (const auto& [edge, n] : uses) pinched += n > 2;
-    CHECK(pinched == 0);
+    CHECK(test::edges_used_more_than_twice(m.triangles) == 0);
     // No split left a triangle with a repeated node.
     for (size_t t = 0; t < m.triangles.size(); ++t) {
         const auto& x = m.triangles[t];
