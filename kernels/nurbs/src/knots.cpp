@@ -118,10 +118,11 @@ constexpr int kDynamic = -1;
 
 // `inv` holds the span's inverse knot differences (1 / ndu[j][r] of A2.3 at
 // j * (j - 1) / 2 + r): no division is left.
-template <int P>
-void basis_at(const double* u, const double* inv, int s, int degree, double t, int order, BasisDerivatives& out) {
+template <int P, int Order>
+void basis_at(const double* u, const double* inv, int s, int degree, double t, BasisDerivatives& out) {
     constexpr int kSize = P == kDynamic ? kMaxDegree + 1 : P + 1;
     const int p = P == kDynamic ? degree : P;
+    constexpr int order = Order;
     out.span = s;
     auto inverse = [inv](int j, int r) { return inv[j * (j - 1) / 2 + r]; };
     // ndu holds the basis functions (upper triangle).
@@ -180,13 +181,20 @@ void basis_at(const double* u, const double* inv, int s, int degree, double t, i
 void KnotVector::basis(double t, int order, BasisDerivatives& out) const {
     const int s = find_span(t);
     const double* inv = &inverse_differences_[static_cast<size_t>((s - p_) * (p_ * (p_ + 1) / 2))];
+    auto at_degree = [&]<int P>() {
+        switch (order) {
+            case 0: return basis_at<P, 0>(u_.data(), inv, s, p_, t, out);
+            case 1: return basis_at<P, 1>(u_.data(), inv, s, p_, t, out);
+            default: return basis_at<P, 2>(u_.data(), inv, s, p_, t, out);
+        }
+    };
     switch (p_) {
-        case 1: basis_at<1>(u_.data(), inv, s, p_, t, order, out); break;
-        case 2: basis_at<2>(u_.data(), inv, s, p_, t, order, out); break;
-        case 3: basis_at<3>(u_.data(), inv, s, p_, t, order, out); break;
-        case 4: basis_at<4>(u_.data(), inv, s, p_, t, order, out); break;
-        case 5: basis_at<5>(u_.data(), inv, s, p_, t, order, out); break;
-        default: basis_at<kDynamic>(u_.data(), inv, s, p_, t, order, out); break;
+        case 1: return at_degree.operator()<1>();
+        case 2: return at_degree.operator()<2>();
+        case 3: return at_degree.operator()<3>();
+        case 4: return at_degree.operator()<4>();
+        case 5: return at_degree.operator()<5>();
+        default: return at_degree.operator()<kDynamic>();
     }
 }
 

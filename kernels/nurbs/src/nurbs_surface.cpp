@@ -8,7 +8,14 @@
 namespace capmesh::nurbs {
 
 NurbsSurface::NurbsSurface(KnotVector u, KnotVector v, std::vector<Vec3> poles, std::vector<double> weights)
-    : u_(std::move(u)), v_(std::move(v)), poles_(std::move(poles)), weights_(std::move(weights)) {}
+    : u_(std::move(u)), v_(std::move(v)), poles_(std::move(poles)), weights_(std::move(weights)) {
+    // The weighted net (w P, w), once: every evaluation sums it.
+    homogeneous_.resize(poles_.size());
+    for (size_t i = 0; i < poles_.size(); ++i) {
+        const double w = weights_.empty() ? 1.0 : (i < weights_.size() ? weights_[i] : 1.0);
+        homogeneous_[i] = {poles_[i][0] * w, poles_[i][1] * w, poles_[i][2] * w, w};
+    }
+}
 
 MaybeProblem NurbsSurface::validate() const {
     std::ostringstream why;
@@ -80,20 +87,15 @@ namespace {
 // storing and reloading them, and evaluation was most of a blade's meshing.
 template <int Order>
 void homogeneous_sums(const BasisDerivatives& bu, const BasisDerivatives& bv, int pu, int pv, int nv,
-                      const Vec3* poles, const double* weights, double H[3][3][4]) {
+                      const std::array<double, 4>* net, double H[3][3][4]) {
     for (int a = 0; a <= pu; ++a) {
         const size_t first = static_cast<size_t>((bu.span - pu + a) * nv + bv.span - pv);
         double R[Order + 1][4] = {};
         for (int b = 0; b <= pv; ++b) {
-            const Vec3& q = poles[first + static_cast<size_t>(b)];
-            const double w = weights ? weights[first + static_cast<size_t>(b)] : 1.0;
-            const double x = q.v[0] * w, y = q.v[1] * w, z = q.v[2] * w;
+            const std::array<double, 4>& q = net[first + static_cast<size_t>(b)];
             for (int l = 0; l <= Order; ++l) {
                 const double n = bv.ders[static_cast<size_t>(l)][static_cast<size_t>(b)];
-                R[l][0] += n * x;
-                R[l][1] += n * y;
-                R[l][2] += n * z;
-                R[l][3] += n * w;
+                for (size_t c = 0; c < 4; ++c) R[l][c] += n * q[c];
             }
         }
         for (int k = 0; k <= Order; ++k) {
@@ -114,11 +116,10 @@ SurfaceDerivatives NurbsSurface::evaluate(double u, double v, int order) const {
     u_.basis(u, order, bu);
     v_.basis(v, order, bv);
     double H[3][3][4] = {};
-    const double* w = weights_.empty() ? nullptr : weights_.data();
     switch (order) {
-        case 0: homogeneous_sums<0>(bu, bv, u_.degree(), v_.degree(), nv(), poles_.data(), w, H); break;
-        case 1: homogeneous_sums<1>(bu, bv, u_.degree(), v_.degree(), nv(), poles_.data(), w, H); break;
-        default: homogeneous_sums<2>(bu, bv, u_.degree(), v_.degree(), nv(), poles_.data(), w, H); break;
+        case 0: homogeneous_sums<0>(bu, bv, u_.degree(), v_.degree(), nv(), homogeneous_.data(), H); break;
+        case 1: homogeneous_sums<1>(bu, bv, u_.degree(), v_.degree(), nv(), homogeneous_.data(), H); break;
+        default: homogeneous_sums<2>(bu, bv, u_.degree(), v_.degree(), nv(), homogeneous_.data(), H); break;
     }
     auto A = [&](int k, int l) { return Vec3{{H[k][l][0], H[k][l][1], H[k][l][2]}}; };
     auto W = [&](int k, int l) { return H[k][l][3]; };

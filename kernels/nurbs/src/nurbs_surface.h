@@ -4,6 +4,7 @@
 #include "knots.h"
 #include "vec.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,7 @@ private:
     KnotVector u_, v_;
     std::vector<Vec3> poles_;
     std::vector<double> weights_;
+    std::vector<std::array<double, 4>> homogeneous_;  // (w P, w) per pole, for evaluate()
 };
 
 // From the fundamental forms (Weingarten map, paper eq. 10).
