@@ -161,6 +161,7 @@ nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshD
             {"faces", faces},
             {"singularities", with_layers(singularities, mesh, run.size)}};
     if (run.kernel_calls) report["kernel_calls"] = kernel_calls_json(*run.kernel_calls, q.triangles);
+    if (run.verdict_kernel_calls) report["verdict_kernel_calls"] = kernel_calls_json(*run.verdict_kernel_calls, q.triangles);
     return report;
 }
 

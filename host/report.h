@@ -23,7 +23,8 @@ struct RunInfo {
     std::string message;    // the mesher's summary
     std::vector<std::string> face_names;  // the kernel's, by face index ("" where it has none)
     std::vector<std::string> sizes_ignored;  // keys of the sizes block the mesher does not honour ("sizes.min")
-    std::optional<KernelCallCounts> kernel_calls;  // the mesher's, when they were counted
+    std::optional<KernelCallCounts> kernel_calls;          // the mesher's, when they were counted
+    std::optional<KernelCallCounts> verdict_kernel_calls;  // the host's measure's
 };
 
 // `singularities`: what the kernel reports (null when it reports none); each

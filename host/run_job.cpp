@@ -23,6 +23,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <cmath>
 #include <cstdio>
@@ -142,8 +143,8 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const LoadedModel& l
     const capmesh_mesh_sink sink = receiver.sink();
     capmesh_mesh_request request{};
     request.struct_size = sizeof request;
-    KernelCallCounter calls(model->k());
-    request.kernel = calls.table();
+    std::optional<KernelCallCounter> calls(std::in_place, model->k());
+    request.kernel = calls->table();
     request.model = model->model();
     request.parameters_json = params_text.c_str();
     request.host = host;
@@ -168,10 +169,14 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const LoadedModel& l
     out.counts = {view.count(CAPMESH_VERTEX), view.count(CAPMESH_EDGE), view.count(CAPMESH_FACE)};
     for (int f = 0; f < out.counts.faces; ++f) out.face_names.push_back(view.name(CAPMESH_FACE, f));
     spdlog::debug("{}: meshed in {:.3f} s", r.model, seconds);
-    std::optional<KernelCallCounts> counted;
-    if (calls.counting()) counted = calls.counts();
+    std::optional<KernelCallCounts> counted, counted_verdict;
+    if (calls->counting()) counted = calls->counts();
+    calls.reset();  // one counter at a time: the verdict's next
     const auto measure_start = std::chrono::steady_clock::now();
-    const MeshQuality q = measure(data, view, h, minimum_size(view, r), std::max(1, r.threads));
+    KernelCallCounter verdict_calls(model->k());
+    const capmesh::KernelView judged(*verdict_calls.table(), model->model());
+    const MeshQuality q = measure(data, judged, h, minimum_size(view, r), std::max(1, r.threads));
+    if (verdict_calls.counting()) counted_verdict = verdict_calls.counts();
     RunInfo info;
     info.model = r.model;
     info.kernel = model->plugin().descriptor->id;
@@ -181,6 +186,7 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const LoadedModel& l
     info.seconds = seconds;
     info.threads = std::max(1, r.threads);
     info.kernel_calls = counted;
+    info.verdict_kernel_calls = counted_verdict;
     // The host's own measure decides, whatever the mesher said.
     const bool degraded = status == CAPMESH_DEGRADED || !q.judged.defects.empty();
     info.status = degraded ? "degraded" : "ok";
@@ -190,7 +196,8 @@ RunOutcome compute_mesh_run(const PluginRegistry& registry, const LoadedModel& l
     const double same_point = std::max(view.info().tolerance, 1e-9 * view.diagonal());
     const NearSingularity near = add_near_quality(singular, data, q.judged.inverted, h, same_point);
     spdlog::debug("{}: measured in {:.3f} s", r.model, since(measure_start));
-    if (counted) spdlog::debug("{}: {}", r.model, kernel_calls_line(*counted, q.triangles));
+    if (counted) spdlog::debug("{}: the mesher's {}", r.model, kernel_calls_line(*counted, q.triangles));
+    if (counted_verdict) spdlog::debug("{}: the verdict's {}", r.model, kernel_calls_line(*counted_verdict, q.triangles));
     if (!r.report.empty()) out.report_text = make_report(info, q, data, singular).dump(2) + "\n";
     std::string text;
     char line[1024];
