@@ -2,8 +2,10 @@
 # that wraps it in the C ABI.
 add_library(capmesh_nurbs_core STATIC
   src/knots.cpp
+  src/basis_functions.cpp
   src/nurbs_curve.cpp
   src/nurbs_surface.cpp
+  src/surface_evaluation.cpp
   src/projection.cpp
   src/model.cpp
   src/model_io.cpp
@@ -11,6 +13,10 @@ add_library(capmesh_nurbs_core STATIC
   src/primitives.cpp
   src/curve_fit.cpp
   src/surface_cut.cpp)
+# Every surface and curve evaluation runs through these two: their fixed-size
+# loops are vectorized and unrolled at -O3, which -O2 leaves scalar (the
+# instructions of bench/eval-speed's NURBS side: 410 M at -O2, 270 M).
+set_source_files_properties(src/basis_functions.cpp src/surface_evaluation.cpp PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
 target_include_directories(capmesh_nurbs_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/../common")
 target_link_libraries(capmesh_nurbs_core PUBLIC capmesh_api)
 target_link_libraries(capmesh_nurbs_core PUBLIC nlohmann_json::nlohmann_json PRIVATE capmesh_warnings)
