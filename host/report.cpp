@@ -55,7 +55,7 @@ std::string face_label(int face, const std::vector<std::string>& names) {
 
 namespace {
 
-// The mesher's kernel calls by kind, and per triangle of its mesh.
+// Kernel calls by kind (the mesher's, or the verdict's), and per triangle of the mesh.
 nlohmann::json kernel_calls_json(const KernelCallCounts& c, size_t triangles) {
     nlohmann::json calls = {{"eval_face", c.eval_face},
                             {"eval_edge", c.eval_edge},
@@ -148,18 +148,18 @@ nlohmann::json make_report(const RunInfo& run, const MeshQuality& q, const MeshD
         faces.push_back(std::move(e));
     }
     nlohmann::json report = {{"capmesh_report", 1},
-            {"model", run.model},
-            {"kernel", run.kernel},
-            {"mesher", run.mesher},
-            {"size", run.size},
-            {"sizes_ignored", run.sizes_ignored},
-            {"threads", run.threads},
-            {"seconds", run.seconds},
-            {"status", run.status},
-            {"message", run.message},
-            {"overall", overall},
-            {"faces", faces},
-            {"singularities", with_layers(singularities, mesh, run.size)}};
+                          {"model", run.model},
+                          {"kernel", run.kernel},
+                          {"mesher", run.mesher},
+                          {"size", run.size},
+                          {"sizes_ignored", run.sizes_ignored},
+                          {"threads", run.threads},
+                          {"seconds", run.seconds},
+                          {"status", run.status},
+                          {"message", run.message},
+                          {"overall", overall},
+                          {"faces", faces},
+                          {"singularities", with_layers(singularities, mesh, run.size)}};
     if (run.kernel_calls) report["kernel_calls"] = kernel_calls_json(*run.kernel_calls, q.triangles);
     if (run.verdict_kernel_calls) report["verdict_kernel_calls"] = kernel_calls_json(*run.verdict_kernel_calls, q.triangles);
     return report;

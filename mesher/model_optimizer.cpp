@@ -39,6 +39,7 @@ struct ModelOptimizer {
     SurfaceMesh& m;
     std::vector<int> ring_start, ring;                      // node -> triangles
     std::vector<std::vector<std::pair<int, int>>> coedges;  // edge -> (face, coedge)
+    std::set<std::pair<int, int>> along_edges;              // the mesh edges on model edges, for flips (filled once)
 
     ModelOptimizer(const KernelView& kv, std::vector<EdgeMesh>& e, SurfaceMesh& mesh) : k(kv), edges(e), m(mesh) {
         index_rings();
@@ -367,8 +368,8 @@ struct ModelOptimizer {
             }
             return false;
         };
-        std::set<std::pair<int, int>> along_edges;
-        for (const auto& s : m.segments) along_edges.insert({std::min(s[0], s[1]), std::max(s[0], s[1])});
+        if (along_edges.empty())
+            for (const auto& s : m.segments) along_edges.insert({std::min(s[0], s[1]), std::max(s[0], s[1])});
         std::vector<char> touched(m.triangles.size(), 0);
         int flips = 0;
         for (size_t t1 = 0; t1 < m.triangles.size(); ++t1) {
