@@ -42,6 +42,7 @@ FaceMesh initial_face_mesh(const KernelView& k, int face, const FaceBoundary& bo
                            const SizeField& sizes, const Gradation& gradation, bool refine) {
     FaceMesh fm;
     fm.face = face;
+    fm.sense = k.face(face).sense < 0 ? -1 : 1;
     std::vector<std::vector<int>> loops;
     for (const auto& loop : boundary.loops) {
         std::vector<int> ids;

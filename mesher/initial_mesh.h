@@ -16,6 +16,9 @@ namespace capmesh::mesher {
 
 struct FaceMesh {
     int face = -1;
+    // The face's sense (capmesh_face_info): +1 where du x dv points out of
+    // the model, -1 where it points in. Read once; the hot tests use it.
+    int sense = 1;
     TriMesh uv;
     std::vector<int> node;                    // per uv vertex: the shared node id, or -1 for interior vertices
     std::vector<std::array<double, 3>> xyz;   // per uv vertex: its 3D point

@@ -52,7 +52,7 @@ const P3* corner_du_dv(const KernelView& k, const FaceMesh& m, int v) {
 bool agrees(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
     const P3 t = cross(sub(at(m, b), at(m, a)), sub(at(m, c), at(m, a)));
     // uv counter-clockwise is du x dv; the outward normal carries the sense.
-    const double sense = k.face(m.face).sense;
+    const double sense = m.sense;
     const double centre[2] = {(m.uv.uv(a)[0] + m.uv.uv(b)[0] + m.uv.uv(c)[0]) / 3,
                               (m.uv.uv(a)[1] + m.uv.uv(b)[1] + m.uv.uv(c)[1]) / 3};
     double n[3];
@@ -104,7 +104,7 @@ bool agrees_at_closest_point(const KernelView& k, const FaceMesh& m, int a, int 
     // outside, seeded by its corners' uv on this face.
     P3 pa = at(m, a), pb = at(m, b), pc = at(m, c);
     const double *ua = m.uv.uv(a), *ub = m.uv.uv(b), *uc = m.uv.uv(c);
-    if (k.face(m.face).sense < 0) {
+    if (m.sense < 0) {
         std::swap(pb, pc);
         std::swap(ub, uc);
     }
