@@ -1,11 +1,16 @@
-# The analytic NURBS kernel: a core library (tested directly) and the plugin
-# that wraps it in the C ABI.
-add_library(capmesh_nurbs_core STATIC
+# The analytic NURBS kernel: its surface evaluator (also the OpenCASCADE
+# kernel's for B-spline faces), a core library (tested directly) and the
+# plugin that wraps it in the C ABI.
+add_library(capmesh_nurbs_eval STATIC
   src/knots.cpp
   src/basis_functions.cpp
-  src/nurbs_curve.cpp
   src/nurbs_surface.cpp
-  src/surface_evaluation.cpp
+  src/surface_evaluation.cpp)
+target_include_directories(capmesh_nurbs_eval PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/../common")
+target_link_libraries(capmesh_nurbs_eval PRIVATE capmesh_warnings)
+
+add_library(capmesh_nurbs_core STATIC
+  src/nurbs_curve.cpp
   src/projection.cpp
   src/model.cpp
   src/model_io.cpp
@@ -18,7 +23,7 @@ add_library(capmesh_nurbs_core STATIC
 # instructions of bench/eval-speed's NURBS side: 410 M at -O2, 270 M).
 set_source_files_properties(src/basis_functions.cpp src/surface_evaluation.cpp PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
 target_include_directories(capmesh_nurbs_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src" "${CMAKE_CURRENT_SOURCE_DIR}/../common")
-target_link_libraries(capmesh_nurbs_core PUBLIC capmesh_api)
+target_link_libraries(capmesh_nurbs_core PUBLIC capmesh_api capmesh_nurbs_eval)
 target_link_libraries(capmesh_nurbs_core PUBLIC nlohmann_json::nlohmann_json PRIVATE capmesh_warnings)
 
 # The C tables, a static library: the plugin links it, and so do the unit

@@ -7,6 +7,7 @@ endif()
 capmesh_add_plugin(capmesh_occ
   src/occ_reader.cpp
   src/occ_model.cpp
+  src/occ_surface.cpp
   src/occ_plugin.cpp
   OUTPUT_DIRECTORY "${CAPMESH_PLUGIN_OUTPUT_DIR}")
 set_target_properties(capmesh_occ PROPERTIES OUTPUT_NAME occ)
@@ -14,7 +15,7 @@ target_include_directories(capmesh_occ PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../c
 target_include_directories(capmesh_occ SYSTEM PRIVATE "${OpenCASCADE_INCLUDE_DIR}")
 target_link_libraries(capmesh_occ PRIVATE
   TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKShHealing
-  nlohmann_json::nlohmann_json capmesh_warnings ${CMAKE_DL_LIBS})
+  capmesh_nurbs_eval nlohmann_json::nlohmann_json capmesh_warnings ${CMAKE_DL_LIBS})
 install(TARGETS capmesh_occ LIBRARY DESTINATION "${CAPMESH_PLUGIN_INSTALL_DIR}")
 
 # The STEP and IGES readers, opened by occ.so on first use (occ_exchange.h):

@@ -2,11 +2,13 @@
 get_filename_component(GEOMETRY_CORPUS "${PROJECT_SOURCE_DIR}/../shared/geometry" ABSOLUTE)
 if(CAPMESH_WITH_OCC)
   find_package(OpenCASCADE REQUIRED)
-  add_executable(capmesh_occ_tests catch_main.cpp unit/occ/test_occ_reference_counts.cpp unit/occ/test_occ_kernel.cpp)
+  # The face evaluator (occ_surface.cpp) is compiled in and tested directly.
+  add_executable(capmesh_occ_tests catch_main.cpp unit/occ/test_occ_reference_counts.cpp unit/occ/test_occ_kernel.cpp
+    unit/occ/test_occ_surface.cpp "${PROJECT_SOURCE_DIR}/kernels/occ/src/occ_surface.cpp")
   target_include_directories(capmesh_occ_tests SYSTEM PRIVATE "${OpenCASCADE_INCLUDE_DIR}")
-  target_include_directories(capmesh_occ_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/unit")
-  target_link_libraries(capmesh_occ_tests PRIVATE capmesh_host Catch2::Catch2 capmesh_warnings
-    TKernel TKMath TKBRep TKG3d TKShHealing TKXSBase TKSTEP TKIGES)
+  target_include_directories(capmesh_occ_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/unit" "${PROJECT_SOURCE_DIR}/kernels/occ/src")
+  target_link_libraries(capmesh_occ_tests PRIVATE capmesh_host capmesh_nurbs_eval Catch2::Catch2 capmesh_warnings
+    TKernel TKMath TKBRep TKG3d TKGeomBase TKTopAlgo TKShHealing TKXSBase TKSTEP TKIGES)
   target_compile_definitions(capmesh_occ_tests PRIVATE
     CAPMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CAPMESH_EXE="$<TARGET_FILE:capmesh>"
     CAPMESH_BUNDLED_PLUGIN_DIR="${CAPMESH_PLUGIN_OUTPUT_DIR}")

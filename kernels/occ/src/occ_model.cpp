@@ -53,8 +53,8 @@ std::atomic<uint64_t> g_next_serial{1};
 
 }  // namespace
 
-OccModel::OccModel(const TopoDS_Shape& shape, std::string unit, double unit_m)
-    : file_unit(std::move(unit)), length_unit_m(unit_m), serial_(g_next_serial++) {
+OccModel::OccModel(const TopoDS_Shape& shape, std::string unit, double unit_m, bool native)
+    : file_unit(std::move(unit)), length_unit_m(unit_m), native_bsplines(native), serial_(g_next_serial++) {
     TopExp::MapShapes(shape, TopAbs_VERTEX, vertex_map);
     TopExp::MapShapes(shape, TopAbs_EDGE, edge_map);
     TopExp::MapShapes(shape, TopAbs_FACE, face_map);
@@ -249,9 +249,13 @@ ThreadCache::ThreadCache(const OccModel& m)
       analyses_(m.faces.size()),
       samples_(m.faces.size()) {}
 
-BRepAdaptor_Surface& ThreadCache::surface(int face) {
+FaceSurface& ThreadCache::surface(int face) {
     auto& slot = surfaces_[static_cast<size_t>(face)];
-    if (!slot) slot = std::make_unique<BRepAdaptor_Surface>(model_.faces[static_cast<size_t>(face)].face, Standard_False);
+    if (!slot) {
+        const FaceRec& f = model_.faces[static_cast<size_t>(face)];
+        const double box[4] = {f.u0, f.u1, f.v0, f.v1};
+        slot = std::make_unique<FaceSurface>(f.face, box, model_.native_bsplines);
+    }
     return *slot;
 }
 
@@ -286,14 +290,13 @@ const std::vector<std::array<double, 5>>& ThreadCache::samples(int face) {
     // closest point on the faces of the corpus, coarse enough to scan.
     constexpr int kSteps = 16;
     const FaceRec& f = model_.faces[static_cast<size_t>(face)];
-    BRepAdaptor_Surface& s = surface(face);
+    FaceSurface& s = surface(face);
     grid.reserve((kSteps + 1) * (kSteps + 1));
     for (int i = 0; i <= kSteps; ++i)
         for (int j = 0; j <= kSteps; ++j) {
             const double u = f.u0 + (f.u1 - f.u0) * i / kSteps, v = f.v0 + (f.v1 - f.v0) * j / kSteps;
-            gp_Pnt p;
-            s.D0(u, v, p);
-            grid.push_back({p.X(), p.Y(), p.Z(), u, v});
+            const kernel_support::P3 p = s.point(u, v);
+            grid.push_back({p[0], p[1], p[2], u, v});
         }
     return grid;
 }

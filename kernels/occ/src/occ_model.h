@@ -4,10 +4,11 @@
 // state and must not be shared between threads).
 #pragma once
 
+#include "occ_surface.h"
+
 #include <capmesh/kernel.h>
 
 #include <BRepAdaptor_Curve.hxx>
-#include <BRepAdaptor_Surface.hxx>
 #include <Geom2dAdaptor_Curve.hxx>
 #include <ShapeAnalysis_Surface.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
@@ -69,7 +70,7 @@ class OccModel;
 // The evaluators one thread uses on one model, built lazily.
 struct ThreadCache {
     explicit ThreadCache(const OccModel& m);
-    BRepAdaptor_Surface& surface(int face);
+    FaceSurface& surface(int face);
     BRepAdaptor_Curve& curve(int edge);
     Geom2dAdaptor_Curve& pcurve(int coedge);
     ShapeAnalysis_Surface& analysis(int face);
@@ -79,7 +80,7 @@ struct ThreadCache {
 
 private:
     const OccModel& model_;
-    std::vector<std::unique_ptr<BRepAdaptor_Surface>> surfaces_;
+    std::vector<std::unique_ptr<FaceSurface>> surfaces_;
     std::vector<std::unique_ptr<BRepAdaptor_Curve>> curves_;
     std::vector<std::unique_ptr<Geom2dAdaptor_Curve>> pcurves_;
     std::vector<std::unique_ptr<ShapeAnalysis_Surface>> analyses_;
@@ -88,7 +89,9 @@ private:
 
 class OccModel {
 public:
-    OccModel(const TopoDS_Shape& shape, std::string file_unit, double length_unit_m);
+    // `native_bsplines`: B-spline faces are evaluated by capmesh's NURBS code
+    // where it agrees with OCC's (occ_surface.h).
+    OccModel(const TopoDS_Shape& shape, std::string file_unit, double length_unit_m, bool native_bsplines = true);
 
     std::vector<FaceRec> faces;
     std::vector<EdgeRec> edges;
@@ -101,6 +104,7 @@ public:
     double length_unit_m = 0;
     double bbox[6] = {0, 0, 0, 0, 0, 0};
     double tolerance = 0;
+    bool native_bsplines = true;
 
     // This thread's evaluators for this model.
     ThreadCache& cache() const;

@@ -32,7 +32,8 @@ using namespace capmesh::occ;
 namespace ks = capmesh::kernel_support;
 
 struct capmesh_model {
-    explicit capmesh_model(const ReadResult& r) : m(r.shape, r.file_unit, r.length_unit_m) {}
+    capmesh_model(const ReadResult& r, bool native_bsplines)
+        : m(r.shape, r.file_unit, r.length_unit_m, native_bsplines) {}
     OccModel m;
 };
 
@@ -98,7 +99,7 @@ capmesh_status occ_load_file(const char* path, const char* options, capmesh_mode
         if (!path || !out) return fail(CAPMESH_BAD_INPUT, "load_file needs a path and an output");
         const ReadOptions o = parse_options(path, options);
         const ReadResult r = read_shape(path, o);
-        *out = new capmesh_model(r);
+        *out = new capmesh_model(r, o.native_bsplines);
         return CAPMESH_OK;
     });
 }
@@ -255,13 +256,7 @@ bool to_domain(const FaceRec& f, double& u, double& v) {
     return inside;
 }
 
-ks::SurfacePoint2 d2_at(BRepAdaptor_Surface& s, double u, double v) {
-    gp_Pnt p;
-    gp_Vec du, dv, duu, dvv, duv;
-    s.D2(u, v, p, du, dv, duu, dvv, duv);
-    return {{p.X(), p.Y(), p.Z()},       {du.X(), du.Y(), du.Z()},    {dv.X(), dv.Y(), dv.Z()},
-            {duu.X(), duu.Y(), duu.Z()}, {duv.X(), duv.Y(), duv.Z()}, {dvv.X(), dvv.Y(), dvv.Z()}};
-}
+void put(const ks::P3& v, double out[3]) { std::copy(v.begin(), v.end(), out); }
 
 capmesh_status occ_eval_face(const capmesh_model* model, int32_t face, const double uv[2], int32_t order,
                              capmesh_surface_eval* out) {
@@ -270,21 +265,19 @@ capmesh_status occ_eval_face(const capmesh_model* model, int32_t face, const dou
     return guarded([&]() -> capmesh_status {
         // Periodic directions wrap by themselves in OCC; others are evaluated
         // as they are (the surface extends past the trimmed face).
-        BRepAdaptor_Surface& s = model->m.cache().surface(face);
-        gp_Pnt p;
-        gp_Vec du, dv, duu, dvv, duv;
-        if (order >= 2) s.D2(uv[0], uv[1], p, du, dv, duu, dvv, duv);
-        else if (order == 1) s.D1(uv[0], uv[1], p, du, dv);
-        else s.D0(uv[0], uv[1], p);
-        put(p, out->p);
-        if (order >= 1) {
-            put(du, out->du);
-            put(dv, out->dv);
+        FaceSurface& s = model->m.cache().surface(face);
+        if (order <= 0) {
+            put(s.point(uv[0], uv[1]), out->p);
+            return CAPMESH_OK;
         }
+        const ks::SurfacePoint2 d = order == 1 ? s.d1(uv[0], uv[1]) : s.d2(uv[0], uv[1]);
+        put(d.p, out->p);
+        put(d.du, out->du);
+        put(d.dv, out->dv);
         if (order >= 2) {
-            put(duu, out->duu);
-            put(duv, out->duv);
-            put(dvv, out->dvv);
+            put(d.duu, out->duu);
+            put(d.duv, out->duv);
+            put(d.dvv, out->dvv);
         }
         return CAPMESH_OK;
     });
@@ -300,9 +293,9 @@ capmesh_status occ_project_face(const capmesh_model* model, int32_t face, const 
 capmesh_status reprojected_pcurve(const capmesh_model* model, const CoedgeRec& co, Geom2dAdaptor_Curve& pc, double t,
                                   int32_t order, capmesh_pcurve_eval* out, capmesh_status status) {
     ThreadCache& cache = model->m.cache();
-    BRepAdaptor_Surface& s = cache.surface(co.face);
+    FaceSurface& s = cache.surface(co.face);
     BRepAdaptor_Curve& curve = cache.curve(co.edge);
-    auto eval = [&](double u, double v) { return d2_at(s, u, v); };
+    auto eval = [&](double u, double v) { return s.d1(u, v); };
     auto at = [&](double x, double uv[2], double d1[2]) {
         const gp_Pnt2d seed = pc.Value(x);
         gp_Pnt q;
@@ -374,13 +367,11 @@ capmesh_status occ_face_normal(const capmesh_model* model, int32_t face, const d
     CHECK_INDEX(model, CAPMESH_FACE, face, "face");
     return guarded([&]() -> capmesh_status {
         const FaceRec& f = model->m.faces[static_cast<size_t>(face)];
-        BRepAdaptor_Surface& s = model->m.cache().surface(face);
+        FaceSurface& s = model->m.cache().surface(face);
         auto tangents = [&](double u, double v, ks::P3& du, ks::P3& dv) {
-            gp_Pnt p;
-            gp_Vec a, b;
-            s.D1(u, v, p, a, b);
-            du = {a.X(), a.Y(), a.Z()};
-            dv = {b.X(), b.Y(), b.Z()};
+            const ks::SurfacePoint2 d = s.d1(u, v);
+            du = d.du;
+            dv = d.dv;
         };
         ks::P3 du, dv, c;
         tangents(uv[0], uv[1], du, dv);
@@ -407,12 +398,12 @@ capmesh_status occ_project_face(const capmesh_model* model, int32_t face, const 
     return guarded([&]() -> capmesh_status {
         const FaceRec& f = model->m.faces[static_cast<size_t>(face)];
         ThreadCache& cache = model->m.cache();
-        BRepAdaptor_Surface& s = cache.surface(face);
+        FaceSurface& s = cache.surface(face);
         const ks::UvBox box{f.u0, f.u1, f.v0, f.v1};
         const ks::P3 q{p[0], p[1], p[2]};
         const double* b = model->m.bbox;
         const double scale = std::max({b[3] - b[0], b[4] - b[1], b[5] - b[2], 1e-300});
-        auto eval = [&](double u, double v) { return d2_at(s, u, v); };
+        auto eval = [&](double u, double v) { return s.d2(u, v); };
         const double on_surface = 0.5 * (1e-12 * scale) * (1e-12 * scale), near = 0.5 * (1e-3 * scale) * (1e-3 * scale);
 
         ks::DescentResult best{0, 0, 1e300};
@@ -478,9 +469,7 @@ capmesh_status occ_project_face(const capmesh_model* model, int32_t face, const 
                     for (int j = 0; j <= 6; ++j) {
                         const double gu = f.u0 + (f.u1 - f.u0) * (0.001 + 0.998 * i / 6.0);
                         const double gv = f.v0 + (f.v1 - f.v0) * (0.001 + 0.998 * j / 6.0);
-                        gp_Pnt gp;
-                        s.D0(gu, gv, gp);
-                        const double gf = 0.5 * gp.SquareDistance(gp_Pnt(p[0], p[1], p[2]));
+                        const double gf = ks::half_sq3(s.point(gu, gv), q);
                         if (gf < best.f * 0.25) {
                             const ks::DescentResult g = ks::descend(eval, q, gu, gv, box, scale);
                             if (g.f < best.f) best = g;
@@ -490,12 +479,11 @@ capmesh_status occ_project_face(const capmesh_model* model, int32_t face, const 
         }
         if (seed && f.periodic_u) best.u = ks::seed_side(best.u, seed[0], f.period_u, f.u0, f.u1);
         if (seed && f.periodic_v) best.v = ks::seed_side(best.v, seed[1], f.period_v, f.v0, f.v1);
-        gp_Pnt r;
-        s.D0(best.u, best.v, r);
+        const ks::P3 r = s.point(best.u, best.v);
         out->uv[0] = best.u;
         out->uv[1] = best.v;
         put(r, out->p);
-        out->distance = r.Distance(gp_Pnt(p[0], p[1], p[2]));
+        out->distance = std::sqrt(2 * ks::half_sq3(r, q));
         return CAPMESH_OK;
     });
 }
@@ -508,24 +496,23 @@ capmesh_status occ_project_face_near(const capmesh_model* model, int32_t face, c
         return fail(CAPMESH_BAD_INPUT, "project_face_near: the point or the seed is not finite");
     return guarded([&]() -> capmesh_status {
         const FaceRec& f = model->m.faces[static_cast<size_t>(face)];
-        BRepAdaptor_Surface& s = model->m.cache().surface(face);
+        FaceSurface& s = model->m.cache().surface(face);
         const ks::UvBox box{f.u0, f.u1, f.v0, f.v1};
         const ks::P3 q{p[0], p[1], p[2]};
         const double* b = model->m.bbox;
         const double scale = std::max({b[3] - b[0], b[4] - b[1], b[5] - b[2], 1e-300});
-        auto eval = [&](double u, double v) { return d2_at(s, u, v); };
+        auto eval = [&](double u, double v) { return s.d2(u, v); };
         double u = seed[0], v = seed[1];
         to_domain(f, u, v);
         const ks::DescentResult r = ks::descend(eval, q, u, v, box, scale);
         // A descent stopped on a side of the box (seam, pole, border) is not
         // a foot point: the global search decides.
         if (!ks::interior_critical(eval, q, r.u, r.v, box)) return occ_project_face(model, face, p, seed, out);
-        gp_Pnt x;
-        s.D0(r.u, r.v, x);
+        const ks::P3 x = s.point(r.u, r.v);
         out->uv[0] = r.u;
         out->uv[1] = r.v;
         put(x, out->p);
-        out->distance = x.Distance(gp_Pnt(p[0], p[1], p[2]));
+        out->distance = std::sqrt(2 * ks::half_sq3(x, q));
         return CAPMESH_OK;
     });
 }
@@ -566,7 +553,7 @@ capmesh_status occ_face_curvature(const capmesh_model* model, int32_t face, cons
     CHECK_INDEX(model, CAPMESH_FACE, face, "face");
     return guarded([&]() -> capmesh_status {
         const FaceRec& f = model->m.faces[static_cast<size_t>(face)];
-        const ks::SurfacePoint2 d = d2_at(model->m.cache().surface(face), uv[0], uv[1]);
+        const ks::SurfacePoint2 d = model->m.cache().surface(face).d2(uv[0], uv[1]);
         const ks::PrincipalCurvatures pc = ks::principal_curvatures(d);
         ks::write_curvature(pc, f.sense, out);
         return pc.valid ? CAPMESH_OK : CAPMESH_DEGRADED;

@@ -183,8 +183,13 @@ ReadOptions parse_options(const std::string& path, const char* options_json) {
                 if (!r.is_number_integer()) fail(path, "option step_roots must be an array of root numbers");
                 o.step_roots.push_back(r.get<int>());
             }
+        } else if (key == "bspline_evaluation") {
+            if (value == "native") o.native_bsplines = true;
+            else if (value == "occt") o.native_bsplines = false;
+            else fail(path, "option bspline_evaluation must be \"native\" or \"occt\"");
         } else {
-            fail(path, "the occ kernel has no option '" + key + "' (it has: heal, sew, sewing_tolerance, step_roots)");
+            fail(path, "the occ kernel has no option '" + key +
+                           "' (it has: heal, sew, sewing_tolerance, step_roots, bspline_evaluation)");
         }
     }
     return o;

@@ -21,10 +21,14 @@ struct ReadOptions {
     enum class Sew { automatic, always, never } sew = Sew::automatic;  // automatic: when the shape has free edges
     double sewing_tolerance = 0;      // 0: 1e-5 of the bounding-box diagonal
     std::vector<int> step_roots;      // 1-based STEP roots to transfer; empty: all
+    // B-spline faces evaluated by capmesh's NURBS code ("native") or by
+    // OpenCASCADE's ("occt"), for comparison (occ_surface.h).
+    bool native_bsplines = true;
 };
 
 // Parses the kernel options JSON ({"heal": true|false|"auto", "sew": true|false|"auto",
-// "sewing_tolerance": number, "step_roots": [int...]}). Throws ReadError
+// "sewing_tolerance": number, "step_roots": [int...], "bspline_evaluation":
+// "native"|"occt"}). Throws ReadError
 // naming the option.
 ReadOptions parse_options(const std::string& path, const char* options_json);
 

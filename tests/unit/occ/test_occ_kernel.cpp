@@ -60,7 +60,9 @@ TEST_CASE("occ: a STEP box: topology, unit, orientation", "[smoke][occ]") {
 TEST_CASE("occ: options are checked", "[smoke][occ]") {
     OccFixture f;
     CHECK_THROWS_WITH(f.load(kBox, "{\"heel\": true}"),
-                      kBox.string() + ": the occ kernel has no option 'heel' (it has: heal, sew, sewing_tolerance, step_roots)");
+                      kBox.string() + ": the occ kernel has no option 'heel' (it has: heal, sew, sewing_tolerance, step_roots, bspline_evaluation)");
+    CHECK_THROWS_WITH(f.load(kBox, "{\"bspline_evaluation\": \"fast\"}"),
+                      kBox.string() + ": option bspline_evaluation must be \"native\" or \"occt\"");
     CHECK_THROWS_WITH(f.load(kBox, "{\"step_roots\": [7]}"),
                       kBox.string() + ": option step_roots: root 7 does not exist (the file has 1)");
     CHECK_THROWS_WITH(f.load(kBox, "{\"sew\": 1}"), kBox.string() + ": option sew must be true, false or \"auto\"");
