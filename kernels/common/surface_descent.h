@@ -104,6 +104,35 @@ DescentResult descend(const Eval& eval, const P3& q, double u, double v, const U
         }
         if (!improved) break;
     }
+    // Newton steps on the gradient itself. f's values pin the foot point only
+    // as far as its rounding allows: for a point off the surface by 1e-5 of
+    // its coordinates, the cosines between r and the tangents end near 1e-6,
+    // where interior_critical() draws the line, and the search went global.
+    // The gradient vanishes to rounding; a step is kept when it makes r more
+    // orthogonal to the tangents without lengthening it beyond rounding.
+    auto misalignment = [](const SurfacePoint2& e, const P3& r) {
+        const double rr = dot3(r, r), g0 = dot3(r, e.du), g1 = dot3(r, e.dv);
+        const double uu = dot3(e.du, e.du), vv = dot3(e.dv, e.dv);
+        if (!(rr > 0) || !(uu > 0) || !(vv > 0)) return 0.0;
+        return std::max(g0 * g0 / (rr * uu), g1 * g1 / (rr * vv));
+    };
+    for (int it = 0; it < 3 && f > ftol; ++it) {
+        const P3 r = sub3(d.p, q);
+        const double m = misalignment(d, r);
+        if (m <= 1e-20) break;  // as the loop above judges convergence
+        const double g0 = dot3(r, d.du), g1 = dot3(r, d.dv);
+        const double h00 = dot3(d.du, d.du) + dot3(r, d.duu);
+        const double h01 = dot3(d.du, d.dv) + dot3(r, d.duv);
+        const double h11 = dot3(d.dv, d.dv) + dot3(r, d.dvv);
+        const double det = h00 * h11 - h01 * h01;
+        if (!(det > 0) || !(h00 > 0)) break;  // not a minimum's basin
+        const double nu = u - (h11 * g0 - h01 * g1) / det, nv = v - (h00 * g1 - h01 * g0) / det;
+        if (!(nu >= box.u0 && nu <= box.u1 && nv >= box.v0 && nv <= box.v1)) break;
+        const SurfacePoint2 nd = eval(nu, nv);
+        const double nf = half_sq3(nd.p, q);
+        if (!(nf <= f * (1 + 1e-9) + ftol) || !(misalignment(nd, sub3(nd.p, q)) < m)) break;
+        u = nu, v = nv, d = nd, f = nf;
+    }
     return {u, v, f};
 }
 
