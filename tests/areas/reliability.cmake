@@ -56,9 +56,10 @@ add_cli_test(mesh_quiet_when_not_a_terminal ARGS mesh "${_models}/sphere.json" -
   STDERR "^$")
 find_program(SCRIPT_EXECUTABLE script)
 if(SCRIPT_EXECUTABLE)
-  # The same run inside a pseudo-terminal draws the progress bar.
+  # A run inside a pseudo-terminal draws the progress bar. The bar waits for
+  # a run's first second, so the run is sized to mesh for about three.
   add_test(NAME mesh_progress_bar_on_a_terminal
-    COMMAND "${SCRIPT_EXECUTABLE}" -qec "$<TARGET_FILE:capmesh> mesh ${_models}/sphere.json --size 0.02 -o ${CMAKE_BINARY_DIR}/tests/sphere_pty.msh" /dev/null)
+    COMMAND "${SCRIPT_EXECUTABLE}" -qec "$<TARGET_FILE:capmesh> mesh ${_models}/sphere.json --size 0.012 -o ${CMAKE_BINARY_DIR}/tests/sphere_pty.msh" /dev/null)
   set_tests_properties(mesh_progress_bar_on_a_terminal PROPERTIES LABELS "cli"
     PASS_REGULAR_EXPRESSION "meshing faces +[0-9]+% \\[#")
 endif()
