@@ -149,12 +149,20 @@ class Bench:
         if code == 1:
             r.status = "degraded"
         r.mesh_seconds = own_mesh_seconds(tool, log)
-        ev = [self.evaluator, str(model), str(out), "--size", repr(h)] + ([] if geometry else ["--no-geometry"])
-        e = subprocess.run(ev, capture_output=True, text=True)
-        if e.returncode != 0:
+        try:
+            r.measures = self.measure(model, out, h, geometry)
+        except RuntimeError as e:
             r.status = "unmeasured"
-            r.stderr_tail = e.stderr.strip()
+            r.stderr_tail = str(e)
             return r
-        r.measures = json.loads(e.stdout)
         out.unlink(missing_ok=True)  # large; the log stays
         return r
+
+    def measure(self, model, mesh, h, geometry=True):
+        """The evaluator's measures of `mesh` against `model` (a dict);
+        RuntimeError with its message when it cannot measure."""
+        ev = [self.evaluator, str(model), str(mesh), "--size", repr(h)] + ([] if geometry else ["--no-geometry"])
+        e = subprocess.run(ev, capture_output=True, text=True)
+        if e.returncode != 0:
+            raise RuntimeError(e.stderr.strip())
+        return json.loads(e.stdout)
