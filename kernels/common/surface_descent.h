@@ -27,7 +27,8 @@ struct UvBox {
 };
 
 struct DescentResult {
-    double u, v, f;  // f = |S - q|^2 / 2
+    double u, v, f;    // f = |S - q|^2 / 2
+    SurfacePoint2 at;  // the surface at (u, v), as the descent evaluated it
 };
 
 inline double dot3(const P3& a, const P3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -133,17 +134,16 @@ DescentResult descend(const Eval& eval, const P3& q, double u, double v, const U
         if (!(nf <= f * (1 + 1e-9) + ftol) || !(misalignment(nd, sub3(nd.p, q)) < m)) break;
         u = nu, v = nv, d = nd, f = nf;
     }
-    return {u, v, f};
+    return {u, v, f, d};
 }
 
 // True when (u, v) is an interior critical point of the distance: r is
 // orthogonal to both tangents, and the point is off the sides of the box
 // (where a clamped descent stops, another sheet may be closer).
-template <class Eval>
-bool interior_critical(const Eval& eval, const P3& q, double u, double v, const UvBox& box) {
+// `d` is the surface at (u, v).
+inline bool interior_critical(const SurfacePoint2& d, const P3& q, double u, double v, const UvBox& box) {
     const double eu = 1e-9 * (box.u1 - box.u0), ev = 1e-9 * (box.v1 - box.v0);
     if (u <= box.u0 + eu || u >= box.u1 - eu || v <= box.v0 + ev || v >= box.v1 - ev) return false;
-    const SurfacePoint2 d = eval(u, v);
     const P3 r = sub3(d.p, q);
     const double rn = std::sqrt(dot3(r, r));
     // The descent minimizes f by its values, which pins the minimum only to
@@ -153,6 +153,11 @@ bool interior_critical(const Eval& eval, const P3& q, double u, double v, const 
     constexpr double kCos = 1e-6;
     return std::abs(dot3(r, d.du)) <= kCos * rn * std::sqrt(dot3(d.du, d.du)) &&
            std::abs(dot3(r, d.dv)) <= kCos * rn * std::sqrt(dot3(d.dv, d.dv));
+}
+
+template <class Eval>
+bool interior_critical(const Eval& eval, const P3& q, double u, double v, const UvBox& box) {
+    return interior_critical(eval(u, v), q, u, v, box);
 }
 
 // True when (u, v) is a foot point within the box: along each parameter the

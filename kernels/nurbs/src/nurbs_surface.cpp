@@ -15,6 +15,16 @@ NurbsSurface::NurbsSurface(KnotVector u, KnotVector v, std::vector<Vec3> poles, 
         const double w = weights_.empty() ? 1.0 : (i < weights_.size() ? weights_[i] : 1.0);
         homogeneous_[i] = {poles_[i][0] * w, poles_[i][1] * w, poles_[i][2] * w, w};
     }
+    // The net's box, once: every projection scales its tolerances by it.
+    for (int c = 0; c < 3; ++c) {
+        control_box_[static_cast<size_t>(c)] = 1e300;
+        control_box_[static_cast<size_t>(c) + 3] = -1e300;
+    }
+    for (const auto& p : poles_)
+        for (size_t c = 0; c < 3; ++c) {
+            control_box_[c] = std::min(control_box_[c], p[c]);
+            control_box_[c + 3] = std::max(control_box_[c + 3], p[c]);
+        }
 }
 
 MaybeProblem NurbsSurface::validate() const {
@@ -77,17 +87,7 @@ MaybeProblem NurbsSurface::validate() const {
     return std::nullopt;
 }
 
-void NurbsSurface::control_box(double box[6]) const {
-    for (int c = 0; c < 3; ++c) {
-        box[c] = 1e300;
-        box[c + 3] = -1e300;
-    }
-    for (const auto& p : poles_)
-        for (int c = 0; c < 3; ++c) {
-            box[c] = std::min(box[c], p[c]);
-            box[c + 3] = std::max(box[c + 3], p[c]);
-        }
-}
+void NurbsSurface::control_box(double box[6]) const { std::copy(control_box_.begin(), control_box_.end(), box); }
 
 PrincipalCurvatures principal_curvatures(const SurfaceDerivatives& d) {
     const auto k = kernel_support::principal_curvatures({d.p.v, d.du.v, d.dv.v, d.duu.v, d.duv.v, d.dvv.v});

@@ -53,6 +53,7 @@ private:
     std::vector<Vec3> poles_;
     std::vector<double> weights_;
     std::vector<std::array<double, 4>> homogeneous_;  // (w P, w) per pole, for evaluate()
+    std::array<double, 6> control_box_{};              // for control_box()
 };
 
 // From the fundamental forms (Weingarten map, paper eq. 10).

@@ -11,6 +11,7 @@ namespace {
 
 struct Candidate {
     double u, v, f;
+    kernel_support::SurfacePoint2 at{};  // the surface at (u, v) where a descent evaluated it
 };
 
 // Keeps (u, v) in the box: wrapped in periodic directions, clamped otherwise.
@@ -55,7 +56,7 @@ struct Evaluator {
 Candidate descend(const NurbsSurface& s, const Vec3& q, double u, double v, const BoxKeeper& keeper, double scale) {
     const kernel_support::UvBox box{keeper.box.u0, keeper.box.u1, keeper.box.v0, keeper.box.v1};
     const auto r = kernel_support::descend(Evaluator{s}, q.v, u, v, box, scale);
-    return {r.u, r.v, r.f};
+    return {r.u, r.v, r.f, r.at};
 }
 
 }  // namespace
@@ -81,7 +82,7 @@ SurfaceProjection project_to_surface(const NurbsSurface& s, const Vec3& q, const
     // both tangents, away from the box sides (where a clamped descent stops
     // on a side of the parameter box, another sheet may be closer).
     auto interior_critical = [&](const Candidate& c) {
-        return kernel_support::interior_critical(Evaluator{s}, q.v, c.u, c.v, {box.u0, box.u1, box.v0, box.v1});
+        return kernel_support::interior_critical(c.at, q.v, c.u, c.v, {box.u0, box.u1, box.v0, box.v1});
     };
     const bool accept_seeded = seed && (best.f <= on_surface || (best.f <= near_seed && interior_critical(best)));
     if (!accept_seeded) {
@@ -184,12 +185,12 @@ SurfaceProjection project_near_seed(const NurbsSurface& s, const Vec3& q, const 
     s.control_box(cbox);
     const double scale = std::max({cbox[3] - cbox[0], cbox[4] - cbox[1], cbox[5] - cbox[2], 1e-300});
     const Candidate c = descend(s, q, seed[0], seed[1], keeper, scale);
-    if (!kernel_support::interior_critical(Evaluator{s}, q.v, c.u, c.v, {box.u0, box.u1, box.v0, box.v1}))
+    if (!kernel_support::interior_critical(c.at, q.v, c.u, c.v, {box.u0, box.u1, box.v0, box.v1}))
         return project_to_surface(s, q, seed, box);
     SurfaceProjection out;
     out.u = c.u;
     out.v = c.v;
-    out.p = s.point(c.u, c.v);
+    out.p = Vec3{c.at.p};
     out.distance = distance(out.p, q);
     return out;
 }

@@ -406,13 +406,13 @@ capmesh_status occ_project_face(const capmesh_model* model, int32_t face, const 
         auto eval = [&](double u, double v) { return s.d2(u, v); };
         const double on_surface = 0.5 * (1e-12 * scale) * (1e-12 * scale), near = 0.5 * (1e-3 * scale) * (1e-3 * scale);
 
-        ks::DescentResult best{0, 0, 1e300};
+        ks::DescentResult best{0, 0, 1e300, {}};
         if (seed) {
             double u = seed[0], v = seed[1];
             to_domain(f, u, v);
             best = ks::descend(eval, q, u, v, box, scale);
         }
-        bool accept = seed && (best.f <= on_surface || (best.f <= near && ks::interior_critical(eval, q, best.u, best.v, box)));
+        bool accept = seed && (best.f <= on_surface || (best.f <= near && ks::interior_critical(best.at, q, best.u, best.v, box)));
         if (!accept) {
             // The nearest point of a cached grid over the face, descended:
             // most global searches end here. ShapeAnalysis, below, builds its
@@ -507,8 +507,8 @@ capmesh_status occ_project_face_near(const capmesh_model* model, int32_t face, c
         const ks::DescentResult r = ks::descend(eval, q, u, v, box, scale);
         // A descent stopped on a side of the box (seam, pole, border) is not
         // a foot point: the global search decides.
-        if (!ks::interior_critical(eval, q, r.u, r.v, box)) return occ_project_face(model, face, p, seed, out);
-        const ks::P3 x = s.point(r.u, r.v);
+        if (!ks::interior_critical(r.at, q, r.u, r.v, box)) return occ_project_face(model, face, p, seed, out);
+        const ks::P3& x = r.at.p;
         out->uv[0] = r.u;
         out->uv[1] = r.v;
         put(x, out->p);
