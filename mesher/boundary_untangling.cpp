@@ -99,52 +99,65 @@ void split_segment(const KernelView& k, int e, size_t i, EdgeMesh& m, NodeTable&
 
 }  // namespace
 
-UntangleStats untangle_face_boundaries(const KernelView& k, std::vector<EdgeMesh>& edges, NodeTable& nodes,
+UnfoldedFaces untangle_face_boundaries(const KernelView& k, std::vector<EdgeMesh>& edges, NodeTable& nodes,
                                        Gradation& gradation, double h_min) {
-    UntangleStats stats;
+    UnfoldedFaces out;
     const int nf = k.count(CAPMESH_FACE);
+    out.loops.resize(static_cast<size_t>(nf));
+    out.error.resize(static_cast<size_t>(nf));
     std::vector<int> faces(static_cast<size_t>(nf));
     for (int f = 0; f < nf; ++f) faces[static_cast<size_t>(f)] = f;
     for (int round = 0; round < kUntangleRounds && !faces.empty(); ++round) {
         std::set<std::pair<int, size_t>> split;
         std::vector<int> crossed;
         for (int f : faces) {
-            // A face on an edge the kernel failed on fails with that reason.
+            auto& loops = out.loops[static_cast<size_t>(f)];
+            loops.reset();
+            out.error[static_cast<size_t>(f)].clear();
+            // A face on an edge the kernel failed on fails with that reason
+            // when it is built.
             bool failed = false;
             for (int e : k.adjacent(CAPMESH_FACE, f, CAPMESH_EDGE))
                 failed = failed || e < 0 || static_cast<size_t>(e) >= edges.size() || !edges[static_cast<size_t>(e)].error.empty();
             if (failed) continue;
-            const size_t before = nodes.p.size();
             try {
-                // The size only spaces the nodes of a seamless face's cut,
-                // which are dropped again.
-                const FaceBoundary b = unfold_face_boundary(k, f, edges, nodes, [](const double*) { return 1e300; });
-                nodes.truncate(before);
+                loops = unfold_face_loops(k, f, edges);
+                // Closed without its cut's nodes (no size fits in the cut),
+                // which lie on the cut's chord and cannot make it cross.
+                const FaceBoundary b = close_face_boundary(k, f, *loops, nodes, [](const double*) { return 1e300; });
                 const auto chords = crossing_chords(k, b, edges);
                 if (chords.empty()) continue;
                 crossed.push_back(f);
                 split.insert(chords.begin(), chords.end());
-            } catch (const std::exception&) {
-                nodes.truncate(before);  // the face's own build reports why
+            } catch (const std::exception& e) {
+                loops.reset();
+                out.error[static_cast<size_t>(f)] = e.what();  // the face's build reports it
             }
         }
         if (round + 1 == kUntangleRounds) {
-            stats.still_crossed = static_cast<int>(crossed.size());
+            out.stats.still_crossed = static_cast<int>(crossed.size());
             break;
         }
         // From the last segment of each edge back, so that indices stay valid.
+        std::set<int> changed;
         for (auto it = split.rbegin(); it != split.rend(); ++it) {
             try {
                 split_segment(k, it->first, it->second, edges[static_cast<size_t>(it->first)], nodes, gradation, h_min);
-                ++stats.split;
+                ++out.stats.split;
+                changed.insert(it->first);
             } catch (const KernelFailure&) {
                 // The curve cannot be evaluated there: the chord stays, and
                 // the face reports the crossing.
             }
         }
-        faces = std::move(crossed);
+        // Every face on a split edge is unfolded again, crossed or not: its
+        // loops have changed.
+        std::set<int> again;
+        for (int e : changed)
+            for (int co : k.adjacent(CAPMESH_EDGE, e, CAPMESH_COEDGE)) again.insert(k.coedge(co).face);
+        faces.assign(again.begin(), again.end());
     }
-    return stats;
+    return out;
 }
 
 }  // namespace capmesh::mesher

@@ -8,8 +8,11 @@
 #pragma once
 
 #include "edge_discretization.h"
+#include "face_boundary.h"
 #include "gradation.h"
 
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace capmesh::mesher {
@@ -19,10 +22,19 @@ struct UntangleStats {
     int still_crossed = 0;  // faces whose boundary still crosses itself after the last round
 };
 
-// Splits crossing boundary chords of every face (at most kUntangleRounds
-// rounds); new nodes go to `nodes` and, with their segments' lengths as
-// sizes, to `gradation`. Deterministic: faces and edges in index order.
-UntangleStats untangle_face_boundaries(const KernelView& k, std::vector<EdgeMesh>& edges, NodeTable& nodes,
+// Every face's loops as the edges end (face_boundary.h), unfolded once per
+// state of its edges: the faces are meshed from these.
+struct UnfoldedFaces {
+    std::vector<std::optional<FaceLoops>> loops;  // per face; empty where it could not be unfolded
+    std::vector<std::string> error;               // per face: why not ("" on a face whose edge failed)
+    UntangleStats stats;
+};
+
+// Unfolds every face and splits crossing boundary chords (at most
+// kUntangleRounds rounds), unfolding again the faces of the split edges;
+// new nodes go to `nodes` and, with their segments' lengths as sizes, to
+// `gradation`. Deterministic: faces and edges in index order.
+UnfoldedFaces untangle_face_boundaries(const KernelView& k, std::vector<EdgeMesh>& edges, NodeTable& nodes,
                                        Gradation& gradation, double h_min);
 
 }  // namespace capmesh::mesher

@@ -85,11 +85,10 @@ std::vector<BoundaryNode> cut_and_join(const KernelView& k, int face, std::vecto
 
 }  // namespace
 
-FaceBoundary unfold_face_boundary(const KernelView& k, int face, const std::vector<EdgeMesh>& edges, NodeTable& node_table,
-                                  const UvSize& size) {
+FaceLoops unfold_face_loops(const KernelView& k, int face, const std::vector<EdgeMesh>& edges) {
     const capmesh_kernel& K = k.kernel();
-    FaceBoundary b;
-    std::vector<std::array<double, 2>> gaps;
+    FaceLoops b;
+    auto& gaps = b.gaps;
     for (int loop : k.adjacent(CAPMESH_FACE, face, CAPMESH_LOOP)) {
         const auto coedges = k.adjacent(CAPMESH_LOOP, loop, CAPMESH_COEDGE);
         std::vector<BoundaryNode> nodes;
@@ -144,6 +143,13 @@ FaceBoundary unfold_face_boundary(const KernelView& k, int face, const std::vect
         gaps.push_back(nodes.empty() ? std::array<double, 2>{0, 0} : closing_gap(k, coedges, edges, nodes.front()));
         b.loops.push_back(std::move(nodes));
     }
+    return b;
+}
+
+FaceBoundary close_face_boundary(const KernelView& k, int face, const FaceLoops& unfolded, NodeTable& node_table,
+                                 const UvSize& size) {
+    FaceBoundary b{unfolded.loops};
+    const auto& gaps = unfolded.gaps;
     // Loops that close only up to a period: cut the face.
     const auto fi = k.face(face);
     std::vector<size_t> open;
@@ -178,6 +184,11 @@ FaceBoundary unfold_face_boundary(const KernelView& k, int face, const std::vect
                                 std::to_string(b.loops[l].size()) + " boundary nodes");
     if (b.loops.empty()) throw BoundaryError("face " + std::to_string(face) + " has no loop");
     return b;
+}
+
+FaceBoundary unfold_face_boundary(const KernelView& k, int face, const std::vector<EdgeMesh>& edges, NodeTable& nodes,
+                                  const UvSize& size) {
+    return close_face_boundary(k, face, unfold_face_loops(k, face, edges), nodes, size);
 }
 
 }  // namespace capmesh::mesher

@@ -66,7 +66,8 @@ struct FaceOutput {
     std::vector<std::array<int, 3>> triangles;      // >= 0: shared node id; < 0: -(1 + local index)
 };
 
-FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>& edges, const NodeTable& shared,
+FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>& edges, const UnfoldedFaces& unfolded,
+                     const NodeTable& shared,
                      const SizeField& sizes, const Gradation& gradation, int passes, bool front, FrontOrder order,
                      const LayerOptions& layers, bool find_ridges, const FrontWatch& watch) {
     FaceOutput out;
@@ -77,10 +78,14 @@ FaceOutput mesh_face(const KernelView& k, int face, const std::vector<EdgeMesh>&
         for (int e : k.adjacent(CAPMESH_FACE, face, CAPMESH_EDGE))
             if (e >= 0 && static_cast<size_t>(e) < edges.size() && !edges[static_cast<size_t>(e)].error.empty())
                 throw std::runtime_error("edge " + std::to_string(e) + ": " + edges[static_cast<size_t>(e)].error);
+        if (face < 0 || static_cast<size_t>(face) >= unfolded.loops.size())
+            throw std::runtime_error("face " + std::to_string(face) + " does not exist");
+        const auto& loops = unfolded.loops[static_cast<size_t>(face)];
+        if (!loops) throw std::runtime_error(unfolded.error[static_cast<size_t>(face)]);
         NodeTable local = shared;
         const size_t shared_count = local.p.size();
-        const FaceBoundary boundary = unfold_face_boundary(
-            k, face, edges, local, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, face, uv); });
+        const FaceBoundary boundary = close_face_boundary(
+            k, face, *loops, local, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, face, uv); });
         // The face's policy is made from what is known before building
         // (paper §3.2 and §4.2): the front, in layers from the boundary (or
         // the order asked for), inside the triangulation of the boundary, with
@@ -194,7 +199,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     add_feature_sizes(k, sizes, gradation);
     gradation.consolidate();  // the edges' sampling only queries it
     auto edges = discretize_edges(k, sizes, gradation, out.nodes, o.threads);
-    untangle_face_boundaries(k, edges, out.nodes, gradation, sizes.h_min());
+    const UnfoldedFaces unfolded = untangle_face_boundaries(k, edges, out.nodes, gradation, sizes.h_min());
     gradation.consolidate();  // the faces only query it
     for (size_t e = 0; e < edges.size(); ++e)
         for (size_t i = 0; i + 1 < edges[e].nodes.size(); ++i) {
@@ -249,7 +254,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
                     running[i] = share;
                     report();
                 };
-            results[i] = mesh_face(k, faces[i], edges, out.nodes, sizes, gradation, o.optimize_passes, o.advancing_front,
+            results[i] = mesh_face(k, faces[i], edges, unfolded, out.nodes, sizes, gradation, o.optimize_passes, o.advancing_front,
                                    o.front_order, o.layers, o.ridges, watch);
             if (cb.progress) {
                 std::lock_guard<std::mutex> lock(progress_mutex);
