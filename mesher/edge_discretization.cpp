@@ -595,7 +595,7 @@ EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, const Grada
 }  // namespace
 
 std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& sizes, Gradation& gradation,
-                                       NodeTable& nodes, int threads) {
+                                       NodeTable& nodes, const std::vector<FaceCorner>& corners, int threads) {
     const int nv = k.count(CAPMESH_VERTEX), ne = k.count(CAPMESH_EDGE);
     // A vertex or edge the kernel fails on fails only the faces it bounds
     // (EdgeMesh::error): its reason is kept, the other edges are meshed.
@@ -612,7 +612,6 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
     std::vector<EdgeMesh> meshes(static_cast<size_t>(ne));
     std::vector<EdgeSamples> samples(static_cast<size_t>(ne));
     std::vector<capmesh_edge_info> infos(static_cast<size_t>(ne));
-    const auto corners = face_corners(k);
     const auto wedges = sharp_wedge_ends(k, corners, ne);
     const auto cusps = cusp_ends(k, corners, ne, sizes.h());
     const auto closing = closing_ends(k, corners, ne, sizes.h());

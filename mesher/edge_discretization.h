@@ -8,6 +8,7 @@
 
 #include "afront/afront.h"
 #include "gradation.h"
+#include "geom/corner_angles.h"
 #include "geom/kernel_view.h"
 #include "size_field.h"
 
@@ -59,7 +60,9 @@ double edge_point_size(const KernelView& k, const SizeField& sizes, int edge, do
 // Meshes every edge; vertex nodes come first in `nodes` (node i = vertex i).
 // The edges are sampled on up to `threads` threads (the kernel must allow
 // concurrent queries); the result does not depend on their number.
+// `corners`: the model's face corners (geom::face_corners), measured once
+// for this and add_feature_sizes.
 std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& sizes, Gradation& gradation,
-                                       NodeTable& nodes, int threads = 1);
+                                       NodeTable& nodes, const std::vector<FaceCorner>& corners, int threads = 1);
 
 }  // namespace capmesh::mesher

@@ -170,7 +170,8 @@ std::optional<CornerSource> sharp_corner_source(const KernelView& k, const FaceC
 
 }  // namespace
 
-FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, Gradation& gradation) {
+FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, Gradation& gradation,
+                                   const std::vector<FaceCorner>& corners) {
     FeatureSizeStats stats;
     if (!gradation.enabled()) return stats;
     const double h = sizes.h_max(), floor = sizes.h_min();
@@ -205,7 +206,6 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
     // sharp_corner_source). A corner two faces share between the same two
     // edges (a knife-edge tip, both skins) is judged by half its angle and
     // left alone.
-    const auto corners = face_corners(k);
     for (const FaceCorner& c : corners) {
         if (!(c.angle_deg >= kCuspDeg && c.angle_deg < kClosingCornerDeg)) continue;
         if (faces_at_corner(corners, c) > 1) continue;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "gradation.h"
+#include "geom/corner_angles.h"
 #include "geom/kernel_view.h"
 #include "size_field.h"
 
@@ -24,6 +25,8 @@ struct FeatureSizeStats {
 // boundary curves (not sharing a vertex with this one) come closer than the
 // local size, and at both ends of every edge shorter than the size. Does
 // nothing when gradation is off.
-FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, Gradation& gradation);
+// `corners`: the model's face corners (geom::face_corners).
+FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, Gradation& gradation,
+                                   const std::vector<FaceCorner>& corners);
 
 }  // namespace capmesh::mesher

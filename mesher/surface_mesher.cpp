@@ -196,9 +196,10 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     SurfaceMesh out;
     out.h = sizes.h();
     if (cb.progress) cb.progress(0.0, "meshing edges");
-    add_feature_sizes(k, sizes, gradation);
+    const auto corners = face_corners(k);  // one measure, for the feature sizes and the edges
+    add_feature_sizes(k, sizes, gradation, corners);
     gradation.consolidate();  // the edges' sampling only queries it
-    auto edges = discretize_edges(k, sizes, gradation, out.nodes, o.threads);
+    auto edges = discretize_edges(k, sizes, gradation, out.nodes, corners, o.threads);
     const UnfoldedFaces unfolded = untangle_face_boundaries(k, edges, out.nodes, gradation, sizes.h_min());
     gradation.consolidate();  // the faces only query it
     for (size_t e = 0; e < edges.size(); ++e)
