@@ -9,46 +9,56 @@ namespace {
 
 std::atomic<KernelCallCounter*> g_active{nullptr};
 
+// Each trampoline loads it once, to count and to forward.
 KernelCallCounter& active() { return *g_active.load(std::memory_order_acquire); }
 
 int32_t clamp_order(int32_t order) { return std::clamp<int32_t>(order, 0, 2); }
 
 capmesh_status eval_vertex(const capmesh_model* m, int32_t v, double p[3]) {
-    active().add(KernelCallCounter::kEvalVertex);
-    return active().kernel().eval_vertex(m, v, p);
+    KernelCallCounter& counter = active();
+    counter.add(KernelCallCounter::kEvalVertex);
+    return counter.kernel().eval_vertex(m, v, p);
 }
 capmesh_status eval_edge(const capmesh_model* m, int32_t e, double t, int32_t order, capmesh_curve_eval* out) {
-    active().add(static_cast<KernelCallCounter::Slot>(KernelCallCounter::kEvalEdge0 + clamp_order(order)));
-    return active().kernel().eval_edge(m, e, t, order, out);
+    KernelCallCounter& counter = active();
+    counter.add(static_cast<KernelCallCounter::Slot>(KernelCallCounter::kEvalEdge0 + clamp_order(order)));
+    return counter.kernel().eval_edge(m, e, t, order, out);
 }
 capmesh_status eval_face(const capmesh_model* m, int32_t f, const double uv[2], int32_t order, capmesh_surface_eval* out) {
-    active().add(static_cast<KernelCallCounter::Slot>(KernelCallCounter::kEvalFace0 + clamp_order(order)));
-    return active().kernel().eval_face(m, f, uv, order, out);
+    KernelCallCounter& counter = active();
+    counter.add(static_cast<KernelCallCounter::Slot>(KernelCallCounter::kEvalFace0 + clamp_order(order)));
+    return counter.kernel().eval_face(m, f, uv, order, out);
 }
 capmesh_status eval_pcurve(const capmesh_model* m, int32_t c, double t, int32_t order, capmesh_pcurve_eval* out) {
-    active().add(KernelCallCounter::kEvalPcurve);
-    return active().kernel().eval_pcurve(m, c, t, order, out);
+    KernelCallCounter& counter = active();
+    counter.add(KernelCallCounter::kEvalPcurve);
+    return counter.kernel().eval_pcurve(m, c, t, order, out);
 }
 capmesh_status face_normal(const capmesh_model* m, int32_t f, const double uv[2], double n[3]) {
-    active().add(KernelCallCounter::kFaceNormal);
-    return active().kernel().face_normal(m, f, uv, n);
+    KernelCallCounter& counter = active();
+    counter.add(KernelCallCounter::kFaceNormal);
+    return counter.kernel().face_normal(m, f, uv, n);
 }
 capmesh_status project_face(const capmesh_model* m, int32_t f, const double p[3], const double* seed, capmesh_face_projection* out) {
-    active().add(seed ? KernelCallCounter::kProjectFaceSeeded : KernelCallCounter::kProjectFaceUnseeded);
-    return active().kernel().project_face(m, f, p, seed, out);
+    KernelCallCounter& counter = active();
+    counter.add(seed ? KernelCallCounter::kProjectFaceSeeded : KernelCallCounter::kProjectFaceUnseeded);
+    return counter.kernel().project_face(m, f, p, seed, out);
 }
 capmesh_status project_edge(const capmesh_model* m, int32_t e, const double p[3], const double* seed, double* t, double closest[3],
                             double* distance) {
-    active().add(KernelCallCounter::kProjectEdge);
-    return active().kernel().project_edge(m, e, p, seed, t, closest, distance);
+    KernelCallCounter& counter = active();
+    counter.add(KernelCallCounter::kProjectEdge);
+    return counter.kernel().project_edge(m, e, p, seed, t, closest, distance);
 }
 capmesh_status face_curvature(const capmesh_model* m, int32_t f, const double uv[2], capmesh_curvature* out) {
-    active().add(KernelCallCounter::kFaceCurvature);
-    return active().kernel().face_curvature(m, f, uv, out);
+    KernelCallCounter& counter = active();
+    counter.add(KernelCallCounter::kFaceCurvature);
+    return counter.kernel().face_curvature(m, f, uv, out);
 }
 capmesh_status edge_curvature(const capmesh_model* m, int32_t e, double t, double* curvature) {
-    active().add(KernelCallCounter::kEdgeCurvature);
-    return active().kernel().edge_curvature(m, e, t, curvature);
+    KernelCallCounter& counter = active();
+    counter.add(KernelCallCounter::kEdgeCurvature);
+    return counter.kernel().edge_curvature(m, e, t, curvature);
 }
 
 }  // namespace

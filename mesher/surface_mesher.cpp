@@ -304,7 +304,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
         }
         out.faces.push_back(r.result);
     }
-    optimize_model(k, edges, out, {.passes = 4, .slide_edges = o.slide_edge_nodes && o.optimize_passes > 0});
+    optimize_model(k, edges, out, {.slide_edges = o.slide_edge_nodes && o.optimize_passes > 0});
     if (cb.progress) cb.progress(1.0, "done");
     return out;
 }
