@@ -479,10 +479,14 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
     // kSliverPasses more: a blade skin's triangle at a tip cap's sharp end
     // opened from 9.9 to 11 degrees in two more, where running six passes
     // everywhere cost a tenth more time for the same mean gamma.
+    // (A triangle on a collapsed side, two copies of the pole, is no sliver:
+    // it is not part of the surface mesh.)
     auto has_sliver = [&] {
-        for (int s = 0; s < t.triangle_slots(); ++s)
-            if (t.alive(s) && min_angle_deg(at(m, t.tri(s).v[0]), at(m, t.tri(s).v[1]), at(m, t.tri(s).v[2])) < kSmallAngleDeg)
-                return true;
+        for (int s = 0; s < t.triangle_slots(); ++s) {
+            if (!t.alive(s)) continue;
+            const P3 a = at(m, t.tri(s).v[0]), b = at(m, t.tri(s).v[1]), c = at(m, t.tri(s).v[2]);
+            if (!collapsed_triangle(a, b, c) && min_angle_deg(a, b, c) < kSmallAngleDeg) return true;
+        }
         return false;
     };
     // Each pass revisits only what the one before changed: an edge whose
