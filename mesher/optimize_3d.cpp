@@ -101,9 +101,14 @@ bool agrees_with_surface(const KernelView& k, const FaceMesh& m, int a, int b, i
 
 bool agrees_at_closest_point(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
     // The host's test (geom/surface_facing.h), on the triangle as seen from
-    // outside, seeded by its corners' uv on this face.
+    // outside, seeded as the host seeds it: by the uv of its corners that are
+    // the face's own nodes. A node on an edge carries no uv of this face in
+    // the mesh the host judges; seeded by its uv here, a triangle of edge
+    // nodes alone was judged on its own sheet where the host takes the
+    // closest point, and a face the host finds inverted passed as clean.
     P3 pa = at(m, a), pb = at(m, b), pc = at(m, c);
-    const double *ua = m.uv.uv(a), *ub = m.uv.uv(b), *uc = m.uv.uv(c);
+    auto own = [&](int v) { return m.node[static_cast<size_t>(v)] < 0 ? m.uv.uv(v) : nullptr; };
+    const double *ua = own(a), *ub = own(b), *uc = own(c);
     if (m.sense < 0) {
         std::swap(pb, pc);
         std::swap(ub, uc);
