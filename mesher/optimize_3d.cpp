@@ -474,6 +474,97 @@ bool swap_pays(const KernelView& k, const FaceMesh& m, const SwapQuad& q, Replac
 
 }  // namespace
 
+int split_out_inverted(const KernelView& k, FaceMesh& m, std::vector<int>& left) {
+    constexpr int kRounds = 6;
+    const FaceMesh start = m;
+    const std::vector<int> start_left = left;
+    auto fails = [&](int a, int b, int c) { return !agrees_at_closest_point(k, m, a, b, c); };
+    auto fails_slot = [&](int s) { return fails(m.uv.tri(s).v[0], m.uv.tri(s).v[1], m.uv.tri(s).v[2]); };
+    // A candidate point is tried as an unlinked vertex (the checks need only
+    // its uv and 3D point); the mesh changes only for a split that is kept.
+    int trial = -1;
+    auto place = [&](const double uv[2], const double p[3]) {
+        if (trial < 0) {
+            trial = m.uv.add_vertex(uv[0], uv[1]);
+            m.node.push_back(-1);
+            m.xyz.push_back({p[0], p[1], p[2]});
+        } else {
+            m.uv.move_vertex(trial, uv[0], uv[1]);
+            m.xyz[static_cast<size_t>(trial)] = {p[0], p[1], p[2]};
+        }
+        return trial;
+    };
+    int splits = 0;
+    for (int round = 0; round < kRounds && !left.empty(); ++round) {
+        std::vector<int> fresh;  // the slots of the triangles splits made
+        for (int s : left) {
+            if (!m.uv.alive(s) || !fails_slot(s)) continue;
+            const auto x = m.uv.tri(s);
+            auto corner = [&](int i) { return x.v[static_cast<size_t>(i % 3)]; };
+            std::array<int, 3> by_length{0, 1, 2};
+            auto length = [&](int i) { return norm(sub(at(m, corner(i + 1)), at(m, corner(i + 2)))); };
+            std::sort(by_length.begin(), by_length.end(), [&](int i, int j) { return length(i) > length(j); });
+            for (int i : by_length) {
+                // Edge a-b of s (opposite c) and of its neighbour u (opposite d).
+                const int c = corner(i), a = corner(i + 1), b = corner(i + 2);
+                const int u = x.nb[static_cast<size_t>(i)];
+                if (u == TriMesh::kNone || m.uv.constrained(a, b) || at(m, a) == at(m, b)) continue;
+                const auto& y = m.uv.tri(u);
+                const int d = y.v[static_cast<size_t>(m.uv.edge_index(u, b, a))];
+                const int before = 1 + fails(y.v[0], y.v[1], y.v[2]);
+                // The point: the surface's nearest to the 3D middle, or where
+                // that falls outside the two triangles in uv (a fold of the
+                // parametrization), the surface at the uv middle.
+                const double mid_uv[2] = {0.5 * (m.uv.uv(a)[0] + m.uv.uv(b)[0]), 0.5 * (m.uv.uv(a)[1] + m.uv.uv(b)[1])};
+                const P3 pa = at(m, a), pb = at(m, b);
+                const P3 middle{0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])};
+                capmesh_face_projection pr{};
+                capmesh_surface_eval ev{};
+                const bool projected = CAPMESH_SUCCEEDED(k.project_near(m.face, middle.data(), mid_uv, &pr));
+                const bool evaluated = CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, mid_uv, 0, &ev));
+                bool kept = false;
+                for (int which = 0; which < 2 && !kept; ++which) {
+                    if (which == 0 ? !projected : !evaluated) continue;
+                    const int v = which == 0 ? place(pr.uv, pr.p) : place(mid_uv, ev.p);
+                    const Triple made[4] = {{c, a, v}, {c, v, b}, {d, b, v}, {d, v, a}};
+                    int after = 0;
+                    bool positive = true;
+                    for (const Triple& w : made) {
+                        positive = positive && orient2d(m.uv.uv(w[0]), m.uv.uv(w[1]), m.uv.uv(w[2])) > 0;
+                        if (!positive) break;
+                        // A new triangle counts as good only if it also agrees
+                        // at its corners: one standing across the surface is
+                        // no repair, whichever sheet its middle projects to.
+                        after += fails(w[0], w[1], w[2]) || !agrees(k, m, w[0], w[1], w[2]);
+                    }
+                    if (!positive || after > before || !m.uv.insert_on_edge(s, i, v)) continue;
+                    trial = -1;
+                    ++splits;
+                    for (int r : m.uv.ring(v)) fresh.push_back(r);
+                    kept = true;
+                }
+                if (kept) break;
+            }
+        }
+        // The slots failing now: those listed that still fail, and any of
+        // the new triangles that do (a split may leave one of its four).
+        const bool split_any = !fresh.empty();
+        fresh.insert(fresh.end(), left.begin(), left.end());
+        std::sort(fresh.begin(), fresh.end());
+        fresh.erase(std::unique(fresh.begin(), fresh.end()), fresh.end());
+        left.clear();
+        for (int s : fresh)
+            if (m.uv.alive(s) && fails_slot(s)) left.push_back(s);
+        if (!split_any) break;
+    }
+    if (left.size() >= start_left.size()) {
+        m = start;
+        left = start_left;
+        return 0;
+    }
+    return splits;
+}
+
 // A smoothing move under this share of its ring's reach counts as none.
 constexpr double kStillMove = 1e-4;
 
@@ -614,6 +705,7 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& m, int passes) {
     if (passes > 0) stats.moves += collapse_needles(k, m, Replace::no_more_disowned);
     if (passes > 0) {
         stats.swaps += swap_out_inverted(k, m, stats.against_at_closest);
+        if (!stats.against_at_closest.empty()) stats.moves += split_out_inverted(k, m, stats.against_at_closest);
         stats.closest_checked = true;
     }
     return stats;

@@ -30,6 +30,18 @@ struct OptimizeStats {
 
 OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& mesh, int passes = 4);
 
+// Triangles still against the surface after the swaps span more of its bend
+// than one flat triangle can follow (a blade skin wrapped round a tip
+// thinner than the size): each gets a free edge (not on the face's boundary
+// or a ridge), the longest that works, split at the surface point nearest
+// its middle, when no more of the new triangles are against the surface
+// than of the two they replace (a bend may need two splits before one
+// triangle follows it). The rounds are bounded, and if the face does not end
+// with fewer such triangles, it gets its mesh from before the splits back.
+// `left`: the slots failing before (sorted), then those failing after.
+// Returns the number of splits kept.
+int split_out_inverted(const KernelView& k, FaceMesh& mesh, std::vector<int>& left);
+
 // True when the 3D triangle (a, b, c) of a face, as ordered in uv, faces the
 // same way as the surface's outward normal at its uv centroid and as du x dv
 // at its regular corners (kept in the mesh's cache, FaceMesh::corner_normals:

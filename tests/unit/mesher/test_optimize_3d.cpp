@@ -274,3 +274,37 @@ TEST_CASE("optimization repairs the needles a front left where the corners' norm
     CHECK(optimized.against_at_closest.empty());
     CHECK(check_mesh(m.uv).empty());
 }
+
+namespace {
+
+std::vector<int> against_at_closest(const KernelView& k, const FaceMesh& m) {
+    std::vector<int> out;
+    for (int t = 0; t < m.uv.triangle_slots(); ++t)
+        if (m.uv.alive(t) && !agrees_at_closest_point(k, m, m.uv.tri(t).v[0], m.uv.tri(t).v[1], m.uv.tri(t).v[2]))
+            out.push_back(t);
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("splitting the free edges of triangles against the surface leaves fewer of them, in a valid mesh", "[smoke][mesher]") {
+    // The triangulation of the paper blade's boundary alone: its triangles
+    // reach across the skin wrapped round the trailing edge, and 5 of them
+    // face inwards at their closest points (h = 0.2; 6 splits leave none).
+    Loaded loaded("blade.json");
+    const KernelView k = loaded.view();
+    FaceAtSize face(k, 0.2, false);
+    FaceMesh& m = face.mesh;
+    std::vector<int> left = against_at_closest(k, m);
+    const size_t before = left.size();
+    REQUIRE(before > 0);
+    const int triangles = m.uv.triangle_count();
+    const int splits = split_out_inverted(k, m, left);
+    INFO("against the surface: " << before << " -> " << left.size() << " after " << splits << " splits");
+    CHECK(splits > 0);
+    CHECK(left.size() < before);
+    CHECK(left == against_at_closest(k, m));  // what it reports is what the mesh has
+    CHECK(m.uv.triangle_count() == triangles + 2 * splits);  // each split of an inner edge makes two more
+    CHECK(check_mesh(m.uv).empty());
+    CHECK(m.xyz.size() == static_cast<size_t>(m.uv.vertex_count()));
+}

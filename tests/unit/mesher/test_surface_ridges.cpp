@@ -167,5 +167,10 @@ TEST_CASE("a blade whose leading edge is far sharper than the size has no triang
     REQUIRE(with.faces.size() == 1);
     CHECK(with.faces[0].ridge_edges > 0);
     CHECK(against(with) == 0);
-    CHECK(against(without) > 0);
+    // Without ridges the front's mesh keeps a triangle against the surface
+    // (splitting its free edges cannot make it follow the edge), so the face
+    // is built again from the refined parametric mesh; with them it is
+    // built once.
+    CHECK(with.faces[0].rebuilt.empty());
+    CHECK(!without.faces[0].rebuilt.empty());
 }
