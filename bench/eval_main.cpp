@@ -57,7 +57,9 @@ int main(int argc, char** argv) {
     const bench::MeshMeasures r =
         bench::measure_mesh(mesh, h, model ? &model->k() : nullptr, model ? model->model() : nullptr, min_size, threads);
     nlohmann::json defects = nlohmann::json::array();
-    for (const auto& d : r.defects) defects.push_back({{"class", d.name}, {"count", d.count}, {"what", d.what}});
+    for (const auto& d : r.defects)
+        defects.push_back({{"class", d.name}, {"count", d.count}, {"what", d.what}, {"face", d.worst.face},
+                           {"at", {d.worst.point[0], d.worst.point[1], d.worst.point[2]}}});
     nlohmann::json j = {{"triangles", r.triangles},
                         {"nodes", r.nodes},
                         {"gamma_mean", r.gamma_mean},
