@@ -1,26 +1,62 @@
 #!/usr/bin/env python3
-"""corpus_verdict.py CAPMESH BENCH_EVAL MODEL WORKDIR
+"""corpus_verdict.py CAPMESH BENCH_EVAL MODEL WORKDIR [--divisions N] [--max-faces N] [--known TSV]
 
-Meshes MODEL at 1/50 of its diagonal and holds the exit code to the mesh: the
-second evaluator (capmesh-bench-eval) reads the written MSH file back, matches
-its surfaces to the model's faces by projection and judges it; exit 0 must
-mean it finds no defect, exit 1 that it finds some, and the classes of defect
-the host named must be the ones it finds. A run that writes no mesh (exit 4:
-meshing failed) has no verdict to compare: the test is skipped (exit 77)."""
+Meshes MODEL at 1/N of its diagonal (N = 50, the default size, unless given)
+and holds the exit code to the mesh: the second evaluator (capmesh-bench-eval)
+reads the written MSH file back, matches its surfaces to the model's faces by
+projection and judges it; exit 0 must mean it finds no defect, exit 1 that it
+finds some, and the classes of defect the host named must be the ones it
+finds. Then it holds the mesh to the corpus goal: a clean verdict (0 inverted,
+watertight, no unforced angle under 10 degrees, every face) and a mean gamma
+of at least 0.95 on the faces at least three sizes wide. A file listed in the
+known TSV (file, divisions, reason) misses the goal, or its two verdicts
+disagree, for that reason: the test passes while it does and fails once the
+file meets the goal with verdicts that agree, so that the line is removed.
+A run that writes no mesh (exit 4: meshing failed) has no verdict to compare:
+the test is skipped (exit 77), as is a model of --max-faces faces or more."""
+import argparse
 import json
+import math
 import os
 import subprocess
 import sys
 
-capmesh, evaluator, model, work = sys.argv[1:5]
+ap = argparse.ArgumentParser()
+for a in ("capmesh", "evaluator", "model", "work"):
+    ap.add_argument(a)
+ap.add_argument("--divisions", type=float, default=50)
+ap.add_argument("--max-faces", type=int)
+ap.add_argument("--known")
+args = ap.parse_args()
+capmesh, evaluator, model, work = args.capmesh, args.evaluator, args.model, args.work
 name = os.path.basename(model)
+GOAL_GAMMA = 0.95
+known = None
+if args.known:
+    for line in open(args.known):
+        cells = line.rstrip("\n").split("\t")
+        if line.startswith("#") or len(cells) < 3:
+            continue
+        if cells[0] == name and float(cells[1]) == args.divisions:
+            known = cells[2]
+size = []
+if args.divisions != 50 or args.max_faces:
+    i = subprocess.run([capmesh, "inspect", "--json", model], capture_output=True, text=True, timeout=600)
+    if i.returncode != 0:
+        sys.exit(f"capmesh inspect {name} exited with {i.returncode}: {i.stderr}")
+    facts = json.loads(i.stdout)
+    if args.max_faces and facts["counts"]["faces"] >= args.max_faces:
+        print(f"SKIPPED: {name}: {facts['counts']['faces']} faces; this pass is for models under {args.max_faces}")
+        sys.exit(77)
+    box = facts["bbox"]
+    size = ["--size", repr(math.dist(box[:3], box[3:]) / args.divisions)]
 os.makedirs(work, exist_ok=True)
 msh, report = os.path.join(work, name + ".msh"), os.path.join(work, name + ".json")
 for f in (msh, report):
     if os.path.exists(f):
         os.remove(f)
-p = subprocess.run([capmesh, "mesh", model, "-o", msh, "--report", report, "--threads", "2"], capture_output=True,
-                   text=True, timeout=1200)
+p = subprocess.run([capmesh, "mesh", model, "-o", msh, "--report", report, "--threads", "2"] + size,
+                   capture_output=True, text=True, timeout=1200)
 print(f"capmesh mesh: exit {p.returncode}\n{p.stdout}{p.stderr}")
 if p.returncode == 4:
     print(f"SKIPPED: {name}: no mesh written (meshing failed), so no verdict to compare")
@@ -48,6 +84,19 @@ if sorted(set(host)) != sorted(set(second)):
     problems.append(f"the host names {host}, the second evaluator {sorted(set(second))}")
 if m["unmatched_surfaces"]:
     problems.append(f"{m['unmatched_surfaces']} surfaces of the file lie on no model face")
-if problems:
+print("the exit code follows the mesh" if not problems else "\n".join(problems))
+# The goal.
+wide = r["overall"]["gamma"].get("mean_wide_faces")
+missed = [f"{d['count']} {d['class']}" + (f" ({d['what']})" if d.get("what") else "") for d in r["overall"]["defects"]]
+if wide is not None and wide < GOAL_GAMMA:
+    missed.append(f"mean gamma on the faces at least 3 sizes wide {wide:.4f} < {GOAL_GAMMA}")
+print(f"goal at 1/{args.divisions:g} of the diagonal: " + ("met" if not missed else "missed: " + "; ".join(missed)))
+if known is not None:
+    if not missed and not problems:
+        sys.exit(f"{name} meets the goal at 1/{args.divisions:g} now, and its verdicts agree: "
+                 f"remove its line from {args.known}")
+    print(f"as known: {known}")
+elif problems:
     sys.exit("\n".join(problems))
-print("the exit code follows the mesh")
+elif missed:
+    sys.exit(f"{name} misses the goal at 1/{args.divisions:g} of the diagonal: " + "; ".join(missed))
