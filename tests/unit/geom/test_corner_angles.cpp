@@ -75,3 +75,53 @@ TEST_CASE("a cusp of a face measures near 0 degrees, above or below its axis", "
         CHECK(tip[0] < 1);
     }
 }
+
+namespace {
+
+// The plane square [0, 10]^2 with a triangular hole whose corner A = (5, 0)
+// lies on the bottom edge: the two loops touch at A's vertex.
+std::string touching_hole_model() {
+    const KnotVector linear(1, {0, 0, 1, 1}, 2, false);
+    const NurbsSurface plane(linear, linear, {Vec3{{0, 0, 0}}, Vec3{{0, 10, 0}}, Vec3{{10, 0, 0}}, Vec3{{10, 10, 0}}});
+    auto p = [](double x, double y) { return Vec3{{x, y, 0}}; };
+    auto uv = [](double x, double y) { return Vec2{{x / 10, y / 10}}; };
+    ModelBuilder b;
+    auto side = [&](double x0, double y0, double x1, double y1, const char* name) {
+        return ModelBuilder::Use{b.edge(Curve3(linear, {p(x0, y0), p(x1, y1)}), name), 1,
+                                 line_pcurve(uv(x0, y0), uv(x1, y1), 0, 1)};
+    };
+    // Outer loop counter-clockwise; the hole's clockwise (the face on the left).
+    std::vector<ModelBuilder::Use> outer = {side(0, 0, 5, 0, "bottom_left"), side(5, 0, 10, 0, "bottom_right"),
+                                            side(10, 0, 10, 10, "right"), side(10, 10, 0, 10, "top"),
+                                            side(0, 10, 0, 0, "left")};
+    std::vector<ModelBuilder::Use> hole = {side(5, 0, 4, 3, "hole_left"), side(4, 3, 6, 3, "hole_top"),
+                                           side(6, 3, 5, 0, "hole_right")};
+    b.face(plane, 1, {outer, hole}, "square");
+    return write_model(b.finish()).dump();
+}
+
+}  // namespace
+
+TEST_CASE("where a hole touches the outer loop, each wedge between them is a corner", "[smoke][geom]") {
+    // Measured within their loops, the corners at A are 180 degrees (the
+    // outer loop runs straight through) and 323 (the hole's); the face
+    // there is two wedges of atan(3) = 71.57 degrees, each between an
+    // edge of the outer loop and one of the hole.
+    const test::NurbsModel model(test::NurbsModel::Text{touching_hole_model()});
+    const KernelView k(model.k(), model.model());
+    auto named = [&](int e) { return k.name(CAPMESH_EDGE, e); };
+    std::vector<std::pair<std::string, std::string>> wedges;
+    int elsewhere = 0;
+    for (const auto& c : geom::face_corners(k)) {
+        const auto q = k.vertex_point(c.vertex);
+        if (std::abs(q[0] - 5) + std::abs(q[1]) > 1e-12) {
+            ++elsewhere;
+            continue;
+        }
+        CHECK(c.angle_deg == Approx(std::atan(3.0) * 180 / std::acos(-1.0)).epsilon(1e-9));
+        wedges.push_back({named(c.edge_out), named(c.edge_in)});
+    }
+    std::sort(wedges.begin(), wedges.end());
+    CHECK(wedges == std::vector<std::pair<std::string, std::string>>{{"bottom_right", "hole_right"}, {"hole_left", "bottom_left"}});
+    CHECK(elsewhere == 6);  // the square's four corners and the hole's other two
+}
