@@ -370,9 +370,18 @@ struct ModelOptimizer {
         };
         if (along_edges.empty())
             for (const auto& s : m.segments) along_edges.insert({std::min(s[0], s[1]), std::max(s[0], s[1])});
+        // The triangles holding a node of the region, in the order of the
+        // model's list: those of the region's rings.
+        std::vector<int> candidates;
+        for (size_t v = 0; v < region.size(); ++v)
+            if (region[v])
+                for (int i = ring_start[v]; i < ring_start[v + 1]; ++i) candidates.push_back(ring[static_cast<size_t>(i)]);
+        std::sort(candidates.begin(), candidates.end());
+        candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
         std::vector<char> touched(m.triangles.size(), 0);
         int flips = 0;
-        for (size_t t1 = 0; t1 < m.triangles.size(); ++t1) {
+        for (const int candidate : candidates) {
+            const size_t t1 = static_cast<size_t>(candidate);
             if (touched[t1] || !in_region(m.triangles[t1])) continue;
             for (size_t c = 0; c < 3 && !touched[t1]; ++c) {
                 const Tri x = m.triangles[t1];
