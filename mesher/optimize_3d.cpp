@@ -49,23 +49,46 @@ const P3* corner_du_dv(const KernelView& k, const FaceMesh& m, int v) {
     return e.state == FaceMesh::CornerNormal::kRegular ? &e.n : nullptr;
 }
 
+// Corner normals (du x dv) within this angle of each other: the surface
+// turns less than that between the triangle's corners.
+constexpr double kNormalConeDeg = 30;
+constexpr double kAreaScaleRatio = 1.5;
+
 bool agrees(const KernelView& k, const FaceMesh& m, int a, int b, int c) {
     const P3 t = cross(sub(at(m, b), at(m, a)), sub(at(m, c), at(m, a)));
+    // At the corners where the surface is regular (at a singular point the
+    // normal is only a regularized average): near a pole or an apex a
+    // triangle can span most of the period in uv while being small in 3D,
+    // and its uv centroid then lies on the other side of the surface.
+    // (Copied: the next corner's lookup may grow the cache.)
+    std::optional<P3> corner[3];
+    for (int i = 0; i < 3; ++i) {
+        const P3* n = corner_du_dv(k, m, i == 0 ? a : i == 1 ? b : c);
+        if (!n) continue;
+        if (!(dot(t, *n) > 0)) return false;
+        corner[i] = *n;
+    }
+    // Where the three corners are regular, their normals lie within
+    // kNormalConeDeg of each other and the parametrization's area scale
+    // |du x dv| differs between them by less than kAreaScaleRatio, the
+    // triangle that faces all three faces the surface between them too: the
+    // centre's normal is not evaluated. (A surface folded over itself
+    // between the corners, as a patch whose derivative nearly vanishes
+    // along a line, shows that scale collapse there.)
+    static const double cone = std::cos(kNormalConeDeg * 3.14159265358979323846 / 180);
+    if (corner[0] && corner[1] && corner[2]) {
+        const double s0 = norm(*corner[0]), s1 = norm(*corner[1]), s2 = norm(*corner[2]);
+        auto close = [&](int i, int j, double si, double sj) { return dot(*corner[i], *corner[j]) >= cone * si * sj; };
+        const double lo = std::min({s0, s1, s2}), hi = std::max({s0, s1, s2});
+        if (hi < kAreaScaleRatio * lo && close(0, 1, s0, s1) && close(1, 2, s1, s2) && close(0, 2, s0, s2)) return true;
+    }
     // uv counter-clockwise is du x dv; the outward normal carries the sense.
     const double sense = m.sense;
     const double centre[2] = {(m.uv.uv(a)[0] + m.uv.uv(b)[0] + m.uv.uv(c)[0]) / 3,
                               (m.uv.uv(a)[1] + m.uv.uv(b)[1] + m.uv.uv(c)[1]) / 3};
     double n[3];
-    if (CAPMESH_SUCCEEDED(k.kernel().face_normal(k.model(), m.face, centre, n)) &&
-        !(sense * (t[0] * n[0] + t[1] * n[1] + t[2] * n[2]) > 0))
-        return false;
-    // At the corners where the surface is regular (at a singular point the
-    // normal is only a regularized average): near a pole or an apex a
-    // triangle can span most of the period in uv while being small in 3D,
-    // and its uv centroid then lies on the other side of the surface.
-    for (int v : {a, b, c})
-        if (const P3* du_dv = corner_du_dv(k, m, v); du_dv && !(dot(t, *du_dv) > 0)) return false;
-    return true;
+    return !(CAPMESH_SUCCEEDED(k.kernel().face_normal(k.model(), m.face, centre, n)) &&
+             !(sense * (t[0] * n[0] + t[1] * n[1] + t[2] * n[2]) > 0));
 }
 
 // Which triangles a swap or a collapse may make in place of the ones it
