@@ -85,10 +85,12 @@ int uv_turn_side(const KernelView& k, int coedge_in, int coedge_out) {
 }
 
 // A face corner with a tangent plane: its index in the list, the direction
-// arriving (along the loop), the one leaving, and the uv-oriented normal.
+// arriving (along the loop), the one leaving, the uv-oriented normal, and
+// whether the arriving and leaving coedges are seams (capmesh_coedge_info).
 struct CornerRays {
     size_t index;
     P3 in, out, normal;
+    bool in_seam, out_seam;
 };
 
 // Where two loops of a face touch at a vertex (a hole meeting the outer
@@ -98,9 +100,7 @@ struct CornerRays {
 // the normal) from its leaving edge to the first arriving edge of any of
 // them; the corner becomes that wedge, between those two edges. A seam (an
 // edge the face uses twice) bounds the face in uv only: no wedge ends there.
-void split_shared_corners(std::vector<FaceCorner>& corners, const std::vector<CornerRays>& rays,
-                          const std::vector<int>& seams) {
-    auto seam = [&](int e) { return std::binary_search(seams.begin(), seams.end(), e); };
+void split_shared_corners(std::vector<FaceCorner>& corners, const std::vector<CornerRays>& rays) {
     const double pi = std::acos(-1.0);
     std::vector<FaceCorner> measured;  // as within their loops
     for (const CornerRays& r : rays) measured.push_back(corners[r.index]);
@@ -113,12 +113,12 @@ void split_shared_corners(std::vector<FaceCorner>& corners, const std::vector<Co
             double t = std::atan2(dot(n, cross(d, e)) / nn, dot(d, e));
             return t < 0 ? t + 2 * pi : t;
         };
-        if (seam(c.edge_out)) continue;
+        if (rays[a].out_seam) continue;
         double best = c.angle_deg * pi / 180;
         int best_edge = c.edge_in;
         for (size_t b = 0; b < rays.size(); ++b) {
             const FaceCorner& o = measured[b];
-            if (b == a || o.vertex != c.vertex || seam(o.edge_in)) continue;
+            if (b == a || o.vertex != c.vertex || rays[b].in_seam) continue;
             const P3 back{-rays[b].in[0], -rays[b].in[1], -rays[b].in[2]};
             const double t = ccw(rays[a].out, back);
             if (t < best) best = t, best_edge = o.edge_in;
@@ -135,12 +135,6 @@ std::vector<FaceCorner> face_corners(const KernelView& k) {
     const double pi = std::acos(-1.0);
     for (int f = 0; f < k.count(CAPMESH_FACE); ++f) {
         std::vector<CornerRays> rays;  // the face's corners with a tangent plane
-        std::vector<int> edges, seams;
-        for (int l : k.adjacent(CAPMESH_FACE, f, CAPMESH_LOOP))
-            for (int co : k.adjacent(CAPMESH_LOOP, l, CAPMESH_COEDGE)) edges.push_back(k.coedge(co).edge);
-        std::sort(edges.begin(), edges.end());
-        for (size_t i = 1; i < edges.size(); ++i)
-            if (edges[i] == edges[i - 1] && (seams.empty() || seams.back() != edges[i])) seams.push_back(edges[i]);
         for (int l : k.adjacent(CAPMESH_FACE, f, CAPMESH_LOOP)) {
             const auto coedges = k.adjacent(CAPMESH_LOOP, l, CAPMESH_COEDGE);
             const size_t n = coedges.size();
@@ -173,7 +167,7 @@ std::vector<FaceCorner> face_corners(const KernelView& k) {
                     if (pi - std::abs(turn) < kCuspWithin)
                         if (const int side = uv_turn_side(k, in, next)) turn = side * std::abs(turn);
                     c.angle_deg = (pi - turn) * 180 / pi;
-                    rays.push_back({out.size(), d_in, d_out, nrm});
+                    rays.push_back({out.size(), d_in, d_out, nrm, k.coedge(in).seam_partner >= 0, ci.seam_partner >= 0});
                 } else if (curve_direction(k, in, false, d_in) && curve_direction(k, next, true, d_out)) {
                     // No tangent plane at the corner: the angle between the
                     // two curves, taken as convex.
@@ -185,7 +179,7 @@ std::vector<FaceCorner> face_corners(const KernelView& k) {
                 out.push_back(c);
             }
         }
-        split_shared_corners(out, rays, seams);
+        split_shared_corners(out, rays);
     }
     return out;
 }

@@ -543,11 +543,12 @@ int split_out_inverted(const KernelView& k, FaceMesh& m, std::vector<int>& left)
                 const P3 middle{0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])};
                 capmesh_face_projection pr{};
                 capmesh_surface_eval ev{};
-                const bool projected = CAPMESH_SUCCEEDED(k.project_near(m.face, middle.data(), mid_uv, &pr));
-                const bool evaluated = CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, mid_uv, 0, &ev));
                 bool kept = false;
                 for (int which = 0; which < 2 && !kept; ++which) {
-                    if (which == 0 ? !projected : !evaluated) continue;
+                    // The uv middle is evaluated only if the foot point fails.
+                    if (which == 0 ? !CAPMESH_SUCCEEDED(k.project_near(m.face, middle.data(), mid_uv, &pr))
+                                   : !CAPMESH_SUCCEEDED(k.kernel().eval_face(k.model(), m.face, mid_uv, 0, &ev)))
+                        continue;
                     const int v = which == 0 ? place(pr.uv, pr.p) : place(mid_uv, ev.p);
                     const Triple made[4] = {{c, a, v}, {c, v, b}, {d, b, v}, {d, v, a}};
                     int after = 0;

@@ -35,8 +35,9 @@ OptimizeStats optimize_face_mesh(const KernelView& k, FaceMesh& mesh, int passes
 // thinner than the size): each gets a free edge (not on the face's boundary
 // or a ridge), the longest that works, split at the surface point nearest
 // its middle, when no more of the new triangles are against the surface
-// than of the two they replace (a bend may need two splits before one
-// triangle follows it). The rounds are bounded, and if the face does not end
+// or disagree at their corners (agrees_with_surface) than of the two they
+// replace are against it (a bend may need two splits before one triangle
+// follows it). The rounds are bounded, and if the face does not end
 // with fewer such triangles, it gets its mesh from before the splits back.
 // `left`: the slots failing before (sorted), then those failing after.
 // Returns the number of splits kept.
