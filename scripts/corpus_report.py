@@ -14,12 +14,14 @@ tests/data/corpus_goal_known.tsv gives. --keep DIR keeps every report."""
 import argparse
 import glob
 import json
-import math
 import os
 import subprocess
 import sys
 import shutil
 import tempfile
+
+import corpus_goal
+from corpus_goal import GOAL_GAMMA
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 parser = argparse.ArgumentParser()
@@ -37,17 +39,14 @@ for d in args.corpus:
         files += sorted(glob.glob(os.path.join(d, "*." + ext)))
 if not files:
     sys.exit(f"corpus_report.py: no CAD files in {args.corpus}")
-known = {}
-for line in open(os.path.join(root, "tests", "data", "corpus_goal_known.tsv")):
-    cells = line.rstrip("\n").split("\t")
-    if not line.startswith("#") and len(cells) >= 3:
-        known[(cells[0], float(cells[1]))] = cells[2]
+known = corpus_goal.read_known()
 work = tempfile.mkdtemp(prefix="capmesh-corpus-")
 
 
 def run(f, size=None, suffix=""):
     """One file's row: (name, faces, triangles, seconds, gamma mean, min angle,
-    exit, defects, faces rebuilt, gamma on the wide faces)."""
+    exit, defects, faces rebuilt, gamma on the wide faces, defect classes,
+    what keeps it from the goal)."""
     name = os.path.basename(f)
     msh, rep = os.path.join(work, "m.msh"), os.path.join(work, "r.json")
     for x in (msh, rep):
@@ -65,9 +64,10 @@ def run(f, size=None, suffix=""):
         found = [f"{d['class']} {d['count']}" + (f" ({d['what']})" if d.get("what") else "") for d in o["defects"]]
         return (name, len(r["faces"]), o["triangles"], r["seconds"], o["gamma"]["mean"], o["angle_deg"]["min"],
                 p.returncode, ", ".join(found) or "none", o.get("faces_rebuilt", 0), o["gamma"].get("mean_wide_faces"),
-                [d["class"] for d in o["defects"]])
+                [d["class"] for d in o["defects"]], corpus_goal.goal_misses(r))
     why = (p.stderr.strip().splitlines() or ["?"])[-1]
-    return (name, "", "", "", "", "", p.returncode, why.replace("|", "/")[:160], "", None, [])
+    why = why.replace("|", "/")[:160]
+    return (name, "", "", "", "", "", p.returncode, why, "", None, [], [why])
 
 
 rows, classes = [], {}
@@ -78,20 +78,16 @@ for f in sorted(files, key=os.path.basename):
 rows_200 = []
 if not args.no_200:
     for f in sorted(files, key=os.path.basename):
-        i = subprocess.run([capmesh, "inspect", "--json", f], capture_output=True, text=True)
-        if i.returncode != 0:
+        try:
+            facts = corpus_goal.inspect(capmesh, f)
+        except RuntimeError:
             continue
-        facts = json.loads(i.stdout)
         if facts["counts"]["faces"] >= 200:
             continue
-        box = facts["bbox"]
-        rows_200.append(run(f, math.dist(box[:3], box[3:]) / 200, " at 1/200"))
+        rows_200.append(run(f, corpus_goal.size_at(facts, 200), " at 1/200"))
 clean = sum(1 for r in rows if r[6] == 0)
-# The goal: a clean verdict, and a mean gamma of GOAL_GAMMA on the faces at
-# least three sizes wide (the report's mean_wide_faces; none wide: met).
-GOAL_GAMMA = 0.95
 def meets_goal(r):
-    return r[6] == 0 and (r[9] is None or r[9] >= GOAL_GAMMA)
+    return r[6] == 0 and not r[11]
 goal = sum(1 for r in rows if meets_goal(r))
 degraded = sum(1 for r in rows if r[6] == 1)
 with open(args.out, "w") as out:

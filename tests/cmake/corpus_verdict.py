@@ -16,10 +16,12 @@ A run that writes no mesh (exit 4: meshing failed) has no verdict to compare:
 the test is skipped (exit 77), as is a model of --max-faces faces or more."""
 import argparse
 import json
-import math
 import os
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import corpus_goal  # noqa: E402
 
 ap = argparse.ArgumentParser()
 for a in ("capmesh", "evaluator", "model", "work"):
@@ -30,26 +32,17 @@ ap.add_argument("--known")
 args = ap.parse_args()
 capmesh, evaluator, model, work = args.capmesh, args.evaluator, args.model, args.work
 name = os.path.basename(model)
-GOAL_GAMMA = 0.95
-known = None
-if args.known:
-    for line in open(args.known):
-        cells = line.rstrip("\n").split("\t")
-        if line.startswith("#") or len(cells) < 3:
-            continue
-        if cells[0] == name and float(cells[1]) == args.divisions:
-            known = cells[2]
+known = corpus_goal.read_known(args.known).get((name, args.divisions)) if args.known else None
 size = []
 if args.divisions != 50 or args.max_faces:
-    i = subprocess.run([capmesh, "inspect", "--json", model], capture_output=True, text=True, timeout=600)
-    if i.returncode != 0:
-        sys.exit(f"capmesh inspect {name} exited with {i.returncode}: {i.stderr}")
-    facts = json.loads(i.stdout)
+    try:
+        facts = corpus_goal.inspect(capmesh, model)
+    except RuntimeError as e:
+        sys.exit(str(e))
     if args.max_faces and facts["counts"]["faces"] >= args.max_faces:
         print(f"SKIPPED: {name}: {facts['counts']['faces']} faces; this pass is for models under {args.max_faces}")
         sys.exit(77)
-    box = facts["bbox"]
-    size = ["--size", repr(math.dist(box[:3], box[3:]) / args.divisions)]
+    size = ["--size", repr(corpus_goal.size_at(facts, args.divisions))]
 os.makedirs(work, exist_ok=True)
 msh, report = os.path.join(work, name + ".msh"), os.path.join(work, name + ".json")
 for f in (msh, report):
@@ -85,11 +78,7 @@ if sorted(set(host)) != sorted(set(second)):
 if m["unmatched_surfaces"]:
     problems.append(f"{m['unmatched_surfaces']} surfaces of the file lie on no model face")
 print("the exit code follows the mesh" if not problems else "\n".join(problems))
-# The goal.
-wide = r["overall"]["gamma"].get("mean_wide_faces")
-missed = [f"{d['count']} {d['class']}" + (f" ({d['what']})" if d.get("what") else "") for d in r["overall"]["defects"]]
-if wide is not None and wide < GOAL_GAMMA:
-    missed.append(f"mean gamma on the faces at least 3 sizes wide {wide:.4f} < {GOAL_GAMMA}")
+missed = corpus_goal.goal_misses(r)
 print(f"goal at 1/{args.divisions:g} of the diagonal: " + ("met" if not missed else "missed: " + "; ".join(missed)))
 if known is not None:
     if not missed and not problems:
