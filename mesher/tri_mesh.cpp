@@ -472,7 +472,12 @@ bool TriMesh::recover_edge(int a, int b) {
         return o1 * o2 < 0 && o3 * o4 < 0;
     };
     std::vector<std::pair<int, int>> crossing;
-    for (int iteration = 0; iteration < 64; ++iteration) {
+    // Each round swaps every crossing edge whose quadrilateral is convex; in
+    // a fan (the segment's end joined to a long row of nodes, as on a strip
+    // face) as few as one a round, so the rounds are bounded by the first
+    // round's crossings, not by a constant.
+    size_t rounds = 64;
+    for (size_t iteration = 0; iteration < rounds; ++iteration) {
         // Collect the crossing edges once per round: by walking along the
         // segment, or over every triangle where the walk cannot.
         const Crossings walked = walk_crossings(*this, a, b, crossing);
@@ -506,6 +511,7 @@ bool TriMesh::recover_edge(int a, int b) {
             if (blocked) return false;
         }
         if (crossing.empty()) break;
+        if (iteration == 0) rounds += 2 * crossing.size();
         bool progress = false;
         for (auto [t, i] : crossing) {
             if (!alive(t)) continue;

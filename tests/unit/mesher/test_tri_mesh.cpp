@@ -106,6 +106,28 @@ TEST_CASE("near-degenerate input: collinear points, points 1e-12 apart, points o
     CHECK_FALSE(m.insert(m.add_vertex(1.5, 0.5)));
 }
 
+TEST_CASE("a segment crossed by a long fan is recovered, however many rounds of swaps it takes", "[smoke][mesher]") {
+    // A strip 1e-4 wide and 17.5 long opening into a wide part whose
+    // border, at the strip's top, is a row of 100 nodes graded out from the
+    // strip: the strip's last segment is crossed by a fan joining the far
+    // side's nodes to that row, which the swaps undo one edge a round (it
+    // took 96 rounds, more than a fixed 64).
+    TriMesh m;
+    std::vector<int> loop;
+    const double w = 1e-4, top = 17.4625, dv = 0.13;
+    loop.push_back(m.add_vertex(0, 0));
+    for (double v = 0; v < top - 1e-9; v += dv) loop.push_back(m.add_vertex(w, v));
+    loop.push_back(m.add_vertex(w, top));
+    double u = w, step = w / 2;
+    for (int i = 0; i < 100; ++i, step *= 1.05) loop.push_back(m.add_vertex(u += step, top));
+    loop.push_back(m.add_vertex(u, top + 1));
+    loop.push_back(m.add_vertex(0, top + 1));
+    for (double v = top + 1 - 1.3 * dv; v > 1e-9; v -= 1.3 * dv) loop.push_back(m.add_vertex(0, v));
+    REQUIRE_NOTHROW(triangulate_domain(m, {loop}));
+    REQUIRE_VALID(m);
+    for (size_t i = 0; i < loop.size(); ++i) CHECK(m.constrained(loop[i], loop[(i + 1) % loop.size()]));
+}
+
 TEST_CASE("swaps, collapses and edge recovery keep the mesh valid", "[smoke][mesher]") {
     TriMesh m = square(6);
     std::mt19937 rng(3);
