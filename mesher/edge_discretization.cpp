@@ -106,46 +106,68 @@ constexpr double kCuspNextDeg = 15;
 constexpr double kCuspReach = 3;
 constexpr int kCuspSamples = 48;
 
+// The gap out of cusp corner c along edge e, to `other`; nullopt where e
+// does not end at c's vertex unambiguously.
+std::optional<CuspEnd> cusp_end(const KernelView& k, const FaceCorner& c, int e, int other, double h) {
+    const auto ei = k.edge(e);
+    if (ei.closed || ei.start_vertex == ei.end_vertex) return std::nullopt;  // which end is ambiguous
+    const bool at_start = ei.start_vertex == c.vertex;
+    if (!at_start && ei.end_vertex != c.vertex) return std::nullopt;
+    // The gap, sampled out to the reach at the global size (the finest
+    // sizes are no larger) or the edge's far end: an edge shorter than the
+    // reach must reach as far as its partner does, or the corner's triangle
+    // joins two first nodes at different distances, a second sliver.
+    CuspEnd end;
+    end.at_start = at_start;
+    const double t0 = ei.t_range[0], t1 = ei.t_range[1];
+    // Past the partner's far end the distance to it is no longer the gap
+    // across the face (the face goes on along another curve): the samples
+    // stop where the nearest point of the partner is that end.
+    const auto oi = k.edge(other);
+    const double far_end = oi.start_vertex == c.vertex ? oi.t_range[1] : oi.t_range[0];
+    const double partner_tolerance = 1e-9 * std::abs(oi.t_range[1] - oi.t_range[0]);
+    std::array<double, 3> previous{};
+    double arc = 0, seed = 0;
+    bool seeded = false;
+    for (int i = 0; i <= 2 * kCuspSamples; ++i) {
+        const double f = 0.5 * i / kCuspSamples;
+        capmesh_curve_eval cv{};
+        if (!CAPMESH_SUCCEEDED(k.kernel().eval_edge(k.model(), e, at_start ? t0 + f * (t1 - t0) : t1 - f * (t1 - t0), 0, &cv))) break;
+        if (i > 0) arc += std::sqrt(std::pow(cv.p[0] - previous[0], 2) + std::pow(cv.p[1] - previous[1], 2) + std::pow(cv.p[2] - previous[2], 2));
+        previous = {cv.p[0], cv.p[1], cv.p[2]};
+        double t = 0, closest[3], distance = 0;
+        if (!CAPMESH_SUCCEEDED(k.kernel().project_edge(k.model(), other, cv.p, seeded ? &seed : nullptr, &t, closest, &distance))) break;
+        if (i > 0 && std::abs(t - far_end) <= partner_tolerance) break;
+        seed = t;
+        seeded = true;
+        end.s.push_back(arc);
+        end.gap.push_back(distance);
+        if (arc > kCuspReach * h) break;
+    }
+    if (end.s.size() < 2) return std::nullopt;
+    return end;
+}
+
+// The arc from the tip where the gap is tan(kCuspNextDeg) of the size r0 at
+// the tip; 0 where the samples never get there.
+double cusp_reach(const CuspEnd& c, double r0) {
+    const double wanted = std::tan(kCuspNextDeg * std::acos(-1.0) / 180);
+    for (size_t i = 0; i < c.s.size(); ++i)
+        if (c.gap[i] >= wanted * r0) return c.s[i];
+    return 0;
+}
+
 std::vector<std::vector<CuspEnd>> cusp_ends(const KernelView& k, const std::vector<FaceCorner>& corners, int edge_count,
                                             double h) {
     std::vector<std::vector<CuspEnd>> out(static_cast<size_t>(edge_count));
     for (const FaceCorner& c : corners) {
-        if (!(c.angle_deg < kCuspDeg) || c.edge_in < 0 || c.edge_out < 0 || c.edge_in >= edge_count ||
-            c.edge_out >= edge_count || c.edge_in == c.edge_out)
-            continue;
+        if (!is_cusp(c, edge_count)) continue;
         for (const auto& [e, other] : {std::pair{c.edge_in, c.edge_out}, std::pair{c.edge_out, c.edge_in}}) {
-            const auto ei = k.edge(e);
-            if (ei.closed || ei.start_vertex == ei.end_vertex) continue;  // which end is ambiguous
-            const bool at_start = ei.start_vertex == c.vertex;
-            if (!at_start && ei.end_vertex != c.vertex) continue;
             auto& ends = out[static_cast<size_t>(e)];
+            const auto ei = k.edge(e);
+            const bool at_start = ei.start_vertex == c.vertex;
             if (std::any_of(ends.begin(), ends.end(), [&](const CuspEnd& x) { return x.at_start == at_start; })) continue;
-            // The gap, sampled out to the reach at the global size (the
-            // finest sizes are no larger) or the edge's far end: an edge
-            // shorter than the reach must reach as far as its partner does,
-            // or the corner's triangle joins two first nodes at different
-            // distances, a second sliver.
-            CuspEnd end;
-            end.at_start = at_start;
-            const double t0 = ei.t_range[0], t1 = ei.t_range[1];
-            std::array<double, 3> previous{};
-            double arc = 0, seed = 0;
-            bool seeded = false;
-            for (int i = 0; i <= 2 * kCuspSamples; ++i) {
-                const double f = 0.5 * i / kCuspSamples;
-                capmesh_curve_eval cv{};
-                if (!CAPMESH_SUCCEEDED(k.kernel().eval_edge(k.model(), e, at_start ? t0 + f * (t1 - t0) : t1 - f * (t1 - t0), 0, &cv))) break;
-                if (i > 0) arc += std::sqrt(std::pow(cv.p[0] - previous[0], 2) + std::pow(cv.p[1] - previous[1], 2) + std::pow(cv.p[2] - previous[2], 2));
-                previous = {cv.p[0], cv.p[1], cv.p[2]};
-                double t = 0, closest[3], distance = 0;
-                if (!CAPMESH_SUCCEEDED(k.kernel().project_edge(k.model(), other, cv.p, seeded ? &seed : nullptr, &t, closest, &distance))) break;
-                seed = t;
-                seeded = true;
-                end.s.push_back(arc);
-                end.gap.push_back(distance);
-                if (arc > kCuspReach * h) break;
-            }
-            if (end.s.size() > 1) ends.push_back(std::move(end));
+            if (auto end = cusp_end(k, c, e, other, h)) ends.push_back(std::move(*end));
         }
     }
     return out;
@@ -273,13 +295,10 @@ double closing_reach(double r0, const std::vector<ClosingEnd>& ends, bool at_sta
 // Returns which ends (start, end) it lengthened.
 std::array<bool, 2> reach_past_cusps(std::vector<double>& h, const std::vector<double>& s, const std::vector<CuspEnd>& ends) {
     std::array<bool, 2> reached{};
-    const double wanted = std::tan(kCuspNextDeg * std::acos(-1.0) / 180);
     for (const CuspEnd& c : ends) {
         const size_t apex = c.at_start ? 0 : h.size() - 1;
         const double r0 = h[apex];
-        double reach = 0;
-        for (size_t i = 0; i < c.s.size() && reach == 0; ++i)
-            if (c.gap[i] >= wanted * r0) reach = c.s[i];
+        const double reach = cusp_reach(c, r0);
         if (!(reach > r0) || reach > kCuspReach * r0) continue;  // already past it, or never
         for (size_t i = 0; i < h.size(); ++i) {
             const double d = c.at_start ? s[i] : s.back() - s[i];
@@ -593,6 +612,22 @@ EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, const Grada
 }
 
 }  // namespace
+
+bool is_cusp(const FaceCorner& c, int edge_count) {
+    return c.angle_deg < kCuspDeg && c.edge_in >= 0 && c.edge_out >= 0 && c.edge_in < edge_count &&
+           c.edge_out < edge_count && c.edge_in != c.edge_out;
+}
+
+bool cusp_reachable(const KernelView& k, const FaceCorner& c, double r0) {
+    if (!is_cusp(c, k.count(CAPMESH_EDGE))) return false;
+    for (const auto& [e, other] : {std::pair{c.edge_in, c.edge_out}, std::pair{c.edge_out, c.edge_in}}) {
+        const auto end = cusp_end(k, c, e, other, r0);
+        if (!end) return false;
+        const double reach = cusp_reach(*end, r0);
+        if (!(reach > 0) || reach > kCuspReach * r0) return false;
+    }
+    return true;
+}
 
 std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& sizes, Gradation& gradation,
                                        NodeTable& nodes, const std::vector<FaceCorner>& corners, int threads) {

@@ -9,6 +9,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
+#include <set>
 #include <optional>
 #include <unordered_map>
 
@@ -22,8 +24,10 @@ double distance(const Point& a, const Point& b) {
     return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-// An edge sampled at steps of at most a quarter of the size.
+// An edge sampled at steps of at most a quarter of the size (finer out of
+// cusps: strip_gaps).
 struct EdgeSamples {
+    std::vector<double> t;
     std::vector<Point> p;
     std::vector<double> s;  // arc length from the start
     int v0 = -1, v1 = -1;
@@ -31,8 +35,8 @@ struct EdgeSamples {
     std::vector<double> turn;  // the size at which a segment turns by kMaxTurnDeg
     // The arc length from sample i to arc length t (the shorter way round on
     // a closed edge).
-    double arc_to(size_t i, double t) const {
-        const double d = std::abs(s[i] - t);
+    double arc_to(size_t i, double at) const {
+        const double d = std::abs(s[i] - at);
         return closed ? std::min(d, s.back() - d) : d;
     }
 };
@@ -62,6 +66,7 @@ EdgeSamples sample(const KernelView& k, int e, const capmesh_edge_info& ei, doub
     out.v1 = ei.end_vertex;
     out.closed = ei.closed != 0;
     for (int i = 0; i <= n; ++i) {
+        out.t.push_back(t0 + (t1 - t0) * i / n);
         out.p.push_back(at(t0 + (t1 - t0) * i / n));
         out.turn.push_back(turn_size(t0 + (t1 - t0) * i / n));
         out.s.push_back(i == 0 ? 0.0 : out.s.back() + distance(out.p[out.p.size() - 2], out.p.back()));
@@ -83,20 +88,28 @@ double arc_to_shared_vertex(const EdgeSamples& a, size_t i, const EdgeSamples& b
 }
 
 // Two curves sharing a vertex are close near it by construction: a corner,
-// and grading into it gains nothing (its angle bounds the elements there;
-// grading into t20_data's cusps multiplied their slivers). Two open curves
-// sharing both ends bound a lens, such as a wing's root or tip section: away
-// from its ends (the arc to the nearer end over kLensEndArc times their
-// distance) and where it is not thinner than kLensMinWidth of the size, the
-// gap between them is a strip like any other.
+// and grading into it gains nothing (its angle bounds the elements there; the
+// wedges of edge_discretization grade a sharp one). Two open curves sharing
+// both ends bound a lens, such as a wing's root or tip section: away from its
+// ends (the arc to the nearer end over kLensEndArc times their distance) and
+// where it is not thinner than kLensMinWidth of the size, the gap between
+// them is a strip like any other. A cusp (a corner under kCuspDeg: the
+// curves leave it tangent) has no angle to bound anything, and no wedge to
+// grade; where its first segment cannot reach past the thin part
+// (cusp_reachable), its gap is, away from it by the same arc, a strip
+// however thin.
 const double kLensEndArc = 5, kLensMinWidth = 0.1;
 
-bool in_corner(const EdgeSamples& a, size_t i, const EdgeSamples& b, double d, double h) {
+bool in_corner(const EdgeSamples& a, size_t i, const EdgeSamples& b, double d, double h, int cusp_vertex) {
     const double arc = arc_to_shared_vertex(a, i, b);
     if (!(arc < 1e300)) return false;
+    if (arc <= kLensEndArc * d) return true;
+    const bool at_cusp = cusp_vertex >= 0 && ((cusp_vertex == a.v0 && a.s[i] == arc) ||
+                                              (cusp_vertex == a.v1 && a.s.back() - a.s[i] == arc));
+    if (at_cusp) return false;
     auto shared = [&](int v) { return v >= 0 && (v == b.v0 || v == b.v1); };
     const bool lens = a.v0 != a.v1 && shared(a.v0) && shared(a.v1);
-    return !lens || arc <= kLensEndArc * d || d < kLensMinWidth * h;
+    return !lens || d < kLensMinWidth * h;
 }
 
 // A sharp corner holds one triangle at its vertex, whose other corners are
@@ -168,6 +181,107 @@ std::optional<CornerSource> sharp_corner_source(const KernelView& k, const FaceC
     return std::nullopt;  // none fail, or they still fail 2^-12 of the way in
 }
 
+// The gap from every sample of a face's curves to the nearest other curve
+// of the face (h where none is nearer). The nearest point is on a segment
+// between samples, not a sample: samples are h/4 apart, and a curve passing
+// a vertex at h/100 would otherwise count as up to h/8 away. The gap between
+// two curves changes fast for its size only where it falls to 0: at a
+// corner (whose wedge edge_discretization grades), or at a cusp, where it
+// grows from 0 within a step. On a curve out of a cusp, where the size the
+// gaps ask for changes by more than kStripSizeJump between two samples
+// further apart than kStripStepPerSize of the smaller size, or the strip
+// becomes resolved between them, the interval is halved and the gaps found
+// again, at most kMostStripRounds times: without it the size between two
+// samples grows at the gradation's rate, faster than the gap does.
+constexpr double kStripStepPerSize = 0.5, kStripSizeJump = 1.5;
+constexpr int kMostStripRounds = 12;
+constexpr size_t kMostStripSamples = 4096;
+
+std::vector<std::vector<double>> strip_gaps(const KernelView& k, const std::vector<int>& edge_of,
+                                            std::vector<EdgeSamples>& curves, const std::map<std::pair<int, int>, int>& cusps,
+                                            double h, double floor) {
+    std::vector<std::vector<double>> gaps(curves.size());
+    auto size_for = [&](double g) { return g < h ? std::max(g * kStripSide, floor) : h; };
+    auto resolved = [&](double g) { return g >= kUnresolvedStrip * floor; };
+    size_t extra = 0;
+    for (int round = 0;; ++round) {
+        SegmentGrid grid(h);
+        std::vector<std::pair<size_t, size_t>> segment_of;  // grid id -> (curve, first sample of the segment)
+        for (size_t c = 0; c < curves.size(); ++c)
+            for (size_t i = 0; i + 1 < curves[c].p.size(); ++i) {
+                grid.add(curves[c].p[i], curves[c].p[i + 1], static_cast<uint32_t>(segment_of.size()));
+                segment_of.push_back({c, i});
+            }
+        for (size_t c = 0; c < curves.size(); ++c) {
+            const EdgeSamples& s = curves[c];
+            gaps[c].assign(s.p.size(), h);
+            for (size_t i = 0; i < s.p.size(); ++i) {
+                double& nearest = gaps[c][i];
+                grid.within(s.p[i], h, [&](uint32_t g, double d, double along) {
+                    if (d >= nearest) return;
+                    const auto [c2, j] = segment_of[grid.segments()[g].id];
+                    const auto& s2 = curves[c2];
+                    const double arc2 = s2.s[j] + along * (s2.s[j + 1] - s2.s[j]);
+                    // Curves meeting at a vertex count away from it
+                    // (in_corner). The same curve counts where it folds back
+                    // (the arc between is much longer than the chord: a small
+                    // hole).
+                    if (c2 == c) {
+                        if (s.arc_to(i, arc2) <= 1.5 * d + 1e-9 * s.s.back()) return;
+                    } else {
+                        const auto cusp = cusps.find(std::minmax(edge_of[c], edge_of[c2]));
+                        if (in_corner(s, i, s2, d, h, cusp == cusps.end() ? -1 : cusp->second)) return;
+                    }
+                    nearest = d;
+                });
+            }
+        }
+        if (round == kMostStripRounds) break;
+        bool split = false;
+        for (size_t c = 0; c < curves.size() && extra < kMostStripSamples; ++c) {
+            const bool at_cusp = std::any_of(cusps.begin(), cusps.end(), [&](const auto& x) {
+                return x.first.first == edge_of[c] || x.first.second == edge_of[c];
+            });
+            if (!at_cusp) continue;
+            EdgeSamples& s = curves[c];
+            EdgeSamples out;
+            out.v0 = s.v0, out.v1 = s.v1, out.closed = s.closed;
+            for (size_t i = 0; i < s.p.size(); ++i) {
+                if (i > 0) {
+                    const double a = size_for(gaps[c][i - 1]), b = size_for(gaps[c][i]);
+                    const double lo = std::min(a, b), hi = std::max(a, b);
+                    const bool jumps = hi > kStripSizeJump * lo || resolved(gaps[c][i - 1]) != resolved(gaps[c][i]);
+                    if (jumps && distance(s.p[i - 1], s.p[i]) > kStripStepPerSize * lo && extra < kMostStripSamples) {
+                        const double t = 0.5 * (s.t[i - 1] + s.t[i]);
+                        std::optional<Point> middle;
+                        try {
+                            const capmesh_curve_eval m = k.edge_point(edge_of[c], t);
+                            middle = Point{m.p[0], m.p[1], m.p[2]};
+                        } catch (const KernelFailure&) {
+                            // left unsplit: the edge's own sampling fails it, with the reason
+                        }
+                        if (middle) {
+                            out.t.push_back(t);
+                            out.s.push_back(out.s.back() + distance(out.p.back(), *middle));
+                            out.p.push_back(*middle);
+                            out.turn.push_back(1e300);
+                            ++extra;
+                            split = true;
+                        }
+                    }
+                }
+                out.t.push_back(s.t[i]);
+                out.s.push_back(out.s.empty() ? 0.0 : out.s.back() + distance(out.p.back(), s.p[i]));
+                out.p.push_back(s.p[i]);
+                out.turn.push_back(s.turn[i]);
+            }
+            s = std::move(out);
+        }
+        if (!split) break;
+    }
+    return gaps;
+}
+
 }  // namespace
 
 FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, Gradation& gradation,
@@ -215,55 +329,65 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
             continue;  // the edge's own sampling fails it, with the reason
         }
     }
-    // Per face: the segments between the boundary edges' samples in a grid
-    // of cell h, and for every sample the nearest point of another curve of
-    // the face. The nearest point is on a segment, not a sample: samples are
-    // h/4 apart, and a curve passing a vertex at h/100 would otherwise count
-    // as up to h/8 away.
-    for (int f = 0; f < k.count(CAPMESH_FACE); ++f) {
-        std::vector<int> face_edges;
+    // Across a strip of width w, equilateral triangles have sides w / (sqrt(3)
+    // / 2). A strip narrower than half the minimum size is not resolved: its
+    // triangles are slivers at any size, and more of them at a smaller one
+    // (two curves that touch along a length); the sources beside it, where
+    // it is wider, grade the size down towards it.
+    auto add_strip_sources = [&](const EdgeSamples& s, const std::vector<double>& g) {
+        for (size_t i = 0; i < g.size(); ++i)
+            if (g[i] < h && g[i] >= kUnresolvedStrip * floor) add(s.p[i], std::min(h, g[i] * kStripSide));
+    };
+    // The edges of face f that could be sampled, each once.
+    auto usable_face_edges = [&](int f) {
+        std::vector<int> out;
         for (int l : k.adjacent(CAPMESH_FACE, f, CAPMESH_LOOP))
             for (int co : k.adjacent(CAPMESH_LOOP, l, CAPMESH_COEDGE)) {
                 const int e = k.coedge(co).edge;
-                if (e >= 0 && e < ne && usable[static_cast<size_t>(e)] &&
-                    std::find(face_edges.begin(), face_edges.end(), e) == face_edges.end())
-                    face_edges.push_back(e);
+                if (e >= 0 && e < ne && usable[static_cast<size_t>(e)] && std::find(out.begin(), out.end(), e) == out.end())
+                    out.push_back(e);
             }
-        SegmentGrid grid(h);
-        std::vector<std::pair<int, size_t>> segment_of;  // grid id -> (edge, first sample of the segment)
-        for (int e : face_edges) {
-            const auto& s = edges[static_cast<size_t>(e)];
-            for (size_t i = 0; i + 1 < s.p.size(); ++i) {
-                grid.add(s.p[i], s.p[i + 1], static_cast<uint32_t>(segment_of.size()));
-                segment_of.push_back({e, i});
-            }
-        }
-        for (int e : face_edges) {
-            const auto& s = edges[static_cast<size_t>(e)];
-            for (size_t i = 0; i < s.p.size(); ++i) {
-                const Point& p = s.p[i];
-                double nearest = h;
-                grid.within(p, h, [&](uint32_t g, double d, double along) {
-                    if (d >= nearest) return;
-                    const auto [e2, j] = segment_of[grid.segments()[g].id];
-                    const auto& s2 = edges[static_cast<size_t>(e2)];
-                    const double arc2 = s2.s[j] + along * (s2.s[j + 1] - s2.s[j]);
-                    // Curves meeting at a vertex count only as a lens
-                    // (in_corner). The same curve counts where it folds back
-                    // (the arc between is much longer than the chord: a small
-                    // hole).
-                    if (e2 == e ? s.arc_to(i, arc2) <= 1.5 * d + 1e-9 * s.s.back() : in_corner(s, i, s2, d, h)) return;
-                    nearest = d;
-                });
-                // Across a strip of width w, equilateral triangles have sides
-                // w / (sqrt(3) / 2). A strip narrower than half the minimum
-                // size is not resolved: its triangles are slivers at any
-                // size, and more of them at a smaller one (two curves that
-                // touch along a length); the sources beside it, where it is
-                // wider, grade the size down towards it.
-                if (nearest < h && nearest >= kUnresolvedStrip * floor) add(p, std::min(h, nearest * kStripSide));
+        return out;
+    };
+    // Per face: every sample's gap to another curve of the face (strip_gaps)
+    // is a size source.
+    for (int f = 0; f < k.count(CAPMESH_FACE); ++f) {
+        const std::vector<int> face_edges = usable_face_edges(f);
+        std::vector<EdgeSamples> curves;
+        for (int e : face_edges) curves.push_back(edges[static_cast<size_t>(e)]);
+        const auto gaps = strip_gaps(k, face_edges, curves, {}, h, floor);
+        for (size_t c = 0; c < curves.size(); ++c) add_strip_sources(curves[c], gaps[c]);
+    }
+    // Cusps whose first segment cannot reach past the thin part at the size
+    // their tip now has (cusp_reachable): their faces' gaps again, with the
+    // cusp's curves as a strip away from its tip, as sources along them.
+    for (int f = 0; f < k.count(CAPMESH_FACE); ++f) {
+        std::map<std::pair<int, int>, int> cusps;  // (edge, edge) -> the vertex where they leave each other tangent
+        for (const FaceCorner& c : corners) {
+            if (c.face != f || !is_cusp(c, ne) || !usable[static_cast<size_t>(c.edge_in)] || !usable[static_cast<size_t>(c.edge_out)])
+                continue;
+            try {
+                double r0 = h;
+                for (int e : {c.edge_in, c.edge_out}) {
+                    const auto ei = k.edge(e);
+                    const double t = ei.start_vertex == c.vertex ? ei.t_range[0] : ei.t_range[1];
+                    const capmesh_curve_eval p = k.edge_point(e, t);
+                    r0 = std::min(r0, gradation.apply(p.p, edge_point_size(k, sizes, e, t)));
+                }
+                if (!cusp_reachable(k, c, r0)) cusps[std::minmax(c.edge_in, c.edge_out)] = c.vertex;
+            } catch (const KernelFailure&) {
+                continue;  // the edges' own sampling fails them, with the reason
             }
         }
+        if (cusps.empty()) continue;
+        std::set<int> cusp_edges;
+        for (const auto& [pair, vertex] : cusps) cusp_edges.insert({pair.first, pair.second});
+        const std::vector<int> face_edges = usable_face_edges(f);
+        std::vector<EdgeSamples> curves;
+        for (int e : face_edges) curves.push_back(edges[static_cast<size_t>(e)]);
+        const auto gaps = strip_gaps(k, face_edges, curves, cusps, h, floor);
+        for (size_t c = 0; c < curves.size(); ++c)
+            if (cusp_edges.count(face_edges[c])) add_strip_sources(curves[c], gaps[c]);
     }
     return stats;
 }

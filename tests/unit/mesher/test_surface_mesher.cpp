@@ -229,6 +229,49 @@ TEST_CASE("out of a cusp an edge shorter than twice the reach reaches as far as 
     check_cusp_reach(cusp_face(3));
 }
 
+TEST_CASE("a cusp that stays thin for many sizes is graded along its gap: only where it is under half the minimum size are triangles thin",
+          "[smoke][mesher]") {
+    // The same face at h = 0.25: the gap is tan 15 deg of the size only
+    // 1.3 from the tip, over 5 sizes, which no first segment reaches. The
+    // gap x^2 / 25 is half the minimum size (h / 100) at x = 0.18.
+    const CuspFace c = cusp_face(0);
+    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
+    capmesh_model* m = nullptr;
+    REQUIRE(kernel->load_memory(c.text.data(), c.text.size(), "cusp", nullptr, &m) == CAPMESH_OK);
+    {
+        const KernelView k(*kernel, m);
+        MeshOptions o;
+        o.sizes.h = 0.25;
+        const SurfaceMesh mesh = mesh_surface(k, o);
+        REQUIRE(mesh.faces.size() == 1);
+        REQUIRE(mesh.faces[0].ok);
+        const double half_min = 0.5 * o.sizes.h / 100;
+        auto width = [](double x) { return x * x / 25; };
+        int small = 0, unforced = 0;
+        for (const auto& t : mesh.triangles) {
+            P3 p[3];
+            for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
+            if (min_angle_deg(p[0], p[1], p[2]) >= 10) continue;
+            ++small;
+            // Thin where the face is: at its middle or across its shortest side.
+            int q = 0;
+            for (int i = 1; i < 3; ++i)
+                if (norm(sub(p[(i + 1) % 3], p[(i + 2) % 3])) < norm(sub(p[(q + 1) % 3], p[(q + 2) % 3]))) q = i;
+            const double middle = (p[0][0] + p[1][0] + p[2][0]) / 3, across = 0.5 * (p[(q + 1) % 3][0] + p[(q + 2) % 3][0]);
+            if (!(width(middle) < half_min || width(across) < half_min)) {
+                ++unforced;
+                UNSCOPED_INFO("a " << min_angle_deg(p[0], p[1], p[2]) << " deg triangle at x = " << middle);
+            }
+        }
+        CHECK(small >= 1);
+        CHECK(unforced == 0);
+        // Graded, not refined everywhere: the face is 10 x 2 on average,
+        // about 740 triangles at 0.25 if even.
+        CHECK(mesh.triangles.size() < 3 * 740);
+    }
+    kernel->release_model(m);
+}
+
 TEST_CASE("out of a lens's blunt end the first segment stops before the curves close in", "[smoke][mesher]") {
     using namespace capmesh::nurbs;
     // A blade's rounded tip cap, flattened: two cubic curves leave the blunt
