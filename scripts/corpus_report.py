@@ -59,7 +59,7 @@ def run(f, size=None, suffix=""):
         r = json.load(open(rep))
         if args.keep:
             os.makedirs(args.keep, exist_ok=True)
-            shutil.copyfile(rep, os.path.join(args.keep, name + suffix + ".json"))
+            shutil.copyfile(rep, os.path.join(args.keep, (name + suffix).replace("/", "_") + ".json"))
         o = r["overall"]
         found = [f"{d['class']} {d['count']}" + (f" ({d['what']})" if d.get("what") else "") for d in o["defects"]]
         return (name, len(r["faces"]), o["triangles"], r["seconds"], o["gamma"]["mean"], o["angle_deg"]["min"],
