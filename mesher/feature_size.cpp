@@ -75,7 +75,11 @@ EdgeSamples sample(const KernelView& k, int e, const capmesh_edge_info& ei, doub
 }
 
 const double kStripSide = 2 / std::sqrt(3.0);
-const double kUnresolvedStrip = 0.5;  // of the minimum size
+// A strip narrower than this many minimum sizes is not resolved (the
+// verdict forces triangles in one under half the minimum size; the margin
+// covers the gap measured here on chords between samples, there at the
+// triangles).
+const double kUnresolvedStrip = 0.4;
 
 // The arc length from sample i of `a` to the nearest vertex `a` shares with
 // `b`, or infinity when they share none.
@@ -184,22 +188,24 @@ std::optional<CornerSource> sharp_corner_source(const KernelView& k, const FaceC
 // The gap from every sample of a face's curves to the nearest other curve
 // of the face (h where none is nearer). The nearest point is on a segment
 // between samples, not a sample: samples are h/4 apart, and a curve passing
-// a vertex at h/100 would otherwise count as up to h/8 away. The gap between
-// two curves changes fast for its size only where it falls to 0: at a
-// corner (whose wedge edge_discretization grades), or at a cusp, where it
-// grows from 0 within a step. On a curve out of a cusp, where the size the
-// gaps ask for changes by more than kStripSizeJump between two samples
-// further apart than kStripStepPerSize of the smaller size, or the strip
-// becomes resolved between them, the interval is halved and the gaps found
-// again, at most kMostStripRounds times: without it the size between two
-// samples grows at the gradation's rate, faster than the gap does.
+// a vertex at h/100 would otherwise count as up to h/8 away. Each sample of
+// a strip is a size source, and between two of them the gradation lets the
+// size grow by its slope per unit length: two samples of a strip further
+// apart than its size over the slope leave the size between them up to
+// half as large again or more (a strip 0.005 h wide and 100 h long got
+// segments of 0.04 h where it asks for 0.01 h). There, and out of a cusp
+// where the strip's size changes by more than kStripSizeJump between two
+// samples further apart than kStripStepPerSize of the smaller size, or the
+// strip becomes resolved between them (the gap grows from 0 within a step),
+// the interval is halved and the gaps found again, at most kMostStripRounds
+// times.
 constexpr double kStripStepPerSize = 0.5, kStripSizeJump = 1.5;
 constexpr int kMostStripRounds = 12;
-constexpr size_t kMostStripSamples = 4096;
+constexpr size_t kMostStripSamples = 1 << 16;
 
 std::vector<std::vector<double>> strip_gaps(const KernelView& k, const std::vector<int>& edge_of,
                                             std::vector<EdgeSamples>& curves, const std::map<std::pair<int, int>, int>& cusps,
-                                            double h, double floor) {
+                                            double h, double floor, double slope) {
     std::vector<std::vector<double>> gaps(curves.size());
     auto size_for = [&](double g) { return g < h ? std::max(g * kStripSide, floor) : h; };
     auto resolved = [&](double g) { return g >= kUnresolvedStrip * floor; };
@@ -242,7 +248,6 @@ std::vector<std::vector<double>> strip_gaps(const KernelView& k, const std::vect
             const bool at_cusp = std::any_of(cusps.begin(), cusps.end(), [&](const auto& x) {
                 return x.first.first == edge_of[c] || x.first.second == edge_of[c];
             });
-            if (!at_cusp) continue;
             EdgeSamples& s = curves[c];
             EdgeSamples out;
             out.v0 = s.v0, out.v1 = s.v1, out.closed = s.closed;
@@ -250,8 +255,11 @@ std::vector<std::vector<double>> strip_gaps(const KernelView& k, const std::vect
                 if (i > 0) {
                     const double a = size_for(gaps[c][i - 1]), b = size_for(gaps[c][i]);
                     const double lo = std::min(a, b), hi = std::max(a, b);
+                    const double length = distance(s.p[i - 1], s.p[i]);
                     const bool jumps = hi > kStripSizeJump * lo || resolved(gaps[c][i - 1]) != resolved(gaps[c][i]);
-                    if (jumps && distance(s.p[i - 1], s.p[i]) > kStripStepPerSize * lo && extra < kMostStripSamples) {
+                    auto strip = [&](double g) { return g < h && resolved(g); };
+                    const bool sparse = slope > 0 && strip(gaps[c][i - 1]) && strip(gaps[c][i]) && length * slope > lo;
+                    if (((at_cusp && jumps && length > kStripStepPerSize * lo) || sparse) && extra < kMostStripSamples) {
                         const double t = 0.5 * (s.t[i - 1] + s.t[i]);
                         std::optional<Point> middle;
                         try {
@@ -289,6 +297,7 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
     FeatureSizeStats stats;
     if (!gradation.enabled()) return stats;
     const double h = sizes.h_max(), floor = sizes.h_min();
+    const double slope = std::max(sizes.options().gradation - 1, 0.0);
     const int ne = k.count(CAPMESH_EDGE);
     std::vector<EdgeSamples> edges(static_cast<size_t>(ne));
     std::vector<bool> usable(static_cast<size_t>(ne), false);
@@ -355,7 +364,7 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
         const std::vector<int> face_edges = usable_face_edges(f);
         std::vector<EdgeSamples> curves;
         for (int e : face_edges) curves.push_back(edges[static_cast<size_t>(e)]);
-        const auto gaps = strip_gaps(k, face_edges, curves, {}, h, floor);
+        const auto gaps = strip_gaps(k, face_edges, curves, {}, h, floor, slope);
         for (size_t c = 0; c < curves.size(); ++c) add_strip_sources(curves[c], gaps[c]);
     }
     // Cusps whose first segment cannot reach past the thin part at the size
@@ -385,7 +394,7 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
         const std::vector<int> face_edges = usable_face_edges(f);
         std::vector<EdgeSamples> curves;
         for (int e : face_edges) curves.push_back(edges[static_cast<size_t>(e)]);
-        const auto gaps = strip_gaps(k, face_edges, curves, cusps, h, floor);
+        const auto gaps = strip_gaps(k, face_edges, curves, cusps, h, floor, slope);
         for (size_t c = 0; c < curves.size(); ++c)
             if (cusp_edges.count(face_edges[c])) add_strip_sources(curves[c], gaps[c]);
     }

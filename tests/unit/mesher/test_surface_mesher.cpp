@@ -272,6 +272,60 @@ TEST_CASE("a cusp that stays thin for many sizes is graded along its gap: only w
     kernel->release_model(m);
 }
 
+TEST_CASE("a long strip narrower than the size keeps the strip's size all along, not only at its samples", "[smoke][mesher]") {
+    // A plane strip 20 long and 0.006 wide at h = 1: 0.6 of the minimum size
+    // (h / 100), so its sides take the minimum size. Samples h/4 apart as
+    // sources let the size grow by the gradation's 0.2 per unit length
+    // between them, to 0.035 midway.
+    using namespace capmesh::nurbs;
+    const double length = 20, width = 0.006;
+    const KnotVector linear(1, {0, 0, 1, 1}, 2, false);
+    const NurbsSurface plane(linear, linear,
+                             {Vec3{{0, 0, 0}}, Vec3{{0, width, 0}}, Vec3{{length, 0, 0}}, Vec3{{length, width, 0}}});
+    const Vec3 a{{0, 0, 0}}, b{{length, 0, 0}}, c{{length, width, 0}}, d{{0, width, 0}};
+    ModelBuilder builder;
+    const int bottom = builder.edge(Curve3(linear, {a, b}), "bottom");
+    const int right = builder.edge(Curve3(linear, {b, c}), "right");
+    const int top = builder.edge(Curve3(linear, {c, d}), "top");
+    const int left = builder.edge(Curve3(linear, {d, a}), "left");
+    builder.face(plane, 1,
+                 {{{bottom, 1, line_pcurve(Vec2{{0, 0}}, Vec2{{1, 0}}, 0, 1)},
+                   {right, 1, line_pcurve(Vec2{{1, 0}}, Vec2{{1, 1}}, 0, 1)},
+                   {top, 1, line_pcurve(Vec2{{1, 1}}, Vec2{{0, 1}}, 0, 1)},
+                   {left, 1, line_pcurve(Vec2{{0, 1}}, Vec2{{0, 0}}, 0, 1)}}},
+                 "strip");
+    const std::string text = write_model(builder.finish()).dump();
+    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
+    capmesh_model* m = nullptr;
+    REQUIRE(kernel->load_memory(text.data(), text.size(), "strip", nullptr, &m) == CAPMESH_OK);
+    {
+        const KernelView k(*kernel, m);
+        MeshOptions o;
+        o.sizes.h = 1;
+        const SurfaceMesh mesh = mesh_surface(k, o);
+        REQUIRE(mesh.faces.size() == 1);
+        REQUIRE(mesh.faces[0].ok);
+        const double h_min = o.sizes.h / 100;
+        for (int e : {bottom, top}) {
+            INFO("edge " << e);
+            double longest = 0;
+            for (size_t s = 0; s < mesh.segments.size(); ++s)
+                if (mesh.segment_edge[s] == e)
+                    longest = std::max(longest, norm(sub(mesh.nodes.p[static_cast<size_t>(mesh.segments[s][0])],
+                                                         mesh.nodes.p[static_cast<size_t>(mesh.segments[s][1])])));
+            CHECK(longest < 1.6 * h_min);
+        }
+        int small = 0;
+        for (const auto& t : mesh.triangles) {
+            P3 p[3];
+            for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
+            small += min_angle_deg(p[0], p[1], p[2]) < 10;
+        }
+        CHECK(small == 0);
+    }
+    kernel->release_model(m);
+}
+
 TEST_CASE("out of a lens's blunt end the first segment stops before the curves close in", "[smoke][mesher]") {
     using namespace capmesh::nurbs;
     // A blade's rounded tip cap, flattened: two cubic curves leave the blunt
