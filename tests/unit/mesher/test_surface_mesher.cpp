@@ -22,6 +22,24 @@ using namespace capmesh::mesher;
 using namespace capmesh::geom;
 namespace fs = std::filesystem;
 
+namespace {
+
+// Meshes a model given as the NURBS kernel's JSON text.
+SurfaceMesh mesh_nurbs_text(const std::string& text, const MeshOptions& o) {
+    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
+    capmesh_model* m = nullptr;
+    REQUIRE(kernel->load_memory(text.data(), text.size(), "model", nullptr, &m) == CAPMESH_OK);
+    SurfaceMesh mesh;
+    {
+        const KernelView k(*kernel, m);
+        mesh = mesh_surface(k, o);
+    }
+    kernel->release_model(m);
+    return mesh;
+}
+
+}  // namespace
+
 TEST_CASE("the mesh does not depend on the number of threads", "[smoke][mesher][threads]") {
     auto model = test::load_example("fighter");
     const KernelView k(model->k(), model->model());
@@ -88,52 +106,45 @@ TEST_CASE("a sharp wedge is graded towards its apex, so only the apex triangle k
                    {slant, 1, line_pcurve(uv_b, uv_apex, 0, 1)}}},
                  "wedge");
     const std::string text = write_model(builder.finish()).dump();
-    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
-    capmesh_model* m = nullptr;
-    REQUIRE(kernel->load_memory(text.data(), text.size(), "wedge", nullptr, &m) == CAPMESH_OK);
-    {
-        const KernelView k(*kernel, m);
-        MeshOptions o;
-        o.sizes.h = 1;
-        o.slide_edge_nodes = false;  // the edges as discretized
-        const SurfaceMesh mesh = mesh_surface(k, o);
-        REQUIRE(mesh.faces.size() == 1);
-        REQUIRE(mesh.faces[0].ok);
-        // Along both sides of the wedge the segments after the apex's grow
-        // with the width (by about 2 sin 4 deg / (sqrt 3 / 2) = 16 % each).
-        for (int e : {bottom, slant}) {
-            std::vector<std::pair<double, double>> from_apex;  // (distance of the nearer end, length)
-            for (size_t s = 0; s < mesh.segments.size(); ++s) {
-                if (mesh.segment_edge[s] != e) continue;
-                const auto &p = mesh.nodes.p[static_cast<size_t>(mesh.segments[s][0])],
-                           &q = mesh.nodes.p[static_cast<size_t>(mesh.segments[s][1])];
-                from_apex.push_back({std::min(std::hypot(p[0], p[1]), std::hypot(q[0], q[1])),
-                                     std::hypot(p[0] - q[0], p[1] - q[1])});
-            }
-            std::sort(from_apex.begin(), from_apex.end());
-            REQUIRE(from_apex.size() >= 8);
-            std::vector<double> length;
-            for (const auto& x : from_apex) length.push_back(x.second);
-            CHECK(length[1] < 0.5 * length[0]);  // the apex segment keeps the apex's size
-            for (size_t i = 2; i < 6; ++i) {
-                CHECK(length[i] > length[i - 1]);
-                CHECK(length[i] < 1.4 * length[i - 1]);
-            }
+    MeshOptions o;
+    o.sizes.h = 1;
+    o.slide_edge_nodes = false;  // the edges as discretized
+    const SurfaceMesh mesh = mesh_nurbs_text(text, o);
+    REQUIRE(mesh.faces.size() == 1);
+    REQUIRE(mesh.faces[0].ok);
+    // Along both sides of the wedge the segments after the apex's grow
+    // with the width (by about 2 sin 4 deg / (sqrt 3 / 2) = 16 % each).
+    for (int e : {bottom, slant}) {
+        std::vector<std::pair<double, double>> from_apex;  // (distance of the nearer end, length)
+        for (size_t s = 0; s < mesh.segments.size(); ++s) {
+            if (mesh.segment_edge[s] != e) continue;
+            const auto &p = mesh.nodes.p[static_cast<size_t>(mesh.segments[s][0])],
+                       &q = mesh.nodes.p[static_cast<size_t>(mesh.segments[s][1])];
+            from_apex.push_back({std::min(std::hypot(p[0], p[1]), std::hypot(q[0], q[1])),
+                                 std::hypot(p[0] - q[0], p[1] - q[1])});
         }
-        // Every triangle under 10 degrees has its small angle at the apex.
-        int small = 0, at_apex = 0;
-        for (const auto& t : mesh.triangles) {
-            P3 p[3];
-            for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
-            if (min_angle_deg(p[0], p[1], p[2]) >= 10) continue;
-            ++small;
-            for (int i = 0; i < 3; ++i) at_apex += norm(p[i]) < 1e-12;
+        std::sort(from_apex.begin(), from_apex.end());
+        REQUIRE(from_apex.size() >= 8);
+        std::vector<double> length;
+        for (const auto& x : from_apex) length.push_back(x.second);
+        CHECK(length[1] < 0.5 * length[0]);  // the apex segment keeps the apex's size
+        for (size_t i = 2; i < 6; ++i) {
+            CHECK(length[i] > length[i - 1]);
+            CHECK(length[i] < 1.4 * length[i - 1]);
         }
-        CHECK(small >= 1);
-        CHECK(small == at_apex);
-        CHECK(small <= 2);
     }
-    kernel->release_model(m);
+    // Every triangle under 10 degrees has its small angle at the apex.
+    int small = 0, at_apex = 0;
+    for (const auto& t : mesh.triangles) {
+        P3 p[3];
+        for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
+        if (min_angle_deg(p[0], p[1], p[2]) >= 10) continue;
+        ++small;
+        for (int i = 0; i < 3; ++i) at_apex += norm(p[i]) < 1e-12;
+    }
+    CHECK(small >= 1);
+    CHECK(small == at_apex);
+    CHECK(small <= 2);
 }
 
 namespace {
@@ -179,41 +190,34 @@ CuspFace cusp_face(double split) {
 // curve's chord that far is about as long), and the one triangle under 10
 // degrees is the tip's own.
 void check_cusp_reach(const CuspFace& c) {
-    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
-    capmesh_model* m = nullptr;
-    REQUIRE(kernel->load_memory(c.text.data(), c.text.size(), "cusp", nullptr, &m) == CAPMESH_OK);
-    {
-        const KernelView k(*kernel, m);
-        MeshOptions o;
-        o.sizes.h = 1;
-        const SurfaceMesh mesh = mesh_surface(k, o);
-        REQUIRE(mesh.faces.size() == 1);
-        REQUIRE(mesh.faces[0].ok);
-        for (int e : {c.near_edge, c.top}) {
-            INFO("edge " << e);
-            double nearest = 1e300;
-            for (size_t s = 0; s < mesh.segments.size(); ++s) {
-                if (mesh.segment_edge[s] != e) continue;
-                for (int n : mesh.segments[s]) {
-                    const double d = norm(mesh.nodes.p[static_cast<size_t>(n)]);
-                    if (d > 1e-12) nearest = std::min(nearest, d);
-                }
+    MeshOptions o;
+    o.sizes.h = 1;
+    const SurfaceMesh mesh = mesh_nurbs_text(c.text, o);
+    REQUIRE(mesh.faces.size() == 1);
+    REQUIRE(mesh.faces[0].ok);
+    for (int e : {c.near_edge, c.top}) {
+        INFO("edge " << e);
+        double nearest = 1e300;
+        for (size_t s = 0; s < mesh.segments.size(); ++s) {
+            if (mesh.segment_edge[s] != e) continue;
+            for (int n : mesh.segments[s]) {
+                const double d = norm(mesh.nodes.p[static_cast<size_t>(n)]);
+                if (d > 1e-12) nearest = std::min(nearest, d);
             }
-            CHECK(nearest > 2.4);
-            CHECK(nearest < 2.9);
         }
-        int small = 0, at_tip = 0;
-        for (const auto& t : mesh.triangles) {
-            P3 p[3];
-            for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
-            if (min_angle_deg(p[0], p[1], p[2]) >= 10) continue;
-            ++small;
-            for (int i = 0; i < 3; ++i) at_tip += norm(p[i]) < 1e-12;
-        }
-        CHECK(small == 1);
-        CHECK(at_tip == 1);
+        CHECK(nearest > 2.4);
+        CHECK(nearest < 2.9);
     }
-    kernel->release_model(m);
+    int small = 0, at_tip = 0;
+    for (const auto& t : mesh.triangles) {
+        P3 p[3];
+        for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
+        if (min_angle_deg(p[0], p[1], p[2]) >= 10) continue;
+        ++small;
+        for (int i = 0; i < 3; ++i) at_tip += norm(p[i]) < 1e-12;
+    }
+    CHECK(small == 1);
+    CHECK(at_tip == 1);
 }
 
 }  // namespace
@@ -235,41 +239,34 @@ TEST_CASE("a cusp that stays thin for many sizes is graded along its gap: only w
     // 1.3 from the tip, over 5 sizes, which no first segment reaches. The
     // gap x^2 / 25 is half the minimum size (h / 100) at x = 0.18.
     const CuspFace c = cusp_face(0);
-    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
-    capmesh_model* m = nullptr;
-    REQUIRE(kernel->load_memory(c.text.data(), c.text.size(), "cusp", nullptr, &m) == CAPMESH_OK);
-    {
-        const KernelView k(*kernel, m);
-        MeshOptions o;
-        o.sizes.h = 0.25;
-        const SurfaceMesh mesh = mesh_surface(k, o);
-        REQUIRE(mesh.faces.size() == 1);
-        REQUIRE(mesh.faces[0].ok);
-        const double half_min = 0.5 * o.sizes.h / 100;
-        auto width = [](double x) { return x * x / 25; };
-        int small = 0, unforced = 0;
-        for (const auto& t : mesh.triangles) {
-            P3 p[3];
-            for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
-            if (min_angle_deg(p[0], p[1], p[2]) >= 10) continue;
-            ++small;
-            // Thin where the face is: at its middle or across its shortest side.
-            int q = 0;
-            for (int i = 1; i < 3; ++i)
-                if (norm(sub(p[(i + 1) % 3], p[(i + 2) % 3])) < norm(sub(p[(q + 1) % 3], p[(q + 2) % 3]))) q = i;
-            const double middle = (p[0][0] + p[1][0] + p[2][0]) / 3, across = 0.5 * (p[(q + 1) % 3][0] + p[(q + 2) % 3][0]);
-            if (!(width(middle) < half_min || width(across) < half_min)) {
-                ++unforced;
-                UNSCOPED_INFO("a " << min_angle_deg(p[0], p[1], p[2]) << " deg triangle at x = " << middle);
-            }
+    MeshOptions o;
+    o.sizes.h = 0.25;
+    const SurfaceMesh mesh = mesh_nurbs_text(c.text, o);
+    REQUIRE(mesh.faces.size() == 1);
+    REQUIRE(mesh.faces[0].ok);
+    const double half_min = 0.5 * o.sizes.h / 100;
+    auto width = [](double x) { return x * x / 25; };
+    int small = 0, unforced = 0;
+    for (const auto& t : mesh.triangles) {
+        P3 p[3];
+        for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
+        if (min_angle_deg(p[0], p[1], p[2]) >= 10) continue;
+        ++small;
+        // Thin where the face is: at its middle or across its shortest side.
+        int q = 0;
+        for (int i = 1; i < 3; ++i)
+            if (norm(sub(p[(i + 1) % 3], p[(i + 2) % 3])) < norm(sub(p[(q + 1) % 3], p[(q + 2) % 3]))) q = i;
+        const double middle = (p[0][0] + p[1][0] + p[2][0]) / 3, across = 0.5 * (p[(q + 1) % 3][0] + p[(q + 2) % 3][0]);
+        if (!(width(middle) < half_min || width(across) < half_min)) {
+            ++unforced;
+            UNSCOPED_INFO("a " << min_angle_deg(p[0], p[1], p[2]) << " deg triangle at x = " << middle);
         }
-        CHECK(small >= 1);
-        CHECK(unforced == 0);
-        // Graded, not refined everywhere: the face is 10 x 2 on average,
-        // about 740 triangles at 0.25 if even.
-        CHECK(mesh.triangles.size() < 3 * 740);
     }
-    kernel->release_model(m);
+    CHECK(small >= 1);
+    CHECK(unforced == 0);
+    // Graded, not refined everywhere: the face is 10 x 2 on average,
+    // about 740 triangles at 0.25 if even.
+    CHECK(mesh.triangles.size() < 3 * 740);
 }
 
 TEST_CASE("a long strip narrower than the size keeps the strip's size all along, not only at its samples", "[smoke][mesher]") {
@@ -295,35 +292,28 @@ TEST_CASE("a long strip narrower than the size keeps the strip's size all along,
                    {left, 1, line_pcurve(Vec2{{0, 1}}, Vec2{{0, 0}}, 0, 1)}}},
                  "strip");
     const std::string text = write_model(builder.finish()).dump();
-    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
-    capmesh_model* m = nullptr;
-    REQUIRE(kernel->load_memory(text.data(), text.size(), "strip", nullptr, &m) == CAPMESH_OK);
-    {
-        const KernelView k(*kernel, m);
-        MeshOptions o;
-        o.sizes.h = 1;
-        const SurfaceMesh mesh = mesh_surface(k, o);
-        REQUIRE(mesh.faces.size() == 1);
-        REQUIRE(mesh.faces[0].ok);
-        const double h_min = o.sizes.h / 100;
-        for (int e : {bottom, top}) {
-            INFO("edge " << e);
-            double longest = 0;
-            for (size_t s = 0; s < mesh.segments.size(); ++s)
-                if (mesh.segment_edge[s] == e)
-                    longest = std::max(longest, norm(sub(mesh.nodes.p[static_cast<size_t>(mesh.segments[s][0])],
-                                                         mesh.nodes.p[static_cast<size_t>(mesh.segments[s][1])])));
-            CHECK(longest < 1.6 * h_min);
-        }
-        int small = 0;
-        for (const auto& t : mesh.triangles) {
-            P3 p[3];
-            for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
-            small += min_angle_deg(p[0], p[1], p[2]) < 10;
-        }
-        CHECK(small == 0);
+    MeshOptions o;
+    o.sizes.h = 1;
+    const SurfaceMesh mesh = mesh_nurbs_text(text, o);
+    REQUIRE(mesh.faces.size() == 1);
+    REQUIRE(mesh.faces[0].ok);
+    const double h_min = o.sizes.h / 100;
+    for (int e : {bottom, top}) {
+        INFO("edge " << e);
+        double longest = 0;
+        for (size_t s = 0; s < mesh.segments.size(); ++s)
+            if (mesh.segment_edge[s] == e)
+                longest = std::max(longest, norm(sub(mesh.nodes.p[static_cast<size_t>(mesh.segments[s][0])],
+                                                     mesh.nodes.p[static_cast<size_t>(mesh.segments[s][1])])));
+        CHECK(longest < 1.6 * h_min);
     }
-    kernel->release_model(m);
+    int small = 0;
+    for (const auto& t : mesh.triangles) {
+        P3 p[3];
+        for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
+        small += min_angle_deg(p[0], p[1], p[2]) < 10;
+    }
+    CHECK(small == 0);
 }
 
 TEST_CASE("out of a lens's blunt end the first segment stops before the curves close in", "[smoke][mesher]") {
@@ -348,50 +338,43 @@ TEST_CASE("out of a lens's blunt end the first segment stops before the curves c
                    {upper, 1, Curve2(cubic, {uv(10, 0), uv(3, 0.2), uv(0.05, 0.15), uv(0, 0)})}}},
                  "cap");
     const std::string text = write_model(builder.finish()).dump();
-    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
-    capmesh_model* m = nullptr;
-    REQUIRE(kernel->load_memory(text.data(), text.size(), "cap", nullptr, &m) == CAPMESH_OK);
-    {
-        const KernelView k(*kernel, m);
-        MeshOptions o;
-        o.sizes.h = 12;
-        o.slide_edge_nodes = false;  // the edges as discretized
-        const SurfaceMesh mesh = mesh_surface(k, o);
-        REQUIRE(mesh.faces.size() == 1);
-        REQUIRE(mesh.faces[0].ok);
-        // On both curves the node nearest the blunt end is where the chords
-        // still meet at 12 degrees or more, the same distance out on both.
-        std::vector<double> nearest;
-        for (int e : {lower, upper}) {
-            double d_min = 1e300;
-            for (size_t s = 0; s < mesh.segments.size(); ++s) {
-                if (mesh.segment_edge[s] != e) continue;
-                for (int n : mesh.segments[s]) {
-                    const double d = norm(mesh.nodes.p[static_cast<size_t>(n)]);
-                    if (d > 1e-12) d_min = std::min(d_min, d);
-                }
+    MeshOptions o;
+    o.sizes.h = 12;
+    o.slide_edge_nodes = false;  // the edges as discretized
+    const SurfaceMesh mesh = mesh_nurbs_text(text, o);
+    REQUIRE(mesh.faces.size() == 1);
+    REQUIRE(mesh.faces[0].ok);
+    // On both curves the node nearest the blunt end is where the chords
+    // still meet at 12 degrees or more, the same distance out on both.
+    std::vector<double> nearest;
+    for (int e : {lower, upper}) {
+        double d_min = 1e300;
+        for (size_t s = 0; s < mesh.segments.size(); ++s) {
+            if (mesh.segment_edge[s] != e) continue;
+            for (int n : mesh.segments[s]) {
+                const double d = norm(mesh.nodes.p[static_cast<size_t>(n)]);
+                if (d > 1e-12) d_min = std::min(d_min, d);
             }
-            nearest.push_back(d_min);
-            CHECK(d_min > 0.6);
-            CHECK(d_min < 1.3);
         }
-        CHECK(std::abs(nearest[0] - nearest[1]) < 0.05);
-        // The blunt end's triangles keep every angle over 10 degrees.
-        int at_blunt = 0;
-        for (const auto& t : mesh.triangles) {
-            P3 p[3];
-            bool blunt_corner = false;
-            for (int i = 0; i < 3; ++i) {
-                p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
-                blunt_corner = blunt_corner || norm(p[i]) < 1e-12;
-            }
-            if (!blunt_corner) continue;
-            ++at_blunt;
-            CHECK(min_angle_deg(p[0], p[1], p[2]) > 10);
-        }
-        CHECK(at_blunt >= 1);
+        nearest.push_back(d_min);
+        CHECK(d_min > 0.6);
+        CHECK(d_min < 1.3);
     }
-    kernel->release_model(m);
+    CHECK(std::abs(nearest[0] - nearest[1]) < 0.05);
+    // The blunt end's triangles keep every angle over 10 degrees.
+    int at_blunt = 0;
+    for (const auto& t : mesh.triangles) {
+        P3 p[3];
+        bool blunt_corner = false;
+        for (int i = 0; i < 3; ++i) {
+            p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
+            blunt_corner = blunt_corner || norm(p[i]) < 1e-12;
+        }
+        if (!blunt_corner) continue;
+        ++at_blunt;
+        CHECK(min_angle_deg(p[0], p[1], p[2]) > 10);
+    }
+    CHECK(at_blunt >= 1);
 }
 
 TEST_CASE("a lens between two curves sharing both ends is meshed at its width, not at the size", "[smoke][mesher]") {
@@ -412,47 +395,40 @@ TEST_CASE("a lens between two curves sharing both ends is meshed at its width, n
                    {arc, 1, Curve2(quadratic, {uv_trail, uv_crest, uv_lead})}}},
                  "section");
     const std::string text = write_model(builder.finish()).dump();
-    const capmesh_kernel* kernel = capmesh::nurbs::nurbs_kernel();
-    capmesh_model* m = nullptr;
-    REQUIRE(kernel->load_memory(text.data(), text.size(), "lens", nullptr, &m) == CAPMESH_OK);
-    {
-        const KernelView k(*kernel, m);
-        MeshOptions o;
-        o.sizes.h = 1;
-        o.slide_edge_nodes = false;  // the edges as discretized
-        const SurfaceMesh mesh = mesh_surface(k, o);
-        REQUIRE(mesh.faces.size() == 1);
-        REQUIRE(mesh.faces[0].ok);
-        // Mid-chord, where the section is 0.5-0.6 thick, the chord's segments
-        // follow the width (0.6 / (sqrt 3 / 2) = 0.69), not h.
-        int middle = 0;
-        double longest = 0;
-        for (size_t s = 0; s < mesh.segments.size(); ++s) {
-            if (mesh.segment_edge[s] != chord) continue;
-            const auto &p = mesh.nodes.p[static_cast<size_t>(mesh.segments[s][0])],
-                       &q = mesh.nodes.p[static_cast<size_t>(mesh.segments[s][1])];
-            if (std::abs(0.5 * (p[0] + q[0]) - 5) > 1.5) continue;
-            ++middle;
-            longest = std::max(longest, std::hypot(p[0] - q[0], p[1] - q[1]));
-        }
-        // The triangles there are better shaped for it: mean gamma 0.82,
-        // against 0.78 with the chord split at the size.
-        double gamma = 0;
-        int count = 0;
-        for (const auto& t : mesh.triangles) {
-            P3 p[3];
-            for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
-            if (std::abs((p[0][0] + p[1][0] + p[2][0]) / 3 - 5) > 1.5) continue;
-            gamma += gamma_quality(p[0], p[1], p[2]);
-            ++count;
-        }
-        gamma /= std::max(count, 1);
-        CHECK(middle >= 4);
-        CHECK(longest < 0.8);
-        CHECK(count >= 6);
-        CHECK(gamma > 0.8);
+    MeshOptions o;
+    o.sizes.h = 1;
+    o.slide_edge_nodes = false;  // the edges as discretized
+    const SurfaceMesh mesh = mesh_nurbs_text(text, o);
+    REQUIRE(mesh.faces.size() == 1);
+    REQUIRE(mesh.faces[0].ok);
+    // Mid-chord, where the section is 0.5-0.6 thick, the chord's segments
+    // follow the width (0.6 / (sqrt 3 / 2) = 0.69), not h.
+    int middle = 0;
+    double longest = 0;
+    for (size_t s = 0; s < mesh.segments.size(); ++s) {
+        if (mesh.segment_edge[s] != chord) continue;
+        const auto &p = mesh.nodes.p[static_cast<size_t>(mesh.segments[s][0])],
+                   &q = mesh.nodes.p[static_cast<size_t>(mesh.segments[s][1])];
+        if (std::abs(0.5 * (p[0] + q[0]) - 5) > 1.5) continue;
+        ++middle;
+        longest = std::max(longest, std::hypot(p[0] - q[0], p[1] - q[1]));
     }
-    kernel->release_model(m);
+    // The triangles there are better shaped for it: mean gamma 0.82,
+    // against 0.78 with the chord split at the size.
+    double gamma = 0;
+    int count = 0;
+    for (const auto& t : mesh.triangles) {
+        P3 p[3];
+        for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
+        if (std::abs((p[0][0] + p[1][0] + p[2][0]) / 3 - 5) > 1.5) continue;
+        gamma += gamma_quality(p[0], p[1], p[2]);
+        ++count;
+    }
+    gamma /= std::max(count, 1);
+    CHECK(middle >= 4);
+    CHECK(longest < 0.8);
+    CHECK(count >= 6);
+    CHECK(gamma > 0.8);
 }
 
 TEST_CASE("the cylinder at a fiftieth of its diagonal keeps every angle above 40 degrees, its corners too", "[smoke][mesher]") {
