@@ -499,7 +499,9 @@ bool swap_pays(const KernelView& k, const FaceMesh& m, const SwapQuad& q, Replac
 
 int split_out_inverted(const KernelView& k, FaceMesh& m, std::vector<int>& left) {
     constexpr int kRounds = 6;
-    const FaceMesh start = m;
+    // The face as it was, copied at the first split kept, to be put back
+    // when the splits do not leave fewer failing triangles.
+    std::optional<FaceMesh> start;
     const std::vector<int> start_left = left;
     auto fails = [&](int a, int b, int c) { return !agrees_at_closest_point(k, m, a, b, c); };
     auto fails_slot = [&](int s) { return fails(m.uv.tri(s).v[0], m.uv.tri(s).v[1], m.uv.tri(s).v[2]); };
@@ -561,7 +563,15 @@ int split_out_inverted(const KernelView& k, FaceMesh& m, std::vector<int>& left)
                         // no repair, whichever sheet its middle projects to.
                         after += fails(w[0], w[1], w[2]) || !agrees(k, m, w[0], w[1], w[2]);
                     }
-                    if (!positive || after > before || !m.uv.insert_on_edge(s, i, v)) continue;
+                    if (!positive || after > before) continue;
+                    if (!start) {
+                        start = m;
+                        // The copy without the trial vertex, the last one added.
+                        start->uv.pop_vertex();
+                        start->node.pop_back();
+                        start->xyz.pop_back();
+                    }
+                    if (!m.uv.insert_on_edge(s, i, v)) continue;
                     trial = -1;
                     ++splits;
                     for (int r : m.uv.ring(v)) fresh.push_back(r);
@@ -581,8 +591,13 @@ int split_out_inverted(const KernelView& k, FaceMesh& m, std::vector<int>& left)
             if (m.uv.alive(s) && fails_slot(s)) left.push_back(s);
         if (!split_any) break;
     }
+    if (trial >= 0) {  // the last candidate, rejected: no triangle uses it
+        m.uv.pop_vertex();
+        m.node.pop_back();
+        m.xyz.pop_back();
+    }
     if (left.size() >= start_left.size()) {
-        m = start;
+        if (start) m = std::move(*start);
         left = start_left;
         return 0;
     }

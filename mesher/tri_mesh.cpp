@@ -18,6 +18,12 @@ int TriMesh::add_vertex(double u, double v) {
     return static_cast<int>(uv_.size() - 1);
 }
 
+void TriMesh::pop_vertex() {
+    CAPMESH_CHECK(!uv_.empty() && vt_.back() == kNone, "pop_vertex: the last vertex is in use");
+    uv_.pop_back();
+    vt_.pop_back();
+}
+
 bool TriMesh::positive(int a, int b, int c) const { return orient2d(uv(a), uv(b), uv(c)) > 0; }
 
 int TriMesh::new_triangle(int a, int b, int c) {

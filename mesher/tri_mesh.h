@@ -31,6 +31,8 @@ public:
     };
 
     int add_vertex(double u, double v);
+    // Removes the last vertex added, which no triangle may use.
+    void pop_vertex();
     int vertex_count() const { return static_cast<int>(uv_.size()); }
     const double* uv(int v) const { return uv_[static_cast<std::size_t>(v)].data(); }
     void move_vertex(int v, double u, double w) { uv_[static_cast<std::size_t>(v)] = {u, w}; }
