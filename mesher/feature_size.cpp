@@ -190,16 +190,18 @@ std::optional<CornerSource> sharp_corner_source(const KernelView& k, const FaceC
 // between samples, not a sample: samples are h/4 apart, and a curve passing
 // a vertex at h/100 would otherwise count as up to h/8 away. Each sample of
 // a strip is a size source, and between two of them the gradation lets the
-// size grow by its slope per unit length: two samples of a strip further
-// apart than its size over the slope leave the size between them up to
-// half as large again or more (a strip 0.005 h wide and 100 h long got
-// segments of 0.04 h where it asks for 0.01 h). There, and out of a cusp
+// size grow by its slope per unit length: where that makes the size midway
+// more than kStripMidwayGrowth times the strip's (a strip 0.005 h wide and
+// 100 h long got segments of 0.04 h where it asks for 0.01 h), and out of a cusp
 // where the strip's size changes by more than kStripSizeJump between two
 // samples further apart than kStripStepPerSize of the smaller size, or the
 // strip becomes resolved between them (the gap grows from 0 within a step),
 // the interval is halved and the gaps found again, at most kMostStripRounds
 // times.
 constexpr double kStripStepPerSize = 0.5, kStripSizeJump = 1.5;
+// Midway between two samples of a strip, the size at most this many times
+// the strip's: a triangle across the strip then has angles of 30 degrees.
+constexpr double kStripMidwayGrowth = 3;
 constexpr int kMostStripRounds = 12;
 constexpr size_t kMostStripSamples = 1 << 16;
 
@@ -258,7 +260,8 @@ std::vector<std::vector<double>> strip_gaps(const KernelView& k, const std::vect
                     const double length = distance(s.p[i - 1], s.p[i]);
                     const bool jumps = hi > kStripSizeJump * lo || resolved(gaps[c][i - 1]) != resolved(gaps[c][i]);
                     auto strip = [&](double g) { return g < h && resolved(g); };
-                    const bool sparse = slope > 0 && strip(gaps[c][i - 1]) && strip(gaps[c][i]) && length * slope > lo;
+                    const bool sparse = slope > 0 && strip(gaps[c][i - 1]) && strip(gaps[c][i]) &&
+                                        0.5 * length * slope > (kStripMidwayGrowth - 1) * lo;
                     if (((at_cusp && jumps && length > kStripStepPerSize * lo) || sparse) && extra < kMostStripSamples) {
                         const double t = 0.5 * (s.t[i - 1] + s.t[i]);
                         std::optional<Point> middle;

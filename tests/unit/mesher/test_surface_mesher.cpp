@@ -271,9 +271,9 @@ TEST_CASE("a cusp that stays thin for many sizes is graded along its gap: only w
 
 TEST_CASE("a long strip narrower than the size keeps the strip's size all along, not only at its samples", "[smoke][mesher]") {
     // A plane strip 20 long and 0.006 wide at h = 1: 0.6 of the minimum size
-    // (h / 100), so its sides take the minimum size. Samples h/4 apart as
-    // sources let the size grow by the gradation's 0.2 per unit length
-    // between them, to 0.035 midway.
+    // (h / 100), so its sides take the minimum size. With a gradation of 2,
+    // samples h/4 apart as sources let the size grow by 1 per unit length
+    // between them, to 0.135 midway; it may grow to 3 times the strip's.
     using namespace capmesh::nurbs;
     const double length = 20, width = 0.006;
     const KnotVector linear(1, {0, 0, 1, 1}, 2, false);
@@ -294,6 +294,7 @@ TEST_CASE("a long strip narrower than the size keeps the strip's size all along,
     const std::string text = write_model(builder.finish()).dump();
     MeshOptions o;
     o.sizes.h = 1;
+    o.sizes.gradation = 2;
     const SurfaceMesh mesh = mesh_nurbs_text(text, o);
     REQUIRE(mesh.faces.size() == 1);
     REQUIRE(mesh.faces[0].ok);
@@ -305,7 +306,7 @@ TEST_CASE("a long strip narrower than the size keeps the strip's size all along,
             if (mesh.segment_edge[s] == e)
                 longest = std::max(longest, norm(sub(mesh.nodes.p[static_cast<size_t>(mesh.segments[s][0])],
                                                      mesh.nodes.p[static_cast<size_t>(mesh.segments[s][1])])));
-        CHECK(longest < 1.6 * h_min);
+        CHECK(longest < 3.3 * h_min);
     }
     int small = 0;
     for (const auto& t : mesh.triangles) {
