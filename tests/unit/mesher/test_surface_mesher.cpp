@@ -38,6 +38,17 @@ SurfaceMesh mesh_nurbs_text(const std::string& text, const MeshOptions& o) {
     return mesh;
 }
 
+// The corners of the mesh's triangles under 10 degrees.
+std::vector<std::array<P3, 3>> small_triangles(const SurfaceMesh& mesh) {
+    std::vector<std::array<P3, 3>> out;
+    for (const auto& t : mesh.triangles) {
+        std::array<P3, 3> p;
+        for (int i = 0; i < 3; ++i) p[static_cast<size_t>(i)] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
+        if (min_angle_deg(p[0], p[1], p[2]) < 10) out.push_back(p);
+    }
+    return out;
+}
+
 }  // namespace
 
 TEST_CASE("the mesh does not depend on the number of threads", "[smoke][mesher][threads]") {
@@ -134,14 +145,11 @@ TEST_CASE("a sharp wedge is graded towards its apex, so only the apex triangle k
         }
     }
     // Every triangle under 10 degrees has its small angle at the apex.
-    int small = 0, at_apex = 0;
-    for (const auto& t : mesh.triangles) {
-        P3 p[3];
-        for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
-        if (min_angle_deg(p[0], p[1], p[2]) >= 10) continue;
-        ++small;
-        for (int i = 0; i < 3; ++i) at_apex += norm(p[i]) < 1e-12;
-    }
+    const auto small_ones = small_triangles(mesh);
+    const int small = static_cast<int>(small_ones.size());
+    int at_apex = 0;
+    for (const auto& p : small_ones)
+        for (const P3& x : p) at_apex += norm(x) < 1e-12;
     CHECK(small >= 1);
     CHECK(small == at_apex);
     CHECK(small <= 2);
@@ -208,14 +216,11 @@ void check_cusp_reach(const CuspFace& c) {
         CHECK(nearest > 2.4);
         CHECK(nearest < 2.9);
     }
-    int small = 0, at_tip = 0;
-    for (const auto& t : mesh.triangles) {
-        P3 p[3];
-        for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
-        if (min_angle_deg(p[0], p[1], p[2]) >= 10) continue;
-        ++small;
-        for (int i = 0; i < 3; ++i) at_tip += norm(p[i]) < 1e-12;
-    }
+    const auto small_ones = small_triangles(mesh);
+    const int small = static_cast<int>(small_ones.size());
+    int at_tip = 0;
+    for (const auto& p : small_ones)
+        for (const P3& x : p) at_tip += norm(x) < 1e-12;
     CHECK(small == 1);
     CHECK(at_tip == 1);
 }
@@ -246,12 +251,10 @@ TEST_CASE("a cusp that stays thin for many sizes is graded along its gap: only w
     REQUIRE(mesh.faces[0].ok);
     const double half_min = 0.5 * o.sizes.h / 100;
     auto width = [](double x) { return x * x / 25; };
-    int small = 0, unforced = 0;
-    for (const auto& t : mesh.triangles) {
-        P3 p[3];
-        for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
-        if (min_angle_deg(p[0], p[1], p[2]) >= 10) continue;
-        ++small;
+    const auto small_ones = small_triangles(mesh);
+    const int small = static_cast<int>(small_ones.size());
+    int unforced = 0;
+    for (const auto& p : small_ones) {
         // Thin where the face is: at its middle or across its shortest side.
         int q = 0;
         for (int i = 1; i < 3; ++i)
@@ -308,13 +311,7 @@ TEST_CASE("a long strip narrower than the size keeps the strip's size all along,
                                                      mesh.nodes.p[static_cast<size_t>(mesh.segments[s][1])])));
         CHECK(longest < 3.3 * h_min);
     }
-    int small = 0;
-    for (const auto& t : mesh.triangles) {
-        P3 p[3];
-        for (int i = 0; i < 3; ++i) p[i] = mesh.nodes.p[static_cast<size_t>(t[static_cast<size_t>(i)])];
-        small += min_angle_deg(p[0], p[1], p[2]) < 10;
-    }
-    CHECK(small == 0);
+    CHECK(small_triangles(mesh).empty());
 }
 
 TEST_CASE("out of a lens's blunt end the first segment stops before the curves close in", "[smoke][mesher]") {
