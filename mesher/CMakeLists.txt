@@ -9,6 +9,7 @@ add_library(capmesh_mesher STATIC
   parametric_refinement.cpp
   size_field.cpp
   gradation.cpp
+  cusps.cpp
   feature_size.cpp
   edge_discretization.cpp
   face_boundary.cpp

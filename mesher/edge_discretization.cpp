@@ -89,90 +89,6 @@ std::vector<std::vector<WedgeEnd>> sharp_wedge_ends(const KernelView& k, const s
     return out;
 }
 
-// A cusp (a corner under kCuspDeg: two curves leaving a vertex tangent,
-// such as t20_data's thin faces) seen from one of its two edges: how far
-// the other curve is from this one at arc lengths from the vertex. Near the
-// vertex the face is thinner than any triangle of the size can be wide, so
-// every triangle there is a sliver; the corner's own triangle has to be
-// one, and the first segment reaches to where the gap allows the next
-// triangle an angle of kCuspNextDeg (see reach_past_cusps).
-struct CuspEnd {
-    bool at_start = false;
-    std::vector<double> s, gap;  // arc length from the vertex, distance to the other curve
-};
-constexpr double kCuspNextDeg = 15;
-// The first segment is at most this many times the size at the vertex:
-// further on, a face so thin has slivers whatever is done.
-constexpr double kCuspReach = 3;
-constexpr int kCuspSamples = 48;
-
-// The gap out of cusp corner c along edge e, to `other`; nullopt where e
-// does not end at c's vertex unambiguously.
-std::optional<CuspEnd> cusp_end(const KernelView& k, const FaceCorner& c, int e, int other, double h) {
-    const auto ei = k.edge(e);
-    if (ei.closed || ei.start_vertex == ei.end_vertex) return std::nullopt;  // which end is ambiguous
-    const bool at_start = ei.start_vertex == c.vertex;
-    if (!at_start && ei.end_vertex != c.vertex) return std::nullopt;
-    // The gap, sampled out to the reach at the global size (the finest
-    // sizes are no larger) or the edge's far end: an edge shorter than the
-    // reach must reach as far as its partner does, or the corner's triangle
-    // joins two first nodes at different distances, a second sliver.
-    CuspEnd end;
-    end.at_start = at_start;
-    const double t0 = ei.t_range[0], t1 = ei.t_range[1];
-    // Past the partner's far end the distance to it is no longer the gap
-    // across the face (the face goes on along another curve): the samples
-    // stop where the nearest point of the partner is that end.
-    const auto oi = k.edge(other);
-    const double far_end = oi.start_vertex == c.vertex ? oi.t_range[1] : oi.t_range[0];
-    const double partner_tolerance = 1e-9 * std::abs(oi.t_range[1] - oi.t_range[0]);
-    std::array<double, 3> previous{};
-    double arc = 0, seed = 0;
-    bool seeded = false;
-    for (int i = 0; i <= 2 * kCuspSamples; ++i) {
-        const double f = 0.5 * i / kCuspSamples;
-        capmesh_curve_eval cv{};
-        if (!CAPMESH_SUCCEEDED(k.kernel().eval_edge(k.model(), e, at_start ? t0 + f * (t1 - t0) : t1 - f * (t1 - t0), 0, &cv))) break;
-        if (i > 0) arc += std::sqrt(std::pow(cv.p[0] - previous[0], 2) + std::pow(cv.p[1] - previous[1], 2) + std::pow(cv.p[2] - previous[2], 2));
-        previous = {cv.p[0], cv.p[1], cv.p[2]};
-        double t = 0, closest[3], distance = 0;
-        if (!CAPMESH_SUCCEEDED(k.kernel().project_edge(k.model(), other, cv.p, seeded ? &seed : nullptr, &t, closest, &distance))) break;
-        if (i > 0 && std::abs(t - far_end) <= partner_tolerance) break;
-        seed = t;
-        seeded = true;
-        end.s.push_back(arc);
-        end.gap.push_back(distance);
-        if (arc > kCuspReach * h) break;
-    }
-    if (end.s.size() < 2) return std::nullopt;
-    return end;
-}
-
-// The arc from the tip where the gap is tan(kCuspNextDeg) of the size r0 at
-// the tip; 0 where the samples never get there.
-double cusp_reach(const CuspEnd& c, double r0) {
-    const double wanted = std::tan(kCuspNextDeg * std::acos(-1.0) / 180);
-    for (size_t i = 0; i < c.s.size(); ++i)
-        if (c.gap[i] >= wanted * r0) return c.s[i];
-    return 0;
-}
-
-std::vector<std::vector<CuspEnd>> cusp_ends(const KernelView& k, const std::vector<FaceCorner>& corners, int edge_count,
-                                            double h) {
-    std::vector<std::vector<CuspEnd>> out(static_cast<size_t>(edge_count));
-    for (const FaceCorner& c : corners) {
-        if (!is_cusp(c, edge_count)) continue;
-        for (const auto& [e, other] : {std::pair{c.edge_in, c.edge_out}, std::pair{c.edge_out, c.edge_in}}) {
-            auto& ends = out[static_cast<size_t>(e)];
-            const auto ei = k.edge(e);
-            const bool at_start = ei.start_vertex == c.vertex;
-            if (std::any_of(ends.begin(), ends.end(), [&](const CuspEnd& x) { return x.at_start == at_start; })) continue;
-            if (auto end = cusp_end(k, c, e, other, h)) ends.push_back(std::move(*end));
-        }
-    }
-    return out;
-}
-
 // A corner whose two curves bend towards each other: a lens's blunt end,
 // such as a blade's rounded tip cap. The corner is wide, but a few sizes
 // from it the face is much narrower than the corner's angle promises, and
@@ -187,6 +103,7 @@ struct ClosingEnd {
 // The first segment ends before that angle falls under kClosingDeg; corners
 // under kClosingCornerDeg are sized at their vertex instead (feature_size.h).
 constexpr double kClosingDeg = 12;
+constexpr int kClosingSamples = 48;
 
 // Points of an edge by arc length from one of its ends, out to its middle
 // or just past `reach`.
@@ -212,8 +129,8 @@ ArcSamples arc_samples(const KernelView& k, int e, bool from_start, double reach
     const auto ei = k.edge(e);
     const double t0 = ei.t_range[0], t1 = ei.t_range[1];
     double arc = 0;
-    for (int i = 0; i <= kCuspSamples; ++i) {
-        const double f = 0.5 * i / kCuspSamples;
+    for (int i = 0; i <= kClosingSamples; ++i) {
+        const double f = 0.5 * i / kClosingSamples;
         capmesh_curve_eval cv{};
         if (!CAPMESH_SUCCEEDED(k.kernel().eval_edge(k.model(), e, from_start ? t0 + f * (t1 - t0) : t1 - f * (t1 - t0), 0, &cv))) break;
         const std::array<double, 3> q{cv.p[0], cv.p[1], cv.p[2]};
@@ -286,6 +203,20 @@ double closing_reach(double r0, const std::vector<ClosingEnd>& ends, bool at_sta
         }
     }
     return reach;
+}
+
+// Each edge's ends at cusps, one per end (the first cusp found there).
+std::vector<std::vector<CuspEnd>> cusp_ends(const std::vector<Cusp>& cusps, int edge_count) {
+    std::vector<std::vector<CuspEnd>> out(static_cast<size_t>(edge_count));
+    for (const Cusp& c : cusps)
+        for (const auto& [e, end] : {std::pair{c.corner.edge_in, &c.along_in}, std::pair{c.corner.edge_out, &c.along_out}}) {
+            if (!*end) continue;
+            auto& ends = out[static_cast<size_t>(e)];
+            const bool at_start = (*end)->at_start;
+            if (std::none_of(ends.begin(), ends.end(), [at_start](const CuspEnd& x) { return x.at_start == at_start; }))
+                ends.push_back(**end);
+        }
+    return out;
 }
 
 // Sizes along an edge out of a cusp: the first segment reaches to where the
@@ -613,24 +544,9 @@ EdgeSamples sample_edge(const KernelView& k, const SizeField& sizes, const Grada
 
 }  // namespace
 
-bool is_cusp(const FaceCorner& c, int edge_count) {
-    return c.angle_deg < kCuspDeg && c.edge_in >= 0 && c.edge_out >= 0 && c.edge_in < edge_count &&
-           c.edge_out < edge_count && c.edge_in != c.edge_out;
-}
-
-bool cusp_reachable(const KernelView& k, const FaceCorner& c, double r0) {
-    if (!is_cusp(c, k.count(CAPMESH_EDGE))) return false;
-    for (const auto& [e, other] : {std::pair{c.edge_in, c.edge_out}, std::pair{c.edge_out, c.edge_in}}) {
-        const auto end = cusp_end(k, c, e, other, r0);
-        if (!end) return false;
-        const double reach = cusp_reach(*end, r0);
-        if (!(reach > 0) || reach > kCuspReach * r0) return false;
-    }
-    return true;
-}
-
 std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& sizes, Gradation& gradation,
-                                       NodeTable& nodes, const std::vector<FaceCorner>& corners, int threads) {
+                                       NodeTable& nodes, const ModelCorners& model_corners, int threads) {
+    const std::vector<FaceCorner>& corners = model_corners.all;
     const int nv = k.count(CAPMESH_VERTEX), ne = k.count(CAPMESH_EDGE);
     // A vertex or edge the kernel fails on fails only the faces it bounds
     // (EdgeMesh::error): its reason is kept, the other edges are meshed.
@@ -648,7 +564,7 @@ std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& siz
     std::vector<EdgeSamples> samples(static_cast<size_t>(ne));
     std::vector<capmesh_edge_info> infos(static_cast<size_t>(ne));
     const auto wedges = sharp_wedge_ends(k, corners, ne);
-    const auto cusps = cusp_ends(k, corners, ne, sizes.h());
+    const auto cusps = cusp_ends(model_corners.cusps, ne);
     const auto closing = closing_ends(k, corners, ne, sizes.h());
     for (int e = 0; e < ne; ++e) infos[static_cast<size_t>(e)] = k.edge(e);
     // Sampling is most of the time here, and each edge's samples depend only

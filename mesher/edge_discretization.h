@@ -7,6 +7,7 @@
 #pragma once
 
 #include "afront/afront.h"
+#include "cusps.h"
 #include "gradation.h"
 #include "geom/corner_angles.h"
 #include "geom/kernel_view.h"
@@ -48,17 +49,6 @@ constexpr double kTurnFloor = 0.25;
 // still meet at kClosingDeg; a narrower one is a size source at its vertex
 // (feature_size.h).
 constexpr double kClosingCornerDeg = 12;
-// Below this, a corner is a cusp: two curves leaving a vertex tangent, no
-// angle to bound the triangles between them.
-constexpr double kCuspDeg = 1;
-// A cusp corner between two different edges of the model.
-bool is_cusp(const FaceCorner& c, int edge_count);
-// Whether, at size r0 at its tip, the first segment of both edges out of
-// cusp corner c reaches to where the face is wide enough for the next
-// triangle (within a few sizes): then the tip's one sliver is all the cusp
-// costs. Where it does not (a cusp that stays thin for many sizes), the
-// face is graded along the gap instead (feature_size.h).
-bool cusp_reachable(const KernelView& k, const FaceCorner& c, double r0);
 // The largest segment that turns by at most kMaxTurnDeg on a curve of curvature kappa.
 double turn_limited_size(double kappa);
 
@@ -69,9 +59,9 @@ double edge_point_size(const KernelView& k, const SizeField& sizes, int edge, do
 // Meshes every edge; vertex nodes come first in `nodes` (node i = vertex i).
 // The edges are sampled on up to `threads` threads (the kernel must allow
 // concurrent queries); the result does not depend on their number.
-// `corners`: the model's face corners (geom::face_corners), measured once
-// for this and add_feature_sizes.
+// `corners`: the model's face corners and cusps (measure_corners), measured
+// once for this and add_feature_sizes.
 std::vector<EdgeMesh> discretize_edges(const KernelView& k, const SizeField& sizes, Gradation& gradation,
-                                       NodeTable& nodes, const std::vector<FaceCorner>& corners, int threads = 1);
+                                       NodeTable& nodes, const ModelCorners& corners, int threads = 1);
 
 }  // namespace capmesh::mesher

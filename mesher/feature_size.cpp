@@ -32,7 +32,6 @@ struct EdgeSamples {
     std::vector<double> s;  // arc length from the start
     int v0 = -1, v1 = -1;
     bool closed = false;
-    std::vector<double> turn;  // the size at which a segment turns by kMaxTurnDeg
     // The arc length from sample i to arc length t (the shorter way round on
     // a closed edge).
     double arc_to(size_t i, double at) const {
@@ -45,11 +44,6 @@ EdgeSamples sample(const KernelView& k, int e, const capmesh_edge_info& ei, doub
     auto at = [&](double t) {
         const capmesh_curve_eval c = k.edge_point(e, t);
         return Point{c.p[0], c.p[1], c.p[2]};
-    };
-    auto turn_size = [&](double t) {
-        double kappa = 0;
-        if (!k.kernel().edge_curvature || !CAPMESH_SUCCEEDED(k.kernel().edge_curvature(k.model(), e, t, &kappa))) return 1e300;
-        return turn_limited_size(kappa);
     };
     const double t0 = ei.t_range[0], t1 = ei.t_range[1];
     // A coarse pass for the length, then the real samples.
@@ -68,7 +62,6 @@ EdgeSamples sample(const KernelView& k, int e, const capmesh_edge_info& ei, doub
     for (int i = 0; i <= n; ++i) {
         out.t.push_back(t0 + (t1 - t0) * i / n);
         out.p.push_back(at(t0 + (t1 - t0) * i / n));
-        out.turn.push_back(turn_size(t0 + (t1 - t0) * i / n));
         out.s.push_back(i == 0 ? 0.0 : out.s.back() + distance(out.p[out.p.size() - 2], out.p.back()));
     }
     return out;
@@ -81,14 +74,18 @@ const double kStripSide = 2 / std::sqrt(3.0);
 // triangles).
 const double kUnresolvedStrip = 0.4;
 
-// The arc length from sample i of `a` to the nearest vertex `a` shares with
-// `b`, or infinity when they share none.
-double arc_to_shared_vertex(const EdgeSamples& a, size_t i, const EdgeSamples& b) {
-    auto shared = [&](int v) { return v >= 0 && (v == b.v0 || v == b.v1); };
+// The nearest vertex `a` shares with `b` from sample i of `a`, and the arc
+// length to it; vertex -1 when they share none.
+struct SharedVertex {
+    int vertex = -1;
     double arc = 1e300;
-    if (shared(a.v0)) arc = std::min(arc, a.s[i]);
-    if (shared(a.v1)) arc = std::min(arc, a.s.back() - a.s[i]);
-    return arc;
+};
+SharedVertex nearest_shared_vertex(const EdgeSamples& a, size_t i, const EdgeSamples& b) {
+    auto shared = [&](int v) { return v >= 0 && (v == b.v0 || v == b.v1); };
+    SharedVertex out;
+    if (shared(a.v0)) out = {a.v0, a.s[i]};
+    if (shared(a.v1) && a.s.back() - a.s[i] < out.arc) out = {a.v1, a.s.back() - a.s[i]};
+    return out;
 }
 
 // Two curves sharing a vertex are close near it by construction: a corner,
@@ -105,12 +102,10 @@ double arc_to_shared_vertex(const EdgeSamples& a, size_t i, const EdgeSamples& b
 const double kLensEndArc = 5, kLensMinWidth = 0.1;
 
 bool in_corner(const EdgeSamples& a, size_t i, const EdgeSamples& b, double d, double h, int cusp_vertex) {
-    const double arc = arc_to_shared_vertex(a, i, b);
-    if (!(arc < 1e300)) return false;
-    if (arc <= kLensEndArc * d) return true;
-    const bool at_cusp = cusp_vertex >= 0 && ((cusp_vertex == a.v0 && a.s[i] == arc) ||
-                                              (cusp_vertex == a.v1 && a.s.back() - a.s[i] == arc));
-    if (at_cusp) return false;
+    const SharedVertex nearest = nearest_shared_vertex(a, i, b);
+    if (nearest.vertex < 0) return false;
+    if (nearest.arc <= kLensEndArc * d) return true;
+    if (nearest.vertex == cusp_vertex) return false;
     auto shared = [&](int v) { return v >= 0 && (v == b.v0 || v == b.v1); };
     const bool lens = a.v0 != a.v1 && shared(a.v0) && shared(a.v1);
     return !lens || d < kLensMinWidth * h;
@@ -212,19 +207,32 @@ std::vector<std::vector<double>> strip_gaps(const KernelView& k, const std::vect
     auto size_for = [&](double g) { return g < h ? std::max(g * kStripSide, floor) : h; };
     auto resolved = [&](double g) { return g >= kUnresolvedStrip * floor; };
     size_t extra = 0;
+    // After the first round only the gaps a split can change are found
+    // again: every sample of a curve that was split (its arc lengths moved),
+    // and the samples of the others within h of a chord that was split or
+    // made (no farther chord counts).
+    std::vector<char> split_curve(curves.size(), 1);
+    std::vector<std::array<Point, 2>> moved_chords;
     for (int round = 0;; ++round) {
-        SegmentGrid grid(h);
+        SegmentGrid grid(h), moved(h);
         std::vector<std::pair<size_t, size_t>> segment_of;  // grid id -> (curve, first sample of the segment)
         for (size_t c = 0; c < curves.size(); ++c)
             for (size_t i = 0; i + 1 < curves[c].p.size(); ++i) {
                 grid.add(curves[c].p[i], curves[c].p[i + 1], static_cast<uint32_t>(segment_of.size()));
                 segment_of.push_back({c, i});
             }
+        for (const auto& [a, b] : moved_chords) moved.add(a, b, 0);
         for (size_t c = 0; c < curves.size(); ++c) {
             const EdgeSamples& s = curves[c];
-            gaps[c].assign(s.p.size(), h);
+            if (split_curve[c]) gaps[c].assign(s.p.size(), h);
             for (size_t i = 0; i < s.p.size(); ++i) {
+                if (!split_curve[c]) {
+                    bool near_moved = false;
+                    moved.within(s.p[i], h, [&](uint32_t, double, double) { near_moved = true; });
+                    if (!near_moved) continue;
+                }
                 double& nearest = gaps[c][i];
+                nearest = h;
                 grid.within(s.p[i], h, [&](uint32_t g, double d, double along) {
                     if (d >= nearest) return;
                     const auto [c2, j] = segment_of[grid.segments()[g].id];
@@ -244,6 +252,8 @@ std::vector<std::vector<double>> strip_gaps(const KernelView& k, const std::vect
                 });
             }
         }
+        std::fill(split_curve.begin(), split_curve.end(), 0);
+        moved_chords.clear();
         if (round == kMostStripRounds) break;
         bool split = false;
         for (size_t c = 0; c < curves.size() && extra < kMostStripSamples; ++c) {
@@ -272,10 +282,13 @@ std::vector<std::vector<double>> strip_gaps(const KernelView& k, const std::vect
                             // left unsplit: the edge's own sampling fails it, with the reason
                         }
                         if (middle) {
+                            moved_chords.push_back({s.p[i - 1], s.p[i]});
+                            moved_chords.push_back({s.p[i - 1], *middle});
+                            moved_chords.push_back({*middle, s.p[i]});
+                            split_curve[c] = 1;
                             out.t.push_back(t);
                             out.s.push_back(out.s.back() + distance(out.p.back(), *middle));
                             out.p.push_back(*middle);
-                            out.turn.push_back(1e300);
                             ++extra;
                             split = true;
                         }
@@ -284,7 +297,6 @@ std::vector<std::vector<double>> strip_gaps(const KernelView& k, const std::vect
                 out.t.push_back(s.t[i]);
                 out.s.push_back(out.s.empty() ? 0.0 : out.s.back() + distance(out.p.back(), s.p[i]));
                 out.p.push_back(s.p[i]);
-                out.turn.push_back(s.turn[i]);
             }
             s = std::move(out);
         }
@@ -296,7 +308,7 @@ std::vector<std::vector<double>> strip_gaps(const KernelView& k, const std::vect
 }  // namespace
 
 FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, Gradation& gradation,
-                                   const std::vector<FaceCorner>& corners) {
+                                   const ModelCorners& corners) {
     FeatureSizeStats stats;
     if (!gradation.enabled()) return stats;
     const double h = sizes.h_max(), floor = sizes.h_min();
@@ -324,17 +336,21 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
             add(s.p.front(), s.s.back());
             add(s.p.back(), s.s.back());
         }
-        // A tightly curved edge is a feature too: its faces grade towards it.
-        for (size_t i = 0; i < s.p.size(); ++i)
-            if (s.turn[i] < h) add(s.p[i], std::max(s.turn[i], kTurnFloor * h));
+        // A tightly curved edge is a feature too: its faces grade towards it
+        // (the size at which a segment turns by kMaxTurnDeg).
+        double kappa = 0;
+        if (k.kernel().edge_curvature)
+            for (size_t i = 0; i < s.p.size(); ++i)
+                if (CAPMESH_SUCCEEDED(k.kernel().edge_curvature(k.model(), e, s.t[i], &kappa)))
+                    if (const double turn = turn_limited_size(kappa); turn < h) add(s.p[i], std::max(turn, kTurnFloor * h));
     }
     // Sharp corners whose chords meet at less than the corner (see
     // sharp_corner_source). A corner two faces share between the same two
     // edges (a knife-edge tip, both skins) is judged by half its angle and
     // left alone.
-    for (const FaceCorner& c : corners) {
+    for (const FaceCorner& c : corners.all) {
         if (!(c.angle_deg >= kCuspDeg && c.angle_deg < kClosingCornerDeg)) continue;
-        if (faces_at_corner(corners, c) > 1) continue;
+        if (faces_at_corner(corners.all, c) > 1) continue;
         try {
             if (const auto source = sharp_corner_source(k, c, h)) add(source->at, source->size);
         } catch (const KernelFailure&) {
@@ -373,25 +389,24 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
     // Cusps whose first segment cannot reach past the thin part at the size
     // their tip now has (cusp_reachable): their faces' gaps again, with the
     // cusp's curves as a strip away from its tip, as sources along them.
-    for (int f = 0; f < k.count(CAPMESH_FACE); ++f) {
-        std::map<std::pair<int, int>, int> cusps;  // (edge, edge) -> the vertex where they leave each other tangent
-        for (const FaceCorner& c : corners) {
-            if (c.face != f || !is_cusp(c, ne) || !usable[static_cast<size_t>(c.edge_in)] || !usable[static_cast<size_t>(c.edge_out)])
-                continue;
-            try {
-                double r0 = h;
-                for (int e : {c.edge_in, c.edge_out}) {
-                    const auto ei = k.edge(e);
-                    const double t = ei.start_vertex == c.vertex ? ei.t_range[0] : ei.t_range[1];
-                    const capmesh_curve_eval p = k.edge_point(e, t);
-                    r0 = std::min(r0, gradation.apply(p.p, edge_point_size(k, sizes, e, t)));
-                }
-                if (!cusp_reachable(k, c, r0)) cusps[std::minmax(c.edge_in, c.edge_out)] = c.vertex;
-            } catch (const KernelFailure&) {
-                continue;  // the edges' own sampling fails them, with the reason
+    std::map<int, std::map<std::pair<int, int>, int>> cusps_of_face;  // face -> (edge, edge) -> the vertex where they leave each other tangent
+    for (const Cusp& cusp : corners.cusps) {
+        const FaceCorner& c = cusp.corner;
+        if (cusp.failed || !usable[static_cast<size_t>(c.edge_in)] || !usable[static_cast<size_t>(c.edge_out)]) continue;
+        try {
+            double r0 = h;
+            for (int e : {c.edge_in, c.edge_out}) {
+                const auto ei = k.edge(e);
+                const double t = ei.start_vertex == c.vertex ? ei.t_range[0] : ei.t_range[1];
+                const capmesh_curve_eval p = k.edge_point(e, t);
+                r0 = std::min(r0, gradation.apply(p.p, edge_point_size(k, sizes, e, t)));
             }
+            if (!cusp_reachable(cusp, r0)) cusps_of_face[c.face][std::minmax(c.edge_in, c.edge_out)] = c.vertex;
+        } catch (const KernelFailure&) {
+            continue;  // the edges' own sampling fails them, with the reason
         }
-        if (cusps.empty()) continue;
+    }
+    for (const auto& [f, cusps] : cusps_of_face) {
         std::set<int> cusp_edges;
         for (const auto& [pair, vertex] : cusps) cusp_edges.insert({pair.first, pair.second});
         const std::vector<int> face_edges = usable_face_edges(f);

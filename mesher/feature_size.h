@@ -8,6 +8,7 @@
 #pragma once
 
 #include "gradation.h"
+#include "cusps.h"
 #include "geom/corner_angles.h"
 #include "geom/kernel_view.h"
 #include "size_field.h"
@@ -25,8 +26,8 @@ struct FeatureSizeStats {
 // boundary curves (not sharing a vertex with this one) come closer than the
 // local size, and at both ends of every edge shorter than the size. Does
 // nothing when gradation is off.
-// `corners`: the model's face corners (geom::face_corners).
+// `corners`: the model's face corners and cusps (measure_corners).
 FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, Gradation& gradation,
-                                   const std::vector<FaceCorner>& corners);
+                                   const ModelCorners& corners);
 
 }  // namespace capmesh::mesher

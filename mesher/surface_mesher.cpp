@@ -196,7 +196,7 @@ SurfaceMesh mesh_surface(const KernelView& k, const MeshOptions& o, const MeshCa
     SurfaceMesh out;
     out.h = sizes.h();
     if (cb.progress) cb.progress(0.0, "meshing edges");
-    const auto corners = face_corners(k);  // one measure, for the feature sizes and the edges
+    const auto corners = measure_corners(k, sizes.h());  // one measure, for the feature sizes and the edges
     add_feature_sizes(k, sizes, gradation, corners);
     gradation.consolidate();  // the edges' sampling only queries it
     auto edges = discretize_edges(k, sizes, gradation, out.nodes, corners, o.threads);

@@ -29,7 +29,7 @@ TEST_CASE("the front's mesh is valid after every step, on every face of the exam
         const SizeField sizes(options, k.diagonal());
         Gradation gradation(0, sizes.h());
         NodeTable nodes;
-        const auto edges = discretize_edges(k, sizes, gradation, nodes, face_corners(k));
+        const auto edges = discretize_edges(k, sizes, gradation, nodes, measure_corners(k, sizes.h()));
         int layered = 0;
         for (int face = 0; face < k.count(CAPMESH_FACE); ++face)
             for (bool layers : {false, true}) {
@@ -59,7 +59,7 @@ TEST_CASE("of a seam node's two uv copies, the front considers only the one on i
     const SizeField sizes(options, k.diagonal());
     Gradation gradation(0, sizes.h());
     NodeTable nodes;
-    const auto edges = discretize_edges(k, sizes, gradation, nodes, face_corners(k));
+    const auto edges = discretize_edges(k, sizes, gradation, nodes, measure_corners(k, sizes.h()));
     const FaceBoundary fb = unfold_face_boundary(
         k, 0, edges, nodes, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, 0, uv); });
     FaceMesh fm = initial_face_mesh(k, 0, fb, nodes, sizes, gradation, false);
@@ -95,7 +95,7 @@ TEST_CASE("the front's neighbour search looks at a bounded number of vertices, h
     const SizeField sizes(options, k.diagonal());
     Gradation gradation(options.gradation, sizes.h());
     NodeTable nodes;
-    const auto edges = discretize_edges(k, sizes, gradation, nodes, face_corners(k));
+    const auto edges = discretize_edges(k, sizes, gradation, nodes, measure_corners(k, sizes.h()));
     gradation.consolidate();
     const FaceBoundary fb = unfold_face_boundary(
         k, 0, edges, nodes, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, 0, uv); });

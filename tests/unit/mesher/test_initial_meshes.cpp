@@ -55,7 +55,7 @@ void check_initial_meshes(const std::vector<fs::path>& files, Load load) {
         const SizeField sizes(SizeOptions{}, diag);
         Gradation gradation(0, sizes.h());
         NodeTable nodes;
-        const auto edges = discretize_edges(k, sizes, gradation, nodes, face_corners(k));
+        const auto edges = discretize_edges(k, sizes, gradation, nodes, measure_corners(k, sizes.h()));
 
         // Segment lengths against the local target size.
         size_t segments = 0, in_band = 0, short_edges = 0;
@@ -193,7 +193,7 @@ TEST_CASE("a periodic face without a seam edge is cut into one loop", "[smoke][m
     const SizeField sizes(options, 3);
     Gradation gradation(0, 0.2);
     NodeTable nodes;
-    const auto edges = discretize_edges(k, sizes, gradation, nodes, face_corners(k));
+    const auto edges = discretize_edges(k, sizes, gradation, nodes, measure_corners(k, sizes.h()));
     const size_t edge_nodes = nodes.p.size();
     const FaceBoundary fb =
         unfold_face_boundary(k, 0, edges, nodes, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, 0, uv); });

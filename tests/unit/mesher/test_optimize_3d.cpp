@@ -58,7 +58,7 @@ struct FaceAtSize {
     NodeTable nodes;
     FaceMesh mesh;
     FaceAtSize(const KernelView& k, double h, bool refine) : sizes(sized(h), 1), gradation(sized(h).gradation, sizes.h()) {
-        const auto edges = discretize_edges(k, sizes, gradation, nodes, face_corners(k));
+        const auto edges = discretize_edges(k, sizes, gradation, nodes, measure_corners(k, sizes.h()));
         const FaceBoundary boundary = unfold_face_boundary(
             k, 0, edges, nodes, [&](const double uv[2]) { return face_point_size(k, sizes, gradation, 0, uv); });
         mesh = initial_face_mesh(k, 0, boundary, nodes, sizes, gradation, refine);
@@ -120,8 +120,8 @@ TEST_CASE("edge discretization gives the same nodes on one thread and on two", "
     const SizeField sizes(SizeOptions{}, diag);
     Gradation g1(sizes.options().gradation, sizes.h()), g2(sizes.options().gradation, sizes.h());
     NodeTable n1, n2;
-    const auto e1 = discretize_edges(k, sizes, g1, n1, face_corners(k), 1);
-    const auto e2 = discretize_edges(k, sizes, g2, n2, face_corners(k), 2);
+    const auto e1 = discretize_edges(k, sizes, g1, n1, measure_corners(k, sizes.h()), 1);
+    const auto e2 = discretize_edges(k, sizes, g2, n2, measure_corners(k, sizes.h()), 2);
     REQUIRE(e1.size() == e2.size());
     REQUIRE(e1.size() > 10);
     for (size_t e = 0; e < e1.size(); ++e) {
@@ -196,7 +196,7 @@ TEST_CASE("edges follow a refinement box at a vertex, graded away from it", "[sm
     const SizeField sizes(o, 1);
     Gradation gradation(o.gradation, sizes.h());
     NodeTable nodes;
-    const auto edges = discretize_edges(k, sizes, gradation, nodes, face_corners(k));
+    const auto edges = discretize_edges(k, sizes, gradation, nodes, measure_corners(k, sizes.h()));
     int checked = 0;
     for (const EdgeMesh& e : edges) {
         if (e.degenerate || e.nodes.size() < 8) continue;
