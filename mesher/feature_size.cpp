@@ -200,10 +200,22 @@ constexpr double kStripMidwayGrowth = 3;
 constexpr int kMostStripRounds = 12;
 constexpr size_t kMostStripSamples = 1 << 16;
 
-std::vector<std::vector<double>> strip_gaps(const KernelView& k, const std::vector<int>& edge_of,
-                                            std::vector<EdgeSamples>& curves, const std::map<std::pair<int, int>, int>& cusps,
-                                            double h, double floor, double slope) {
-    std::vector<std::vector<double>> gaps(curves.size());
+//
+// `face` holds the face's curves, their samples as an earlier call left
+// them, and the gaps it found; `stale` marks the curves whose gaps are to be
+// found (all of them the first time).
+struct FaceStrips {
+    std::vector<int> edges;
+    std::vector<EdgeSamples> curves;
+    std::vector<std::vector<double>> gaps;
+};
+
+void strip_gaps(const KernelView& k, FaceStrips& face, const std::vector<char>& stale,
+                const std::map<std::pair<int, int>, int>& cusps, double h, double floor, double slope) {
+    const std::vector<int>& edge_of = face.edges;
+    std::vector<EdgeSamples>& curves = face.curves;
+    std::vector<std::vector<double>>& gaps = face.gaps;
+    gaps.resize(curves.size());
     auto size_for = [&](double g) { return g < h ? std::max(g * kStripSide, floor) : h; };
     auto resolved = [&](double g) { return g >= kUnresolvedStrip * floor; };
     size_t extra = 0;
@@ -211,7 +223,7 @@ std::vector<std::vector<double>> strip_gaps(const KernelView& k, const std::vect
     // again: every sample of a curve that was split (its arc lengths moved),
     // and the samples of the others within h of a chord that was split or
     // made (no farther chord counts).
-    std::vector<char> split_curve(curves.size(), 1);
+    std::vector<char> split_curve = stale;
     std::vector<std::array<Point, 2>> moved_chords;
     for (int round = 0;; ++round) {
         SegmentGrid grid(h), moved(h);
@@ -302,7 +314,6 @@ std::vector<std::vector<double>> strip_gaps(const KernelView& k, const std::vect
         }
         if (!split) break;
     }
-    return gaps;
 }
 
 }  // namespace
@@ -378,13 +389,17 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
         return out;
     };
     // Per face: every sample's gap to another curve of the face (strip_gaps)
-    // is a size source.
+    // is a size source. The faces with cusps keep their samples and gaps for
+    // the cusp pass below.
+    std::set<int> cusp_faces;
+    for (const Cusp& cusp : corners.cusps) cusp_faces.insert(cusp.corner.face);
+    std::map<int, FaceStrips> kept;
     for (int f = 0; f < k.count(CAPMESH_FACE); ++f) {
-        const std::vector<int> face_edges = usable_face_edges(f);
-        std::vector<EdgeSamples> curves;
-        for (int e : face_edges) curves.push_back(edges[static_cast<size_t>(e)]);
-        const auto gaps = strip_gaps(k, face_edges, curves, {}, h, floor, slope);
-        for (size_t c = 0; c < curves.size(); ++c) add_strip_sources(curves[c], gaps[c]);
+        FaceStrips strips{usable_face_edges(f), {}, {}};
+        for (int e : strips.edges) strips.curves.push_back(edges[static_cast<size_t>(e)]);
+        strip_gaps(k, strips, std::vector<char>(strips.curves.size(), 1), {}, h, floor, slope);
+        for (size_t c = 0; c < strips.curves.size(); ++c) add_strip_sources(strips.curves[c], strips.gaps[c]);
+        if (cusp_faces.count(f)) kept[f] = std::move(strips);
     }
     // Cusps whose first segment cannot reach past the thin part at the size
     // their tip now has (cusp_reachable): their faces' gaps again, with the
@@ -406,15 +421,17 @@ FeatureSizeStats add_feature_sizes(const KernelView& k, const SizeField& sizes, 
             continue;  // the edges' own sampling fails them, with the reason
         }
     }
+    // Only the cusp curves' gaps change (in_corner), and the samples the
+    // first pass added stay.
     for (const auto& [f, cusps] : cusps_of_face) {
         std::set<int> cusp_edges;
         for (const auto& [pair, vertex] : cusps) cusp_edges.insert({pair.first, pair.second});
-        const std::vector<int> face_edges = usable_face_edges(f);
-        std::vector<EdgeSamples> curves;
-        for (int e : face_edges) curves.push_back(edges[static_cast<size_t>(e)]);
-        const auto gaps = strip_gaps(k, face_edges, curves, cusps, h, floor, slope);
-        for (size_t c = 0; c < curves.size(); ++c)
-            if (cusp_edges.count(face_edges[c])) add_strip_sources(curves[c], gaps[c]);
+        FaceStrips& strips = kept.at(f);
+        std::vector<char> stale(strips.curves.size());
+        for (size_t c = 0; c < stale.size(); ++c) stale[c] = cusp_edges.count(strips.edges[c]) ? 1 : 0;
+        strip_gaps(k, strips, stale, cusps, h, floor, slope);
+        for (size_t c = 0; c < strips.curves.size(); ++c)
+            if (stale[c]) add_strip_sources(strips.curves[c], strips.gaps[c]);
     }
     return stats;
 }
