@@ -80,11 +80,11 @@ struct SharedVertex {
     int vertex = -1;
     double arc = 1e300;
 };
+bool ends_at(const EdgeSamples& b, int v) { return v >= 0 && (v == b.v0 || v == b.v1); }
 SharedVertex nearest_shared_vertex(const EdgeSamples& a, size_t i, const EdgeSamples& b) {
-    auto shared = [&](int v) { return v >= 0 && (v == b.v0 || v == b.v1); };
     SharedVertex out;
-    if (shared(a.v0)) out = {a.v0, a.s[i]};
-    if (shared(a.v1) && a.s.back() - a.s[i] < out.arc) out = {a.v1, a.s.back() - a.s[i]};
+    if (ends_at(b, a.v0)) out = {a.v0, a.s[i]};
+    if (ends_at(b, a.v1) && a.s.back() - a.s[i] < out.arc) out = {a.v1, a.s.back() - a.s[i]};
     return out;
 }
 
@@ -106,8 +106,7 @@ bool in_corner(const EdgeSamples& a, size_t i, const EdgeSamples& b, double d, d
     if (nearest.vertex < 0) return false;
     if (nearest.arc <= kLensEndArc * d) return true;
     if (nearest.vertex == cusp_vertex) return false;
-    auto shared = [&](int v) { return v >= 0 && (v == b.v0 || v == b.v1); };
-    const bool lens = a.v0 != a.v1 && shared(a.v0) && shared(a.v1);
+    const bool lens = a.v0 != a.v1 && ends_at(b, a.v0) && ends_at(b, a.v1);
     return !lens || d < kLensMinWidth * h;
 }
 
@@ -180,6 +179,13 @@ std::optional<CornerSource> sharp_corner_source(const KernelView& k, const FaceC
     return std::nullopt;  // none fail, or they still fail 2^-12 of the way in
 }
 
+// A face's curves (each usable edge once), their samples and their gaps.
+struct FaceStrips {
+    std::vector<int> edges;
+    std::vector<EdgeSamples> curves;
+    std::vector<std::vector<double>> gaps;
+};
+
 // The gap from every sample of a face's curves to the nearest other curve
 // of the face (h where none is nearer). The nearest point is on a segment
 // between samples, not a sample: samples are h/4 apart, and a curve passing
@@ -199,17 +205,9 @@ constexpr double kStripStepPerSize = 0.5, kStripSizeJump = 1.5;
 constexpr double kStripMidwayGrowth = 3;
 constexpr int kMostStripRounds = 12;
 constexpr size_t kMostStripSamples = 1 << 16;
-
-//
 // `face` holds the face's curves, their samples as an earlier call left
 // them, and the gaps it found; `stale` marks the curves whose gaps are to be
 // found (all of them the first time).
-struct FaceStrips {
-    std::vector<int> edges;
-    std::vector<EdgeSamples> curves;
-    std::vector<std::vector<double>> gaps;
-};
-
 void strip_gaps(const KernelView& k, FaceStrips& face, const std::vector<char>& stale,
                 const std::map<std::pair<int, int>, int>& cusps, double h, double floor, double slope) {
     const std::vector<int>& edge_of = face.edges;
@@ -225,6 +223,9 @@ void strip_gaps(const KernelView& k, FaceStrips& face, const std::vector<char>& 
     // made (no farther chord counts).
     std::vector<char> split_curve = stale;
     std::vector<std::array<Point, 2>> moved_chords;
+    std::vector<char> at_cusp(curves.size(), 0);  // the curve is one of a cusp's two
+    for (size_t c = 0; c < curves.size(); ++c)
+        for (const auto& cusp : cusps) at_cusp[c] |= cusp.first.first == edge_of[c] || cusp.first.second == edge_of[c];
     for (int round = 0;; ++round) {
         SegmentGrid grid(h), moved(h);
         std::vector<std::pair<size_t, size_t>> segment_of;  // grid id -> (curve, first sample of the segment)
@@ -269,9 +270,6 @@ void strip_gaps(const KernelView& k, FaceStrips& face, const std::vector<char>& 
         if (round == kMostStripRounds) break;
         bool split = false;
         for (size_t c = 0; c < curves.size() && extra < kMostStripSamples; ++c) {
-            const bool at_cusp = std::any_of(cusps.begin(), cusps.end(), [&](const auto& x) {
-                return x.first.first == edge_of[c] || x.first.second == edge_of[c];
-            });
             EdgeSamples& s = curves[c];
             EdgeSamples out;
             out.v0 = s.v0, out.v1 = s.v1, out.closed = s.closed;
@@ -284,7 +282,7 @@ void strip_gaps(const KernelView& k, FaceStrips& face, const std::vector<char>& 
                     auto strip = [&](double g) { return g < h && resolved(g); };
                     const bool sparse = slope > 0 && strip(gaps[c][i - 1]) && strip(gaps[c][i]) &&
                                         0.5 * length * slope > (kStripMidwayGrowth - 1) * lo;
-                    if (((at_cusp && jumps && length > kStripStepPerSize * lo) || sparse) && extra < kMostStripSamples) {
+                    if (((at_cusp[c] && jumps && length > kStripStepPerSize * lo) || sparse) && extra < kMostStripSamples) {
                         const double t = 0.5 * (s.t[i - 1] + s.t[i]);
                         std::optional<Point> middle;
                         try {

@@ -504,6 +504,12 @@ int split_out_inverted(const KernelView& k, FaceMesh& m, std::vector<int>& left)
     std::optional<FaceMesh> start;
     const std::vector<int> start_left = left;
     auto fails = [&](int a, int b, int c) { return !agrees_at_closest_point(k, m, a, b, c); };
+    // Takes the trial vertex, the last one added and used by no triangle, out of f.
+    auto drop_trial = [](FaceMesh& f) {
+        f.uv.pop_vertex();
+        f.node.pop_back();
+        f.xyz.pop_back();
+    };
     auto fails_slot = [&](int s) { return fails(m.uv.tri(s).v[0], m.uv.tri(s).v[1], m.uv.tri(s).v[2]); };
     // A candidate point is tried as an unlinked vertex (the checks need only
     // its uv and 3D point); the mesh changes only for a split that is kept.
@@ -566,10 +572,7 @@ int split_out_inverted(const KernelView& k, FaceMesh& m, std::vector<int>& left)
                     if (!positive || after > before) continue;
                     if (!start) {
                         start = m;
-                        // The copy without the trial vertex, the last one added.
-                        start->uv.pop_vertex();
-                        start->node.pop_back();
-                        start->xyz.pop_back();
+                        drop_trial(*start);
                     }
                     if (!m.uv.insert_on_edge(s, i, v)) continue;
                     trial = -1;
@@ -591,11 +594,7 @@ int split_out_inverted(const KernelView& k, FaceMesh& m, std::vector<int>& left)
             if (m.uv.alive(s) && fails_slot(s)) left.push_back(s);
         if (!split_any) break;
     }
-    if (trial >= 0) {  // the last candidate, rejected: no triangle uses it
-        m.uv.pop_vertex();
-        m.node.pop_back();
-        m.xyz.pop_back();
-    }
+    if (trial >= 0) drop_trial(m);  // the last candidate, rejected
     if (left.size() >= start_left.size()) {
         if (start) m = std::move(*start);
         left = start_left;
